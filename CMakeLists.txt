@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.22)
+project(guidescout VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# ccache when present: a rebuild after a checkout costs seconds, not minutes.
+find_program(GS_CCACHE ccache)
+if(GS_CCACHE)
+  set(CMAKE_C_COMPILER_LAUNCHER "${GS_CCACHE}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${GS_CCACHE}")
+endif()
+
+option(GS_NATIVE "Tune for this CPU (-march=native); Eigen is 2-3x slower without" ON)
+
+# Every dependency, found the same way; each comes from a Debian 12 package
+# (scripts/install-deps.sh).
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(CycloneDDS REQUIRED)
+find_package(Torch REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for our own targets only (generated and third-party code is exempt).
+add_library(gs_warnings INTERFACE)
+target_compile_options(gs_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion)
+if(GS_NATIVE)
+  target_compile_options(gs_warnings INTERFACE -march=native)
+endif()
+
+enable_testing()
+
+add_subdirectory(core)
+add_subdirectory(tools)
+add_subdirectory(bench)
+add_subdirectory(tests)

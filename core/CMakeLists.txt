@@ -1,0 +1,23 @@
+# The core library, one static library per concept. Dependencies point one way:
+#   base <- link <- scout      (a scout never links gs_world: it cannot see the state)
+#   base <- world
+#   all  <- sim                (the in-process wiring: training and fast evaluation)
+# None of it knows DDS; none of its headers include LibTorch.
+function(gs_core_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(gs_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(gs_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)
+  target_link_libraries(gs_${name} PUBLIC ${ARG_DEPS} PRIVATE gs_warnings)
+endfunction()
+
+gs_core_library(base SOURCES base/src/geometry.cpp base/src/spec.cpp)
+gs_core_library(link DEPS gs_base SOURCES
+  link/src/bits.cpp link/src/crc.cpp link/src/checksum.cpp link/src/codec.cpp
+  link/src/vote.cpp link/src/copy_policy.cpp link/src/channel.cpp)
+gs_core_library(world DEPS gs_base SOURCES world/src/world.cpp)
+gs_core_library(scout DEPS gs_link SOURCES scout/src/recoverer.cpp)
+gs_core_library(config DEPS gs_link gs_scout yaml-cpp SOURCES config/src/config.cpp)
+
+# Everything, for tools and tests.
+add_library(gs_core INTERFACE)
+target_link_libraries(gs_core INTERFACE gs_base gs_link gs_world gs_scout gs_config)

@@ -1,0 +1,66 @@
+#pragma once
+// Deterministic, platform-independent random numbers. std:: distributions are
+// implementation-defined, so every draw here is our own arithmetic: the same seed
+// gives the same episodes on any compiler, thread or process.
+#include <cstdint>
+
+namespace gs {
+
+// SplitMix64's finaliser: a bijective 64-bit mixer.
+constexpr uint64_t mix64(uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+constexpr uint64_t kGolden = 0x9E3779B97F4A7C15ULL;
+
+// Folds one more value into a key; order matters, so (a, b) and (b, a) differ.
+constexpr uint64_t hash_combine(uint64_t key, uint64_t value) {
+  return mix64(key ^ mix64(value + kGolden));
+}
+
+// Counter-based draw: the k-th number of the stream named by key, with no state.
+constexpr uint64_t draw(uint64_t key, uint64_t k) { return mix64(key + (k + 1) * kGolden); }
+
+// A small sequential generator (SplitMix64) for world placement and policies.
+class Rng {
+ public:
+  explicit Rng(uint64_t seed) : state_(seed) {}
+
+  uint64_t next() {
+    state_ += kGolden;
+    return mix64(state_);
+  }
+
+  // Uniform in [0, n), unbiased (Lemire's multiply-and-reject).
+  uint32_t uniform(uint32_t n) {
+    uint64_t m = (next() >> 32) * n;
+    auto low = static_cast<uint32_t>(m);
+    if (low < n) {
+      const uint32_t reject_below = static_cast<uint32_t>(-n) % n;
+      while (low < reject_below) {
+        m = (next() >> 32) * n;
+        low = static_cast<uint32_t>(m);
+      }
+    }
+    return static_cast<uint32_t>(m >> 32);
+  }
+
+  // Uniform in [0, 1) with 53 random bits.
+  double uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+ private:
+  uint64_t state_;
+};
+
+// Which use a seed serves. Training and evaluation episodes come from different
+// streams, so evaluation never replays a training episode.
+enum class SeedStream : uint64_t { Train = 0x747261696E, Eval = 0x6576616C, Policy = 0x706F6C };
+
+// The seed of one episode's world: a function of (stream, seed, episode) only.
+constexpr uint64_t episode_seed(SeedStream stream, uint64_t seed, uint64_t episode) {
+  return hash_combine(hash_combine(static_cast<uint64_t>(stream), seed), episode);
+}
+
+}  // namespace gs

@@ -1,0 +1,56 @@
+#pragma once
+// A frame on the link: a short sequence of bits, packed MSB-first into 64-bit
+// words so that voting and noise work on 64 bits at a time. Fixed capacity: no
+// allocation on the per-step path.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace gs {
+
+class BitFrame {
+ public:
+  static constexpr int kMaxWords = 16;
+  static constexpr int kMaxBits = 64 * kMaxWords;
+
+  BitFrame() = default;
+
+  int size() const { return size_; }
+  int word_count() const { return (size_ + 63) / 64; }
+  // Bits past size() are always zero, so whole words can be compared and counted.
+  uint64_t word(int w) const { return words_[w]; }
+  // The mask of the bits of word w that belong to the frame.
+  uint64_t word_mask(int w) const;
+
+  // Bit i is bit (63 - i % 64) of word i / 64: bit 0 is the most significant.
+  bool bit(int i) const { return (words_[i >> 6] >> (63 - (i & 63))) & 1U; }
+  void flip(int i) { words_[i >> 6] ^= 1ULL << (63 - (i & 63)); }
+
+  // Appends the low `nbits` of value, most significant first. Throws
+  // std::length_error past kMaxBits.
+  void append(uint64_t value, int nbits);
+  // Reads `nbits` (<= 64) starting at bit `pos`, most significant first.
+  uint64_t read(int pos, int nbits) const;
+
+  void clear();
+  // Makes this a frame of nbits zeros.
+  void reset(int nbits);
+  // Sets word w, keeping the invariant that bits past size() are zero.
+  void set_word(int w, uint64_t value) { words_[w] = value & word_mask(w); }
+  std::string to_string() const;  // "0101..."
+  // Parses '0'/'1' characters; spaces, '_' and '|' are ignored as separators.
+  // Throws std::invalid_argument naming the offending character and position.
+  static BitFrame parse(std::string_view text);
+
+  friend bool operator==(const BitFrame& a, const BitFrame& b);
+  friend bool operator!=(const BitFrame& a, const BitFrame& b) { return !(a == b); }
+
+ private:
+  std::array<uint64_t, kMaxWords> words_{};
+  int size_ = 0;
+};
+
+int popcount_diff(const BitFrame& a, const BitFrame& b);  // Hamming distance (same size)
+
+}  // namespace gs

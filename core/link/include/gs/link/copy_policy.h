@@ -1,0 +1,59 @@
+#pragma once
+// How many copies of each frame the guide sends (V), and when to change it.
+// The guide and every scout hold one; a scout that decides to change V broadcasts
+// the new value and every other holder adopts it (effective from the next step).
+#include <memory>
+
+namespace gs {
+
+class CopyPolicy {
+ public:
+  virtual ~CopyPolicy() = default;
+  virtual int copies() const = 0;
+  // A scout voted a frame. Returns the new V to broadcast, or 0 to keep V.
+  virtual int on_voted(bool check_passed) = 0;
+  // Another party broadcast a new V.
+  virtual void on_adjust(int copies) = 0;
+  virtual std::unique_ptr<CopyPolicy> clone() const = 0;
+};
+
+// V stays as it is (the paper's Norm and Norm_Noised send one copy).
+class FixedCopies final : public CopyPolicy {
+ public:
+  explicit FixedCopies(int copies);
+  int copies() const override { return copies_; }
+  int on_voted(bool) override { return 0; }
+  void on_adjust(int) override {}
+  std::unique_ptr<CopyPolicy> clone() const override { return std::make_unique<FixedCopies>(*this); }
+
+ private:
+  int copies_;
+};
+
+// The seed's rule: start at 5; after each voted frame count it (and its failure);
+// once at least min_frames are counted and failures/frames >= threshold, V grows
+// by `step` up to `cap` and the counts restart. V never shrinks.
+struct AdaptiveCopiesParams {
+  int start = 5;
+  int step = 2;
+  int cap = 10;
+  int min_frames = 3;
+  double threshold = 0.3;
+};
+
+class AdaptiveCopies final : public CopyPolicy {
+ public:
+  explicit AdaptiveCopies(const AdaptiveCopiesParams& params);
+  int copies() const override { return copies_; }
+  int on_voted(bool check_passed) override;
+  void on_adjust(int copies) override;
+  std::unique_ptr<CopyPolicy> clone() const override { return std::make_unique<AdaptiveCopies>(*this); }
+
+ private:
+  AdaptiveCopiesParams params_;
+  int copies_;
+  int frames_ = 0;
+  int failures_ = 0;
+};
+
+}  // namespace gs

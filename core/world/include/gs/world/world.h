@@ -1,0 +1,71 @@
+#pragma once
+// The Guide-and-Scout grid world (§5): one guide that sees but cannot move, M
+// scouts that move but see nothing, T items (treats to eat, or goals to hold).
+// Only the env server and the guide hold a World; scouts never link this library.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gs/base/geometry.h"
+#include "gs/base/spec.h"
+
+namespace gs {
+
+struct StepOutcome {
+  int reward = 0;
+  bool done = false;
+  int collisions = 0;  // scout moves blocked this step (walls or agents)
+  int eaten = 0;       // FindingTreat: treats eaten this step
+};
+
+class World {
+ public:
+  // Throws std::invalid_argument naming the key when the spec is invalid.
+  explicit World(const WorldSpec& spec);
+
+  // A new episode: items first, then the guide, then the scouts, each on a
+  // uniformly random free cell.
+  void reset(uint64_t seed);
+  // A hand-built episode (tests, replays). Throws if cells clash or leave the grid.
+  void place(Cell guide, const std::vector<Cell>& scouts, const std::vector<Cell>& items);
+
+  // Scouts move one after another in id order; scout i+1 may enter the cell
+  // scout i just left. A move off the grid or onto an agent is blocked.
+  StepOutcome step(const std::vector<Action>& scout_actions);
+
+  // The guide's encoding (13): guide, scouts, then the items still in play
+  // (eaten treats' slots dropped, the tail zero-filled). Reuses out's storage.
+  void observe(Fields& out) const;
+
+  const WorldSpec& spec() const { return spec_; }
+  Cell guide() const { return guide_; }
+  const std::vector<Cell>& scouts() const { return scouts_; }
+  // Items still in play, in their original order.
+  std::vector<Cell> items() const;
+  int steps() const { return steps_; }
+  bool done() const { return done_; }
+
+  // ASCII picture of the grid, in the seed's style.
+  std::string render() const;
+
+ private:
+  bool agent_at(Cell c) const { return occupied_[index(c)] != 0; }
+  size_t index(Cell c) const { return static_cast<size_t>(c.row) * static_cast<size_t>(spec_.grid) + c.col; }
+  int item_at(Cell c) const;
+  void rebuild_index();
+  int finding_treat_reward(int eaten) const;
+  int spread_reward(int collisions, bool done) const;
+  bool all_goals_held() const;
+
+  WorldSpec spec_;
+  Cell guide_;
+  std::vector<Cell> scouts_;
+  std::vector<Cell> items_;       // every item, eaten or not
+  std::vector<uint8_t> alive_;    // FindingTreat: 1 while the treat is uneaten
+  int remaining_ = 0;
+  std::vector<uint8_t> occupied_;  // per cell: 1 if an agent stands there
+  int steps_ = 0;
+  bool done_ = false;
+};
+
+}  // namespace gs

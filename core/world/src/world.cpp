@@ -1,0 +1,190 @@
+#include "gs/world/world.h"
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "gs/base/rng.h"
+
+namespace gs {
+
+namespace {
+
+WorldSpec checked(const WorldSpec& spec) {
+  const auto errors = validate(spec);
+  if (!errors.empty()) throw std::invalid_argument(errors.front().key + ": " + errors.front().message);
+  return spec;
+}
+
+}  // namespace
+
+World::World(const WorldSpec& spec)
+    : spec_(checked(spec)),
+      scouts_(static_cast<size_t>(spec.scouts)),
+      items_(static_cast<size_t>(spec.items)),
+      alive_(static_cast<size_t>(spec.items), 1),
+      occupied_(static_cast<size_t>(spec.grid) * static_cast<size_t>(spec.grid), 0) {}
+
+void World::reset(uint64_t seed) {
+  Rng rng(seed);
+  const auto cells = static_cast<uint32_t>(spec_.grid * spec_.grid);
+  std::vector<uint8_t> taken(cells, 0);
+  auto free_cell = [&] {
+    uint32_t i = rng.uniform(cells);
+    while (taken[i]) i = rng.uniform(cells);
+    taken[i] = 1;
+    return Cell{static_cast<uint8_t>(i / static_cast<uint32_t>(spec_.grid)),
+                static_cast<uint8_t>(i % static_cast<uint32_t>(spec_.grid))};
+  };
+  for (auto& item : items_) item = free_cell();
+  guide_ = free_cell();
+  for (auto& scout : scouts_) scout = free_cell();
+  rebuild_index();
+}
+
+void World::place(Cell guide, const std::vector<Cell>& scouts, const std::vector<Cell>& items) {
+  if (static_cast<int>(scouts.size()) != spec_.scouts || static_cast<int>(items.size()) != spec_.items)
+    throw std::invalid_argument("place: expected " + std::to_string(spec_.scouts) + " scouts and " +
+                                std::to_string(spec_.items) + " items");
+  std::vector<Cell> all{guide};
+  all.insert(all.end(), scouts.begin(), scouts.end());
+  all.insert(all.end(), items.begin(), items.end());
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (all[i].row >= spec_.grid || all[i].col >= spec_.grid)
+      throw std::invalid_argument("place: cell " + std::to_string(i) + " is off the grid");
+    for (size_t j = 0; j < i; ++j)
+      if (all[i] == all[j]) throw std::invalid_argument("place: cells " + std::to_string(j) + " and " +
+                                                        std::to_string(i) + " coincide");
+  }
+  guide_ = guide;
+  scouts_ = scouts;
+  items_ = items;
+  rebuild_index();
+}
+
+void World::rebuild_index() {
+  std::fill(occupied_.begin(), occupied_.end(), 0);
+  occupied_[index(guide_)] = 1;
+  for (Cell s : scouts_) occupied_[index(s)] = 1;
+  std::fill(alive_.begin(), alive_.end(), 1);
+  remaining_ = spec_.items;
+  steps_ = 0;
+  done_ = false;
+}
+
+int World::item_at(Cell c) const {
+  for (size_t i = 0; i < items_.size(); ++i)
+    if (alive_[i] && items_[i] == c) return static_cast<int>(i);
+  return -1;
+}
+
+StepOutcome World::step(const std::vector<Action>& scout_actions) {
+  if (done_) throw std::logic_error("World::step: the episode is over; call reset()");
+  if (static_cast<int>(scout_actions.size()) != spec_.scouts)
+    throw std::invalid_argument("World::step: " + std::to_string(scout_actions.size()) + " actions for " +
+                                std::to_string(spec_.scouts) + " scouts");
+  StepOutcome out;
+  for (size_t i = 0; i < scouts_.size(); ++i) {
+    const Action a = scout_actions[i];
+    if (a == Action::Stay) continue;
+    const auto target = moved(scouts_[i], a, spec_.grid);
+    if (!target || agent_at(*target)) {
+      ++out.collisions;
+      continue;
+    }
+    occupied_[index(scouts_[i])] = 0;
+    occupied_[index(*target)] = 1;
+    scouts_[i] = *target;
+    if (spec_.scenario == Scenario::FindingTreat) {
+      const int item = item_at(*target);
+      if (item >= 0) {
+        alive_[static_cast<size_t>(item)] = 0;
+        --remaining_;
+        ++out.eaten;
+      }
+    }
+  }
+  ++steps_;
+  if (spec_.scenario == Scenario::FindingTreat) {
+    done_ = remaining_ == 0;
+    out.reward = finding_treat_reward(out.eaten);
+  } else {
+    done_ = all_goals_held();
+    out.reward = spread_reward(out.collisions, done_);
+  }
+  out.done = done_;
+  return out;
+}
+
+int World::finding_treat_reward(int eaten) const {
+  const Rewards& r = spec_.rewards;
+  return r.treat * eaten + r.step + r.remaining * remaining_;
+}
+
+bool World::all_goals_held() const {
+  for (Cell goal : items_)
+    if (!agent_at(goal)) return false;
+  return true;
+}
+
+int World::spread_reward(int collisions, bool done) const {
+  const Rewards& r = spec_.rewards;
+  double distance = 0.0;
+  for (Cell s : scouts_) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (Cell goal : items_) nearest = std::min(nearest, euclidean(s, goal));
+    distance += nearest;
+  }
+  return r.step + r.collision * collisions + static_cast<int>(r.distance * distance) + (done ? r.done : 0);
+}
+
+void World::observe(Fields& out) const {
+  out.assign(static_cast<size_t>(spec_.field_count()), 0);
+  size_t k = 0;
+  auto put = [&](Cell c) {
+    out[k++] = c.row;
+    out[k++] = c.col;
+  };
+  put(guide_);
+  for (Cell s : scouts_) put(s);
+  for (size_t i = 0; i < items_.size(); ++i)
+    if (alive_[i]) put(items_[i]);
+}
+
+std::vector<Cell> World::items() const {
+  std::vector<Cell> live;
+  for (size_t i = 0; i < items_.size(); ++i)
+    if (alive_[i]) live.push_back(items_[i]);
+  return live;
+}
+
+std::string World::render() const {
+  const auto k = static_cast<size_t>(spec_.grid);
+  std::vector<std::string> cell(k * k, ".");
+  for (size_t i = 0; i < items_.size(); ++i)
+    if (alive_[i]) cell[index(items_[i])] = spec_.scenario == Scenario::Spread ? "O" : "T";
+  cell[index(guide_)] = "G";
+  for (size_t i = 0; i < scouts_.size(); ++i) cell[index(scouts_[i])] = std::to_string(i + 1);
+  std::ostringstream s;
+  for (size_t r = 0; r < k; ++r) {
+    s << " | ";
+    for (size_t c = 0; c < k; ++c) s << cell[r * k + c] << ' ';
+    s << '\n';
+  }
+  s << std::string(k * 2 + 3, '-') << '\n';
+  s << (spec_.scenario == Scenario::Spread ? "Goals held: " : "Treats: ");
+  if (spec_.scenario == Scenario::Spread) {
+    int held = 0;
+    for (Cell g : items_) held += agent_at(g) ? 1 : 0;
+    s << held << "/" << items_.size();
+  } else {
+    s << remaining_;
+  }
+  s << "\n" << (spec_.scenario == Scenario::Spread ? "Goal Pos:" : "Treat Pos:");
+  for (Cell c : items()) s << " (" << int(c.row) << "," << int(c.col) << ")";
+  s << '\n';
+  return s.str();
+}
+
+}  // namespace gs

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package guidescout needs. Idempotent: when all are
+# present it only checks (dpkg -s) and returns in well under a second.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config git
+  libfastrtps-dev fastddsgen fastdds-tools
+  cyclonedds-dev cyclonedds-tools
+  libtorch-dev libopenblas0-serial
+  libeigen3-dev libyaml-cpp-dev
+  libgtest-dev libgmock-dev
+  python3
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,10 @@
+# Unit tests: one GoogleTest executable per *_test.cpp under unit/, labelled `unit`.
+include(GoogleTest)
+file(GLOB GS_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+foreach(src ${GS_UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE gs_core GTest::gtest_main gs_warnings)
+  target_compile_definitions(${name} PRIVATE GS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+endforeach()
