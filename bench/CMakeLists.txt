@@ -1,1 +1,14 @@
+# Benchmarks write JSON under bench/results/: `cmake --build build --target bench`.
+add_library(gs_bench_harness STATIC harness.cpp)
+target_include_directories(gs_bench_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gs_bench_harness PRIVATE gs_warnings)
 
+add_executable(core_bench core_bench.cpp)
+target_link_libraries(core_bench PRIVATE gs_core gs_bench_harness gs_warnings)
+
+add_custom_target(bench
+  COMMAND core_bench ${CMAKE_CURRENT_SOURCE_DIR}/results/core.json
+  DEPENDS core_bench
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  COMMENT "Running benchmarks (results in bench/results/)"
+  USES_TERMINAL)

@@ -1,1 +1,6 @@
+add_library(gs_cli STATIC cli/cli.cpp)
+target_include_directories(gs_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gs_cli PRIVATE gs_warnings)
 
+add_executable(gsctl gsctl/main.cpp gsctl/frame_command.cpp)
+target_link_libraries(gsctl PRIVATE gs_cli gs_link gs_warnings)

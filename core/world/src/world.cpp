@@ -47,16 +47,26 @@ void World::place(Cell guide, const std::vector<Cell>& scouts, const std::vector
   if (static_cast<int>(scouts.size()) != spec_.scouts || static_cast<int>(items.size()) != spec_.items)
     throw std::invalid_argument("place: expected " + std::to_string(spec_.scouts) + " scouts and " +
                                 std::to_string(spec_.items) + " items");
-  std::vector<Cell> all{guide};
-  all.insert(all.end(), scouts.begin(), scouts.end());
-  all.insert(all.end(), items.begin(), items.end());
-  for (size_t i = 0; i < all.size(); ++i) {
-    if (all[i].row >= spec_.grid || all[i].col >= spec_.grid)
-      throw std::invalid_argument("place: cell " + std::to_string(i) + " is off the grid");
-    for (size_t j = 0; j < i; ++j)
-      if (all[i] == all[j]) throw std::invalid_argument("place: cells " + std::to_string(j) + " and " +
-                                                        std::to_string(i) + " coincide");
-  }
+  std::vector<Cell> agents{guide};
+  agents.insert(agents.end(), scouts.begin(), scouts.end());
+  auto check_apart = [&](const std::vector<Cell>& cells, const char* what) {
+    for (size_t i = 0; i < cells.size(); ++i) {
+      if (cells[i].row >= spec_.grid || cells[i].col >= spec_.grid)
+        throw std::invalid_argument(std::string("place: ") + what + " " + std::to_string(i) + " is off the grid");
+      for (size_t j = 0; j < i; ++j)
+        if (cells[i] == cells[j])
+          throw std::invalid_argument(std::string("place: ") + what + "s " + std::to_string(j) + " and " +
+                                      std::to_string(i) + " share a cell");
+    }
+  };
+  check_apart(agents, "agent");
+  check_apart(items, "item");
+  // A scout may hold a goal, but not stand on an uneaten treat (it would have
+  // eaten it); the guide never stands on an item (items are placed first).
+  for (size_t a = 0; a < agents.size(); ++a)
+    for (Cell item : items)
+      if (agents[a] == item && (a == 0 || spec_.scenario == Scenario::FindingTreat))
+        throw std::invalid_argument("place: agent " + std::to_string(a) + " stands on an item");
   guide_ = guide;
   scouts_ = scouts;
   items_ = items;

@@ -1,0 +1,103 @@
+// Core speed: the world alone, the link path per step, and a whole in-process
+// evaluation step, each beside the seed's figure (shared/reference/seed-facts.md).
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "gs/base/rng.h"
+#include "gs/guide/guide.h"
+#include "gs/link/channel.h"
+#include "gs/link/codec.h"
+#include "gs/link/vote.h"
+#include "gs/scout/scout.h"
+#include "gs/sim/session.h"
+#include "gs/world/world.h"
+#include "harness.h"
+
+namespace {
+
+using namespace gs;
+
+volatile long g_sink;  // keeps the optimiser from dropping measured work
+
+double world_steps() {
+  World world(WorldSpec::finding_treat());
+  Rng rng(1);
+  uint64_t episode = 0;
+  world.reset(episode);
+  std::vector<Action> actions(2);
+  return bench::rate([&](long n) {
+    long reward = 0;
+    for (long i = 0; i < n; ++i) {
+      for (auto& a : actions) a = action_from_index(static_cast<int>(rng.uniform(kActionCount)));
+      const StepOutcome out = world.step(actions);
+      reward += out.reward;
+      if (out.done) world.reset(++episode);
+    }
+    g_sink = reward;
+  });
+}
+
+// Encode, 9 copies through BSC(0.1) to each of 2 scouts, vote, decode.
+double link_steps() {
+  const FrameLayout layout{WorldSpec::finding_treat().field_count(), Check::Crc8};
+  const BinarySymmetricChannel bsc(0.1);
+  const Fields fields = {0, 0, 1, 2, 3, 4, 2, 2, 4, 4};
+  std::vector<BitFrame> copies(9);
+  BitFrame frame, voted;
+  Message message;
+  uint64_t step = 0;
+  return bench::rate([&](long n) {
+    long failures = 0;
+    for (long i = 0; i < n; ++i, ++step) {
+      encode_frame(layout, fields, -5, frame);
+      for (uint32_t scout = 1; scout <= 2; ++scout) {
+        for (uint32_t c = 0; c < 9; ++c) {
+          copies[c] = frame;
+          bsc.apply({1, 0, step, scout, c}, copies[c]);
+        }
+        majority_vote(copies.data(), 9, voted);
+        decode_frame(layout, voted, message);
+        failures += message.verdict == Verdict::Failed;
+      }
+    }
+    g_sink = failures;
+  });
+}
+
+// A whole evaluation step as the report's CRC model runs it (adaptive V, CRC-8,
+// recoverer), with random actions in place of the Q-network.
+double session_steps(double p) {
+  const WorldSpec spec = WorldSpec::finding_treat();
+  const FrameLayout layout{spec.field_count(), Check::Crc8};
+  const AdaptiveCopiesParams adaptive;
+  std::vector<Scout> scouts;
+  for (int i = 0; i < spec.scouts; ++i)
+    scouts.emplace_back(spec, i, ScoutLink{layout, true, {}}, std::make_unique<AdaptiveCopies>(adaptive),
+                        std::make_unique<RandomPolicy>(7, i));
+  Session session(spec, std::make_unique<Guide>(layout, std::make_unique<AdaptiveCopies>(adaptive)),
+                  std::move(scouts), std::make_unique<BinarySymmetricChannel>(p), SessionSeeds{});
+  uint64_t episode = 0;
+  return bench::rate([&](long n) {
+    long steps = 0;
+    while (steps < n) steps += session.run_episode(episode++, 5000).steps;
+    g_sink = steps;
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string out = argc > 1 ? argv[1] : "bench/results/core.json";
+  std::vector<bench::Result> results;
+  results.push_back({"env step, FindingTreat, random actions", "step", world_steps(), 194000,
+                     "seed env.step alone, random actions"});
+  results.push_back({"link path, 2 scouts, V=9, BSC p=0.1", "step", link_steps(), 65,
+                     "seed full evaluation step, noise handling on, p=0.1 (89% of it is voting and noise)"});
+  results.push_back({"evaluation step, crc mode, p=0.1, random policy", "step", session_steps(0.1), 65,
+                     "seed full evaluation step, noise handling on, p=0.1"});
+  results.push_back({"evaluation step, crc mode, p=0, random policy", "step", session_steps(0.0), 192,
+                     "seed full evaluation step, noise handling on, p=0"});
+  bench::report("core (FindingTreat 5x5, 2 scouts, 2 treats)", results, out);
+  return 0;
+}

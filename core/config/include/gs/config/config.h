@@ -1,0 +1,84 @@
+#pragma once
+// A run's configuration: one YAML file names the scenario and says how the world,
+// the link, the channel and the seeds differ from their defaults. Every mistake in
+// it is reported as FILE:LINE:COL: KEY: message, so a bad file stops before a run
+// starts. configs/finding_treat.yaml and configs/spread.yaml are the report's two
+// instances, written out in full.
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "gs/base/spec.h"
+#include "gs/link/codec.h"
+#include "gs/link/copy_policy.h"
+
+namespace gs {
+
+// The scouts' message recoverer (gs/scout/recoverer.h): repairs a message whose
+// check failed before a scout acts on it.
+struct RecovererSpec {
+  bool enabled = true;
+  int history = 20;      // H: steps remembered for recall (>= 1)
+  int valid_weight = 3;  // C: anchor weight of a message whose check passed (>= 1)
+};
+
+struct LinkSpec {
+  Check check = Check::Crc8;
+  bool adaptive = true;   // copies follow adaptive_params; otherwise always fixed_copies
+  int fixed_copies = 1;   // in [1, kMaxCopies]
+  AdaptiveCopiesParams adaptive_params;
+  RecovererSpec recoverer;
+};
+
+struct ChannelSpec {
+  std::string model = "bsc";  // the only model so far: the binary symmetric channel
+  double p = 0.0;             // bsc: bit-flip probability, in [0, 0.5]
+};
+
+struct SeedSpec {
+  uint64_t train = 1;  // training episodes (SeedStream::Train)
+  uint64_t eval = 1;   // evaluation episodes (SeedStream::Eval)
+  uint64_t noise = 1;  // the channel's noise (NoiseKey::seed)
+};
+
+struct Config {
+  std::string source;  // the file (or source name) it was read from
+  WorldSpec world;
+  LinkSpec link;
+  ChannelSpec channel;
+  SeedSpec seeds;
+};
+
+// A configuration that cannot be used. what() is "FILE:LINE:COL: KEY: message";
+// the position is left out when there is none (a file that cannot be read), the
+// key when the error is about the file as a whole (a YAML syntax error).
+class ConfigError : public std::runtime_error {
+ public:
+  // line and column are 1-based; 0 means no position.
+  ConfigError(std::string file, int line, int column, std::string key, std::string message);
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  const std::string& key() const { return key_; }  // dotted: "link.adaptive.cap"
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string key_;
+  std::string message_;
+};
+
+// Reads and validates the file at path. Throws ConfigError.
+Config load_config(const std::string& path);
+
+// Parses YAML text; source_name stands for the file in messages. Throws ConfigError.
+Config parse_config(const std::string& yaml_text, const std::string& source_name);
+
+// The copy policy the link spec describes (AdaptiveCopies or FixedCopies).
+std::unique_ptr<CopyPolicy> make_copy_policy(const LinkSpec& link);
+
+}  // namespace gs

@@ -1,0 +1,201 @@
+#include "gs/config/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "gs/link/vote.h"
+#include "map_reader.h"
+
+namespace gs {
+
+namespace {
+
+using config_detail::MapReader;
+
+std::string with_position(const std::string& file, int line, int column) {
+  return line > 0 ? file + ":" + std::to_string(line) + ":" + std::to_string(column) : file;
+}
+
+std::string error_text(const std::string& file, int line, int column, const std::string& key,
+                       const std::string& message) {
+  return with_position(file, line, column) + ": " + (key.empty() ? "" : key + ": ") + message;
+}
+
+template <typename Enum, size_t N>
+std::string names_of(const Enum (&values)[N], const char* (*name)(Enum)) {
+  std::string out;
+  for (Enum value : values) out += (out.empty() ? "" : ", ") + std::string(name(value));
+  return out;
+}
+
+constexpr Scenario kScenarios[] = {Scenario::FindingTreat, Scenario::Spread};
+constexpr Check kChecks[] = {Check::Crc8, Check::SumComplement, Check::None};
+
+Scenario read_scenario(MapReader& top) {
+  const std::string expected = "(expected one of: " + names_of(kScenarios, scenario_name) + ")";
+  std::string name;
+  if (!top.get("scenario", name)) top.fail("scenario", "missing; every config names its scenario " + expected);
+  Scenario scenario = Scenario::FindingTreat;
+  if (!parse_scenario(name, scenario)) top.fail("scenario", "unknown scenario '" + name + "' " + expected);
+  return scenario;
+}
+
+void read_rewards(MapReader rewards, Rewards& out) {
+  rewards.get("step", out.step);
+  rewards.get("treat", out.treat);
+  rewards.get("remaining", out.remaining);
+  rewards.get("collision", out.collision);
+  rewards.get("distance", out.distance);
+  rewards.get("done", out.done);
+  rewards.finish();
+}
+
+// The world's keys live at the top level; the scenario picks their defaults.
+WorldSpec read_world(MapReader& top, Scenario scenario) {
+  WorldSpec world = WorldSpec::defaults(scenario);
+  top.get("grid", world.grid);
+  top.get("scouts", world.scouts);
+  top.get("items", world.items);
+  read_rewards(top.section("rewards"), world.rewards);
+  // A defaulted key that breaks a rule is the scenario's doing, so point there.
+  for (const SpecError& error : validate(world))
+    top.fail_at_key(top.has(error.key) ? error.key : "scenario", error.key, error.message);
+  return world;
+}
+
+void read_adaptive(MapReader adaptive, AdaptiveCopiesParams& out) {
+  adaptive.get("start", out.start, 1, kMaxCopies);
+  adaptive.get("step", out.step, 1);
+  adaptive.get("cap", out.cap, 1, kMaxCopies);
+  adaptive.get("min_frames", out.min_frames, 1);
+  if (adaptive.get("threshold", out.threshold) && !(out.threshold > 0.0 && out.threshold <= 1.0))
+    adaptive.fail("threshold", "must be in (0, 1], got " + adaptive.value("threshold")->Scalar());
+  adaptive.finish();
+  if (out.start > out.cap)
+    adaptive.fail(adaptive.has("cap") ? "cap" : "start",
+                  "start (" + std::to_string(out.start) + ") must not exceed cap (" + std::to_string(out.cap) + ")");
+}
+
+void read_recoverer(MapReader recoverer, RecovererSpec& out) {
+  recoverer.get("enabled", out.enabled);
+  recoverer.get("history", out.history, 1);
+  recoverer.get("valid_weight", out.valid_weight, 1);
+  recoverer.finish();
+}
+
+LinkSpec read_link(MapReader link) {
+  LinkSpec spec;
+  std::string check;
+  if (link.get("check", check) && !parse_check(check, spec.check))
+    link.fail("check", "unknown check '" + check + "' (expected one of: " + names_of(kChecks, check_name) + ")");
+  const std::string copies_expected = "'adaptive' or an integer in [1, " + std::to_string(kMaxCopies) + "]";
+  if (const YAML::Node* copies = link.value("copies")) {
+    if (copies->IsScalar() && copies->Scalar() == "adaptive") {
+      spec.adaptive = true;
+    } else if (config_detail::is_integer(*copies)) {
+      link.get("copies", spec.fixed_copies, 1, kMaxCopies);
+      spec.adaptive = false;
+    } else {
+      link.fail("copies", "expected " + copies_expected + ", found " + config_detail::describe(*copies));
+    }
+  }
+  read_adaptive(link.section("adaptive"), spec.adaptive_params);
+  read_recoverer(link.section("recoverer"), spec.recoverer);
+  link.finish();
+  return spec;
+}
+
+// Each channel model reads its own keys; a new model is one function and one row.
+void read_bsc(MapReader& channel, ChannelSpec& spec) { channel.get("p", spec.p, 0.0, 0.5); }
+
+struct ChannelModelReader {
+  const char* name;
+  void (*read)(MapReader& channel, ChannelSpec& spec);
+};
+constexpr ChannelModelReader kChannelModels[] = {{"bsc", read_bsc}};
+
+ChannelSpec read_channel(MapReader channel) {
+  ChannelSpec spec;
+  channel.get("model", spec.model);
+  const ChannelModelReader* model = nullptr;
+  std::string names;
+  for (const ChannelModelReader& candidate : kChannelModels) {
+    if (spec.model == candidate.name) model = &candidate;
+    names += (names.empty() ? "" : ", ") + std::string(candidate.name);
+  }
+  if (!model) channel.fail("model", "unknown channel model '" + spec.model + "' (expected one of: " + names + ")");
+  model->read(channel, spec);
+  channel.finish();
+  return spec;
+}
+
+SeedSpec read_seeds(MapReader seeds) {
+  SeedSpec spec;
+  seeds.get("train", spec.train);
+  seeds.get("eval", spec.eval);
+  seeds.get("noise", spec.noise);
+  seeds.finish();
+  return spec;
+}
+
+// The file's one document; syntax errors become ConfigErrors at their position.
+YAML::Node load_document(const std::string& yaml_text, const std::string& source_name) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(yaml_text);
+  } catch (const YAML::Exception& error) {
+    config_detail::fail_at(source_name, error.mark, "", error.msg);
+  }
+  const YAML::Mark start = YAML::Mark();  // line 0, column 0
+  if (documents.empty() || documents.front().IsNull())
+    config_detail::fail_at(source_name, start, "", "empty configuration (expected a map with at least 'scenario')");
+  if (documents.size() > 1)
+    config_detail::fail_at(source_name, documents[1].Mark(), "",
+                           "a second YAML document (a configuration is one document)");
+  return documents.front();
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::string file, int line, int column, std::string key, std::string message)
+    : std::runtime_error(error_text(file, line, column, key, message)),
+      file_(std::move(file)),
+      line_(line),
+      column_(column),
+      key_(std::move(key)),
+      message_(std::move(message)) {}
+
+Config parse_config(const std::string& yaml_text, const std::string& source_name) {
+  const YAML::Node root = load_document(yaml_text, source_name);
+  MapReader top(root, "", source_name, root.Mark());
+  Config config;
+  config.source = source_name;
+  config.world = read_world(top, read_scenario(top));
+  config.link = read_link(top.section("link"));
+  config.channel = read_channel(top.section("channel"));
+  config.seeds = read_seeds(top.section("seeds"));
+  top.finish();
+  return config;
+}
+
+Config load_config(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw ConfigError(path, 0, 0, "", std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad() || text.fail()) throw ConfigError(path, 0, 0, "", std::string("cannot read: ") + std::strerror(errno));
+  return parse_config(text.str(), path);
+}
+
+std::unique_ptr<CopyPolicy> make_copy_policy(const LinkSpec& link) {
+  if (link.adaptive) return std::make_unique<AdaptiveCopies>(link.adaptive_params);
+  return std::make_unique<FixedCopies>(link.fixed_copies);
+}
+
+}  // namespace gs

@@ -1,0 +1,64 @@
+#include "gs/sim/session.h"
+
+#include <stdexcept>
+
+#include "gs/link/vote.h"
+
+namespace gs {
+
+Session::Session(const WorldSpec& spec, std::unique_ptr<Guide> guide, std::vector<Scout> scouts,
+                 std::unique_ptr<ChannelModel> channel, SessionSeeds seeds)
+    : world_(spec),
+      guide_(std::move(guide)),
+      scouts_(std::move(scouts)),
+      channel_(std::move(channel)),
+      seeds_(seeds),
+      copies_(kMaxCopies),
+      actions_(static_cast<size_t>(spec.scouts)) {
+  if (static_cast<int>(scouts_.size()) != spec.scouts)
+    throw std::invalid_argument("Session: " + std::to_string(scouts_.size()) + " scouts for a world of " +
+                                std::to_string(spec.scouts));
+}
+
+EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
+  EpisodeResult result;
+  result.episode = episode;
+  world_.reset(episode_seed(seeds_.stream, seeds_.world, episode));
+  for (auto& scout : scouts_) scout.begin_episode(episode);
+  int reward = 0;
+  for (int t = 0; t < max_steps; ++t) {
+    world_.observe(observation_);
+    const BitFrame& frame = guide_->frame(observation_, reward);
+    const int v = guide_->copies();
+    for (size_t i = 0; i < scouts_.size(); ++i) {
+      const auto receiver = static_cast<uint32_t>(i + 1);  // scout ids start at 1; the guide is 0
+      for (int c = 0; c < v; ++c) {
+        copies_[static_cast<size_t>(c)] = frame;
+        result.bits_flipped += channel_->apply(
+            {seeds_.noise, episode, static_cast<uint64_t>(t), receiver, static_cast<uint32_t>(c)},
+            copies_[static_cast<size_t>(c)]);
+      }
+      const ScoutCounters before = scouts_[i].counters();
+      actions_[i] = scouts_[i].act(copies_.data(), v);
+      result.frames += scouts_[i].counters().frames - before.frames;
+      result.check_failures += scouts_[i].counters().failures - before.failures;
+    }
+    // Broadcast copy adjustments; they take effect from the next step.
+    for (size_t i = 0; i < scouts_.size(); ++i) {
+      const int adjust = scouts_[i].pending_adjust();
+      if (adjust == 0) continue;
+      guide_->on_adjust(adjust);
+      for (size_t j = 0; j < scouts_.size(); ++j)
+        if (j != i) scouts_[j].on_adjust(adjust);
+    }
+    const StepOutcome out = world_.step(actions_);
+    reward = out.reward;
+    result.team_return += out.reward;
+    result.steps = t + 1;
+    if (out.done) return result;
+  }
+  result.capped = true;
+  return result;
+}
+
+}  // namespace gs

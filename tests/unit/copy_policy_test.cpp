@@ -1,0 +1,73 @@
+#include "gs/link/copy_policy.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace gs {
+namespace {
+
+TEST(AdaptiveCopies, StartsAtFiveAndGrowsByTwoWhenThirtyPercentOfThreeFail) {
+  AdaptiveCopies p({});
+  EXPECT_EQ(p.copies(), 5);
+  EXPECT_EQ(p.on_voted(true), 0);
+  EXPECT_EQ(p.on_voted(false), 0);  // 1 of 2: too few frames yet
+  EXPECT_EQ(p.on_voted(true), 7);   // 1 of 3 = 33% >= 30%
+  EXPECT_EQ(p.copies(), 7);
+}
+
+TEST(AdaptiveCopies, FollowsTheSeedsSequenceUpToTheCapAndNeverShrinks) {
+  AdaptiveCopies p({});
+  std::vector<int> broadcasts;
+  // A channel where every frame fails: V grows 5 -> 7 -> 9 -> 10 every 3 frames.
+  for (int i = 0; i < 15; ++i)
+    if (int v = p.on_voted(false)) broadcasts.push_back(v);
+  EXPECT_EQ(broadcasts, (std::vector<int>{7, 9, 10}));
+  EXPECT_EQ(p.copies(), 10);
+  for (int i = 0; i < 30; ++i) EXPECT_EQ(p.on_voted(true), 0);
+  EXPECT_EQ(p.copies(), 10);
+}
+
+TEST(AdaptiveCopies, CountsRestartAfterAnIncrease) {
+  AdaptiveCopies p({});
+  p.on_voted(false);
+  p.on_voted(false);
+  EXPECT_EQ(p.on_voted(false), 7);
+  // Fresh counts: 3 passes then 1 failure is 25% of 4.
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(p.on_voted(true), 0);
+  EXPECT_EQ(p.on_voted(false), 0);
+}
+
+TEST(AdaptiveCopies, BelowThresholdKeepsV) {
+  AdaptiveCopies p({});
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(p.on_voted(i % 4 != 3), 0);  // never more than 25% failures
+  EXPECT_EQ(p.copies(), 5);
+}
+
+TEST(AdaptiveCopies, AdoptsABroadcastAndRestartsItsCounts) {
+  AdaptiveCopies p({});
+  p.on_voted(false);
+  p.on_voted(false);
+  p.on_adjust(7);
+  EXPECT_EQ(p.copies(), 7);
+  EXPECT_EQ(p.on_voted(false), 0);  // the two earlier failures were forgotten
+  EXPECT_EQ(p.on_voted(false), 0);
+  EXPECT_EQ(p.on_voted(false), 9);
+}
+
+TEST(AdaptiveCopies, RejectsInconsistentParameters) {
+  EXPECT_THROW(AdaptiveCopies({11, 2, 10, 3, 0.3}), std::invalid_argument);
+  EXPECT_THROW(AdaptiveCopies({5, 0, 10, 3, 0.3}), std::invalid_argument);
+  EXPECT_THROW(AdaptiveCopies({5, 2, 10, 3, 0.0}), std::invalid_argument);
+  EXPECT_THROW(FixedCopies(0), std::invalid_argument);
+}
+
+TEST(FixedCopies, NeverChanges) {
+  FixedCopies p(1);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(p.on_voted(false), 0);
+  p.on_adjust(9);
+  EXPECT_EQ(p.copies(), 1);
+}
+
+}  // namespace
+}  // namespace gs
