@@ -40,6 +40,7 @@ endif()
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(learn)
 add_subdirectory(tools)
 add_subdirectory(bench)
 add_subdirectory(tests)

@@ -3,8 +3,9 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 #include <thread>
+
+#include "gs/base/atomic_file.h"
 
 namespace gs::bench {
 
@@ -45,13 +46,7 @@ void report(const std::string& suite, const std::vector<Result>& results, const 
       << (i + 1 < results.size() ? ",\n" : "\n");
   }
   j << "  ]\n}\n";
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << j.str();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  write_file_atomic(path, j.str());
   std::printf("wrote %s\n", path.c_str());
 }
 

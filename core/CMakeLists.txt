@@ -1,5 +1,6 @@
 # The core library, one static library per concept. Dependencies point one way:
-#   base <- link <- scout      (a scout never links gs_world: it cannot see the state)
+#   base <- link <- scout <- agent   (a scout never links gs_world: it cannot see the state;
+#                                     agent = the Eigen Q-network a deployed scout acts with)
 #   base <- world
 #   link <- guide
 #   all  <- sim                (the in-process wiring: training and fast evaluation)
@@ -11,16 +12,17 @@ function(gs_core_library name)
   target_link_libraries(gs_${name} PUBLIC ${ARG_DEPS} PRIVATE gs_warnings)
 endfunction()
 
-gs_core_library(base SOURCES base/src/geometry.cpp base/src/spec.cpp)
+gs_core_library(base SOURCES base/src/geometry.cpp base/src/spec.cpp base/src/atomic_file.cpp)
 gs_core_library(link DEPS gs_base SOURCES
   link/src/bits.cpp link/src/crc.cpp link/src/checksum.cpp link/src/codec.cpp
   link/src/vote.cpp link/src/copy_policy.cpp link/src/channel.cpp)
 gs_core_library(world DEPS gs_base SOURCES world/src/world.cpp)
 gs_core_library(scout DEPS gs_link SOURCES scout/src/recoverer.cpp scout/src/scout.cpp)
+gs_core_library(agent DEPS gs_scout Eigen3::Eigen SOURCES agent/src/tensor_file.cpp agent/src/q_network.cpp)
 gs_core_library(guide DEPS gs_link SOURCES guide/src/guide.cpp)
 gs_core_library(config DEPS gs_link gs_scout yaml-cpp SOURCES config/src/map_reader.cpp config/src/config.cpp)
 gs_core_library(sim DEPS gs_world gs_guide gs_scout SOURCES sim/src/session.cpp)
 
 # Everything, for tools and tests.
 add_library(gs_core INTERFACE)
-target_link_libraries(gs_core INTERFACE gs_base gs_link gs_world gs_guide gs_scout gs_sim gs_config)
+target_link_libraries(gs_core INTERFACE gs_base gs_link gs_world gs_guide gs_scout gs_agent gs_sim gs_config)

@@ -4,3 +4,7 @@ target_link_libraries(gs_cli PRIVATE gs_warnings)
 
 add_executable(gsctl gsctl/main.cpp gsctl/frame_command.cpp)
 target_link_libraries(gsctl PRIVATE gs_cli gs_link gs_warnings)
+
+add_library(gs_plot STATIC plot/svg_plot.cpp)
+target_include_directories(gs_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gs_plot PUBLIC gs_base PRIVATE gs_warnings)

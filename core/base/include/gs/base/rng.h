@@ -50,6 +50,9 @@ class Rng {
   // Uniform in [0, 1) with 53 random bits.
   double uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
+  // The whole state: Rng(rng.state()) continues where rng stands (checkpoints).
+  uint64_t state() const { return state_; }
+
  private:
   uint64_t state_;
 };

@@ -1,0 +1,140 @@
+#include "gs/agent/q_network.h"
+
+#include <Eigen/Core>
+#include <stdexcept>
+
+namespace gs {
+
+namespace {
+
+using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+}  // namespace
+
+QNetwork::QNetwork(std::vector<DenseLayer> layers) : layers_(std::move(layers)) {
+  if (layers_.empty() || layers_.size() > static_cast<size_t>(kMaxLayers))
+    throw std::invalid_argument("QNetwork: " + std::to_string(layers_.size()) + " layers; 1 to " +
+                                std::to_string(kMaxLayers) + " are supported");
+  for (size_t i = 0; i < layers_.size(); ++i) {
+    const DenseLayer& l = layers_[i];
+    if (l.inputs < 1 || l.outputs < 1 || l.inputs > kMaxWidth || l.outputs > kMaxWidth)
+      throw std::invalid_argument("QNetwork: layer " + std::to_string(i) + " is " + std::to_string(l.inputs) + "x" +
+                                  std::to_string(l.outputs) + "; widths must be in [1, " + std::to_string(kMaxWidth) +
+                                  "]");
+    if (l.weight.size() != static_cast<size_t>(l.inputs) * static_cast<size_t>(l.outputs) ||
+        l.bias.size() != static_cast<size_t>(l.outputs))
+      throw std::invalid_argument("QNetwork: layer " + std::to_string(i) + " has the wrong number of weights");
+    if (i > 0 && layers_[i - 1].outputs != l.inputs)
+      throw std::invalid_argument("QNetwork: layer " + std::to_string(i) + " takes " + std::to_string(l.inputs) +
+                                  " inputs but layer " + std::to_string(i - 1) + " gives " +
+                                  std::to_string(layers_[i - 1].outputs));
+  }
+}
+
+QNetwork QNetwork::from_tensors(const TensorFile& file, const std::string& where) {
+  // nn.Sequential(Linear, ReLU, Linear, ...): Linear k is entry 2k.
+  std::vector<DenseLayer> layers;
+  for (int k = 0;; ++k) {
+    const std::string prefix = std::to_string(2 * k);
+    const auto w = file.tensors.find(prefix + ".weight");
+    const auto b = file.tensors.find(prefix + ".bias");
+    if (w == file.tensors.end() && b == file.tensors.end()) break;
+    if (w == file.tensors.end() || b == file.tensors.end())
+      throw std::runtime_error(where + ": layer " + prefix + " lacks its " +
+                               (w == file.tensors.end() ? "weight" : "bias"));
+    if (w->second.shape.size() != 2 || b->second.shape.size() != 1 || b->second.shape[0] != w->second.shape[0])
+      throw std::runtime_error(where + ": layer " + prefix + " has shapes that are not a Linear layer's");
+    DenseLayer l;
+    l.outputs = static_cast<int>(w->second.shape[0]);
+    l.inputs = static_cast<int>(w->second.shape[1]);
+    l.weight = w->second.data;
+    l.bias = b->second.data;
+    layers.push_back(std::move(l));
+  }
+  if (layers.empty()) throw std::runtime_error(where + ": no layers named 0.weight, 0.bias, 2.weight, ...");
+  try {
+    return QNetwork(std::move(layers));
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(where + ": " + e.what());
+  }
+}
+
+TensorFile QNetwork::to_tensors() const {
+  TensorFile file;
+  for (size_t k = 0; k < layers_.size(); ++k) {
+    const DenseLayer& l = layers_[k];
+    const std::string prefix = std::to_string(2 * k);
+    file.tensors[prefix + ".weight"] = {{l.outputs, l.inputs}, l.weight};
+    file.tensors[prefix + ".bias"] = {{l.outputs}, l.bias};
+  }
+  return file;
+}
+
+// GCC 12 flags Eigen's AVX-512 kernels on the scratch arrays as maybe-uninitialised;
+// every element read was written by the layer before.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+void mlp_forward(const LayerView* layers, int count, const float* x, float* q) {
+  float a[QNetwork::kMaxWidth];
+  float b[QNetwork::kMaxWidth];
+  const float* in = x;
+  for (int k = 0; k < count; ++k) {
+    const LayerView& l = layers[k];
+    const bool last = k + 1 == count;
+    float* out = last ? q : (k % 2 == 0 ? a : b);
+    Eigen::Map<const RowMatrix> w(l.weight, l.outputs, l.inputs);
+    Eigen::Map<const Eigen::VectorXf> bias(l.bias, l.outputs);
+    Eigen::Map<const Eigen::VectorXf> input(in, l.inputs);
+    Eigen::Map<Eigen::VectorXf> y(out, l.outputs);
+    y.noalias() = w * input + bias;
+    if (!last) y = y.cwiseMax(0.0f);
+    in = out;
+  }
+}
+#pragma GCC diagnostic pop
+
+int argmax(const float* q, int n) {
+  int best = 0;
+  for (int a = 1; a < n; ++a)
+    if (q[a] > q[best]) best = a;
+  return best;
+}
+
+void QNetwork::evaluate(const float* x, float* q) const {
+  LayerView views[kMaxLayers];
+  for (size_t k = 0; k < layers_.size(); ++k) {
+    const DenseLayer& l = layers_[k];
+    views[k] = {l.inputs, l.outputs, l.weight.data(), l.bias.data()};
+  }
+  mlp_forward(views, static_cast<int>(layers_.size()), x, q);
+}
+
+Action QNetwork::greedy(const Fields& observation) const {
+  if (static_cast<int>(observation.size()) != inputs())
+    throw std::invalid_argument("QNetwork: observation has " + std::to_string(observation.size()) +
+                                " fields, the network takes " + std::to_string(inputs()));
+  float x[kMaxFields];
+  for (size_t i = 0; i < observation.size(); ++i) x[i] = observation[i];
+  float q[kMaxWidth];
+  evaluate(x, q);
+  return action_from_index(argmax(q, outputs()));
+}
+
+std::string scout_model_path(const std::string& model_dir, int scout_index) {
+  return model_dir + "/scout" + std::to_string(scout_index + 1) + ".safetensors";
+}
+
+std::vector<std::shared_ptr<const QNetwork>> load_model(const std::string& model_dir, int scouts) {
+  std::vector<std::shared_ptr<const QNetwork>> nets;
+  for (int i = 0; i < scouts; ++i) {
+    const std::string path = scout_model_path(model_dir, i);
+    auto net = std::make_shared<const QNetwork>(QNetwork::from_tensors(read_tensor_file(path), path));
+    if (net->outputs() != kActionCount)
+      throw std::runtime_error(path + ": the network has " + std::to_string(net->outputs()) + " outputs, not " +
+                               std::to_string(kActionCount) + " actions");
+    nets.push_back(std::move(net));
+  }
+  return nets;
+}
+
+}  // namespace gs

@@ -1,0 +1,155 @@
+#include "gs/learn/trainer.h"
+
+#include <ATen/Parallel.h>
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "gs/base/rng.h"
+#include "gs/guide/guide.h"
+#include "gs/learn/step_pool.h"
+#include "gs/link/codec.h"
+#include "gs/world/world.h"
+
+namespace gs {
+
+namespace {
+
+// Each learner runs on its own thread; ATen's intra-op threads would only fight
+// over the two cores (torch-facts.md). The setting is per thread with OpenMP.
+void single_threaded_aten() { at::set_num_threads(1); }
+
+}  // namespace
+
+struct Trainer::Impl {
+  Impl(const WorldSpec& w, const TrainSpec& s, uint64_t sd)
+      : world_spec(w),
+        spec(s),
+        seed(sd),
+        world(w),
+        guide(FrameLayout{w.field_count(), Check::Crc8}, std::make_unique<FixedCopies>(1)),
+        pool(std::max(1, std::min(s.threads, w.scouts)), single_threaded_aten) {
+    single_threaded_aten();
+    for (int i = 0; i < w.scouts; ++i)
+      learners.emplace_back(w.field_count(), kActionCount, s.dqn, hash_combine(seed, static_cast<uint64_t>(i + 1)));
+  }
+
+  // What a scout receives: the guide's frame, decoded (the training link is noise-free).
+  void receive(int reward, Message& out) {
+    world.observe(observation);
+    decode_frame(guide.layout(), guide.frame(observation, reward), out);
+  }
+
+  int run_episode(long episode);
+
+  WorldSpec world_spec;
+  TrainSpec spec;
+  uint64_t seed;
+  World world;
+  Guide guide;
+  StepPool pool;
+  std::vector<DqnLearner> learners;
+  std::vector<int> steps;  // per finished episode
+  Fields observation;
+};
+
+int Trainer::Impl::run_episode(long episode) {
+  const double epsilon = epsilon_for(episode, spec.epsilon_start, spec.epsilon_end, spec.epsilon_decay);
+  world.reset(episode_seed(SeedStream::Train, seed, static_cast<uint64_t>(episode)));
+  Message now, next;
+  receive(0, now);
+  std::vector<Action> actions(learners.size());
+  for (int t = 0; t < spec.max_steps; ++t) {
+    for (size_t i = 0; i < learners.size(); ++i) actions[i] = learners[i].act(now.fields, epsilon);
+    const StepOutcome out = world.step(actions);
+    receive(out.reward, next);
+    // Every learner stores (o_t, a_t, r_{t+1}, o_{t+1}) and takes one optimisation
+    // step; they are independent, so they run in parallel.
+    pool.run(static_cast<int>(learners.size()), [&](int i) {
+      auto& l = learners[static_cast<size_t>(i)];
+      l.remember(now.fields, actions[static_cast<size_t>(i)], static_cast<float>(next.reward), next.fields, out.done);
+      l.optimize();
+    });
+    std::swap(now, next);
+    if (out.done) return t + 1;
+  }
+  return spec.max_steps;
+}
+
+Trainer::Trainer(const WorldSpec& world, const TrainSpec& spec, uint64_t seed)
+    : impl_(std::make_unique<Impl>(world, spec, seed)) {}
+Trainer::~Trainer() = default;
+
+void Trainer::run(const std::atomic<bool>& stop, const std::function<void(const TrainProgress&)>& progress,
+                  double progress_seconds) {
+  using clock = std::chrono::steady_clock;
+  Impl& m = *impl_;
+  const auto start = clock::now();
+  auto last_report = start;
+  long env_steps = 0;
+  auto report = [&] {
+    TrainProgress p;
+    p.episode = static_cast<long>(m.steps.size());
+    const size_t window = std::min<size_t>(1000, m.steps.size());
+    long sum = 0;
+    for (size_t i = m.steps.size() - window; i < m.steps.size(); ++i) sum += m.steps[i];
+    p.mean_steps = window ? static_cast<double>(sum) / static_cast<double>(window) : 0;
+    p.epsilon = epsilon_for(p.episode, m.spec.epsilon_start, m.spec.epsilon_end, m.spec.epsilon_decay);
+    const double seconds = std::chrono::duration<double>(clock::now() - start).count();
+    p.env_steps = env_steps;
+    p.steps_per_second = seconds > 0 ? static_cast<double>(env_steps) / seconds : 0;
+    progress(p);
+  };
+  while (static_cast<long>(m.steps.size()) < m.spec.episodes && !stop.load()) {
+    const int n = m.run_episode(static_cast<long>(m.steps.size()));
+    m.steps.push_back(n);
+    env_steps += n;
+    if (std::chrono::duration<double>(clock::now() - last_report).count() >= progress_seconds) {
+      last_report = clock::now();
+      report();
+    }
+  }
+  report();
+}
+
+long Trainer::episodes_done() const { return static_cast<long>(impl_->steps.size()); }
+const std::vector<int>& Trainer::episode_steps() const { return impl_->steps; }
+
+std::vector<QNetwork> Trainer::networks() const {
+  std::vector<QNetwork> nets;
+  for (const auto& l : impl_->learners) nets.push_back(l.network());
+  return nets;
+}
+
+void Trainer::save_checkpoint(const std::string& path) const {
+  TensorFile file;
+  for (size_t i = 0; i < impl_->learners.size(); ++i)
+    impl_->learners[i].save(file, "scout" + std::to_string(i + 1) + "/");
+  const auto& steps = impl_->steps;
+  file.tensors["episode_steps"] = {{static_cast<int64_t>(steps.size())}, std::vector<float>(steps.begin(), steps.end())};
+  file.metadata["format"] = "guidescout-checkpoint-1";
+  file.metadata["seed"] = std::to_string(impl_->seed);
+  write_tensor_file(path, file);
+}
+
+void Trainer::load_checkpoint(const std::string& path) {
+  const TensorFile file = read_tensor_file(path);
+  const auto format = file.metadata.find("format");
+  if (format == file.metadata.end() || format->second != "guidescout-checkpoint-1")
+    throw std::runtime_error(path + ": not a guidescout checkpoint");
+  if (file.metadata.at("seed") != std::to_string(impl_->seed))
+    throw std::runtime_error(path + ": checkpoint was made with seed " + file.metadata.at("seed") +
+                             ", this run has seed " + std::to_string(impl_->seed));
+  try {
+    for (size_t i = 0; i < impl_->learners.size(); ++i)
+      impl_->learners[i].load(file, "scout" + std::to_string(i + 1) + "/");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  const auto it = file.tensors.find("episode_steps");
+  if (it == file.tensors.end()) throw std::runtime_error(path + ": checkpoint lacks episode_steps");
+  impl_->steps.assign(it->second.data.begin(), it->second.data.end());
+}
+
+}  // namespace gs

@@ -1,0 +1,110 @@
+#include "gs/agent/tensor_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "gs/agent/q_network.h"
+
+namespace gs {
+namespace {
+
+std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+
+TEST(TensorFile, RoundTripsTensorsAndMetadata) {
+  TensorFile f;
+  f.tensors["0.weight"] = {{2, 3}, {1, 2, 3, 4, 5, 6}};
+  f.tensors["0.bias"] = {{2}, {-1.5f, 0.25f}};
+  f.metadata["format"] = "test \"quoted\"";
+  const std::string path = temp_path("roundtrip.safetensors");
+  write_tensor_file(path, f);
+  const TensorFile g = read_tensor_file(path);
+  EXPECT_EQ(g.metadata, f.metadata);
+  ASSERT_EQ(g.tensors.size(), 2U);
+  EXPECT_EQ(g.tensors.at("0.weight").shape, (std::vector<int64_t>{2, 3}));
+  EXPECT_EQ(g.tensors.at("0.weight").data, f.tensors["0.weight"].data);
+  EXPECT_EQ(g.tensors.at("0.bias").data, f.tensors["0.bias"].data);
+}
+
+TEST(TensorFile, WritesTheSafetensorsLayout) {
+  // 8-byte little-endian header length, a JSON header padded to 8 bytes, then data.
+  TensorFile f;
+  f.tensors["x"] = {{1}, {1.0f}};
+  const std::string path = temp_path("layout.safetensors");
+  write_tensor_file(path, f);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  uint64_t n = 0;
+  for (int i = 7; i >= 0; --i) n = (n << 8) | static_cast<unsigned char>(bytes[static_cast<size_t>(i)]);
+  EXPECT_EQ(n % 8, 0U);
+  EXPECT_EQ(bytes.substr(8, n).find("{\"x\":{\"dtype\":\"F32\",\"shape\":[1],\"data_offsets\":[0,4]}}"), 0U);
+  ASSERT_EQ(bytes.size(), 8 + n + 4);
+  EXPECT_EQ(bytes.substr(8 + n), std::string("\x00\x00\x80\x3f", 4));  // 1.0f
+}
+
+TEST(TensorFile, ReadsAHeaderWrittenByPythonsSafetensors) {
+  // Python's writer puts spaces after separators and orders keys its own way.
+  const std::string header = "{\"__metadata__\": {\"k\": \"v\"}, \"b\": {\"dtype\": \"F32\", \"shape\": [2], "
+                             "\"data_offsets\": [0, 8]}}   ";
+  std::string bytes(8, '\0');
+  bytes[0] = static_cast<char>(header.size());
+  bytes += header;
+  const float values[2] = {3.0f, -2.0f};
+  bytes.append(reinterpret_cast<const char*>(values), 8);
+  const std::string path = temp_path("python.safetensors");
+  std::ofstream(path, std::ios::binary) << bytes;
+  const TensorFile f = read_tensor_file(path);
+  EXPECT_EQ(f.metadata.at("k"), "v");
+  EXPECT_EQ(f.tensors.at("b").data, (std::vector<float>{3.0f, -2.0f}));
+}
+
+TEST(TensorFile, NamesTheFileAndTheProblemWhenCorrupt) {
+  const std::string path = temp_path("corrupt.safetensors");
+  std::ofstream(path, std::ios::binary) << std::string("\x40\x00\x00\x00\x00\x00\x00\x00{", 9);
+  try {
+    read_tensor_file(path);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": header length 64 exceeds the file");
+  }
+  EXPECT_THROW(read_tensor_file(temp_path("missing.safetensors")), std::runtime_error);
+}
+
+TEST(QNetwork, LoadsSequentialLayersAndActsOnTheLargestQ) {
+  // 2 -> 2 -> 3: hidden = relu(I x), q = [h0, h1, h0 + h1 - 10].
+  TensorFile f;
+  f.tensors["0.weight"] = {{2, 2}, {1, 0, 0, 1}};
+  f.tensors["0.bias"] = {{2}, {0, 0}};
+  f.tensors["2.weight"] = {{3, 2}, {1, 0, 0, 1, 1, 1}};
+  f.tensors["2.bias"] = {{3}, {0, 0, -10}};
+  const QNetwork net = QNetwork::from_tensors(f, "test");
+  float q[3];
+  const float x[2] = {3, -4};
+  net.evaluate(x, q);
+  EXPECT_FLOAT_EQ(q[0], 3);
+  EXPECT_FLOAT_EQ(q[1], 0);  // ReLU
+  EXPECT_FLOAT_EQ(q[2], -7);
+  EXPECT_EQ(argmax(q, 3), 0);
+  const float tie[3] = {1, 1, 0};
+  EXPECT_EQ(argmax(tie, 3), 0);  // first on ties
+}
+
+TEST(QNetwork, RejectsLayersThatDoNotChain) {
+  TensorFile f;
+  f.tensors["0.weight"] = {{2, 2}, {1, 0, 0, 1}};
+  f.tensors["0.bias"] = {{2}, {0, 0}};
+  f.tensors["2.weight"] = {{3, 4}, std::vector<float>(12, 0)};
+  f.tensors["2.bias"] = {{3}, {0, 0, 0}};
+  try {
+    QNetwork::from_tensors(f, "model.safetensors");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "model.safetensors: QNetwork: layer 1 takes 4 inputs but layer 0 gives 2");
+  }
+  f.tensors.erase("2.bias");
+  EXPECT_THROW(QNetwork::from_tensors(f, "m"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace gs
