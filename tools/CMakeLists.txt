@@ -8,3 +8,9 @@ target_link_libraries(gsctl PRIVATE gs_cli gs_link gs_warnings)
 add_library(gs_plot STATIC plot/svg_plot.cpp)
 target_include_directories(gs_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gs_plot PUBLIC gs_base PRIVATE gs_warnings)
+
+add_executable(gs-train gs-train/main.cpp)
+target_link_libraries(gs-train PRIVATE gs_learn gs_config gs_cli gs_plot gs_warnings)
+
+add_executable(gs-eval gs-eval/main.cpp)
+target_link_libraries(gs-eval PRIVATE gs_sim gs_config gs_cli gs_plot gs_warnings)

@@ -119,6 +119,26 @@ TEST(ConfigLoad, RejectsMissingFileNamingIt) {
   }
 }
 
+TEST(ConfigLoad, RejectsDirectoryNamingIt) {
+  EXPECT_THROW(gs::load_config(kTestConfigs), gs::ConfigError);
+  try {
+    gs::load_config(kTestConfigs);
+  } catch (const gs::ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()), kTestConfigs + ": cannot read: Is a directory");
+  }
+}
+
+TEST(ConfigLoad, RejectsEmptyFileAsEmptyConfiguration) {
+  const std::string path = kTestConfigs + "/empty.yaml";
+  EXPECT_THROW(gs::load_config(path), gs::ConfigError);
+  try {
+    gs::load_config(path);
+  } catch (const gs::ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              path + ":1:1: empty configuration (expected a map with at least 'scenario')");
+  }
+}
+
 // --- Defaults ---
 
 TEST(ConfigDefaults, ScenarioAloneGivesFindingTreatDefaults) {
@@ -190,7 +210,15 @@ TEST(ConfigErrors, RejectsYamlSyntaxErrorAtItsLine) {
 
 TEST(ConfigErrors, RejectsSecondDocument) {
   EXPECT_EQ(error_of("scenario: spread\n---\nscenario: spread\n"),
-            "cfg.yaml:3:1: a second YAML document (a configuration is one document)");
+            "cfg.yaml:2:1: a second YAML document (a configuration is one document)");
+}
+
+TEST(ConfigErrors, RejectsStrayCommaWithoutHanging) {
+  EXPECT_EQ(error_of("# a config\n,\n"), "cfg.yaml:2:1: expected a YAML node here");
+}
+
+TEST(ConfigErrors, RejectsDeepNestingWithoutOverflowingTheStack) {
+  EXPECT_EQ(error_of(std::string(1000, '[')), "cfg.yaml:1:1: nested more than 500 levels deep");
 }
 
 TEST(ConfigErrors, RejectsMissingScenario) {
@@ -204,7 +232,7 @@ TEST(ConfigErrors, RejectsMissingScenario) {
 TEST(ConfigErrors, RejectsUnknownKeyNamingFileLineAndKey) {
   EXPECT_EQ(error_of("scenario: spread\ngrdi: 4\n"),
             "cfg.yaml:2:1: grdi: unknown key 'grdi' (expected one of: scenario, grid, scouts, items, rewards, link, "
-            "channel, seeds)");
+            "channel, seeds, train, model)");
 }
 
 TEST(ConfigErrors, RejectsUnknownNestedKeyWithDottedPath) {

@@ -120,6 +120,26 @@ Action QNetwork::greedy(const Fields& observation) const {
   return action_from_index(argmax(q, outputs()));
 }
 
+GreedyPolicy::GreedyPolicy(std::shared_ptr<const QNetwork> net, bool escape_loops, uint64_t seed, int scout_index)
+    : net_(std::move(net)), escape_loops_(escape_loops), seed_(hash_combine(seed, static_cast<uint64_t>(scout_index))) {}
+
+void GreedyPolicy::begin_episode(uint64_t episode) {
+  rng_ = Rng(episode_seed(SeedStream::Policy, seed_, episode));
+  seen_.clear();
+}
+
+Action GreedyPolicy::act(const Fields& observation) {
+  if (escape_loops_) {
+    uint64_t key = observation.size();
+    for (uint8_t v : observation) key = hash_combine(key, v);
+    if (!seen_.insert(key).second) {
+      ++escapes_;
+      return action_from_index(static_cast<int>(rng_.uniform(kActionCount)));
+    }
+  }
+  return net_->greedy(observation);
+}
+
 std::string scout_model_path(const std::string& model_dir, int scout_index) {
   return model_dir + "/scout" + std::to_string(scout_index + 1) + ".safetensors";
 }

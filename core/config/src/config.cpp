@@ -1,10 +1,13 @@
 #include "gs/config/config.h"
 
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -144,21 +147,98 @@ SeedSpec read_seeds(MapReader seeds) {
   return spec;
 }
 
-// The file's one document; syntax errors become ConfigErrors at their position.
+void read_epsilon(MapReader epsilon, TrainSpec& spec) {
+  epsilon.get("start", spec.epsilon_start, 0.0, 1.0);
+  epsilon.get("end", spec.epsilon_end, 0.0, 1.0);
+  if (epsilon.get("decay", spec.epsilon_decay) && !(spec.epsilon_decay > 0))
+    epsilon.fail("decay", "must be positive (episodes), got " + epsilon.value("decay")->Scalar());
+  epsilon.finish();
+}
+
+TrainSpec read_train(MapReader train) {
+  TrainSpec spec;
+  DqnParams& dqn = spec.dqn;
+  train.get("episodes", spec.episodes, 1, 1000000000L);
+  train.get("max_steps", spec.max_steps, 1, 1000000);
+  train.get("threads", spec.threads, 1, 64);
+  train.get("hidden", dqn.hidden, 1, 1024);
+  if (dqn.hidden.size() > 14) train.fail("hidden", "at most 14 hidden layers");
+  auto positive = [&](const char* key, double& out) {
+    if (train.get(key, out) && !(out > 0)) train.fail(key, "must be positive, got " + train.value(key)->Scalar());
+  };
+  positive("lr", dqn.lr);
+  positive("grad_clip", dqn.grad_clip);
+  positive("input_scale", dqn.input_scale);
+  train.get("batch", dqn.batch, 1, 65536);
+  train.get("gamma", dqn.gamma, 0.0, 1.0);
+  if (train.get("tau", dqn.tau) && !(dqn.tau > 0 && dqn.tau <= 1))
+    train.fail("tau", "must be in (0, 1], got " + train.value("tau")->Scalar());
+  train.get("replay", dqn.replay, 1, 100000000);
+  read_epsilon(train.section("epsilon"), spec);
+  train.finish();
+  if (dqn.replay < dqn.batch)
+    train.fail(train.has("replay") ? "replay" : "batch",
+               "replay (" + std::to_string(dqn.replay) + ") must hold at least one batch (" +
+                   std::to_string(dqn.batch) + ")");
+  return spec;
+}
+
+std::string folder_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// `model:` is relative to the config file's folder; absent, it is that folder.
+std::string read_model_dir(MapReader& top, const std::string& source) {
+  std::string model;
+  if (!top.get("model", model)) return folder_of(source);
+  if (model.empty()) top.fail("model", "must name a folder");
+  return model[0] == '/' ? model : folder_of(source) + "/" + model;
+}
+
+// Where each document of a YAML stream starts, reading at most two: LoadAll() is
+// not safe to call, as yaml-cpp 0.7 loops forever, allocating, on a stray ','
+// (jbeder/yaml-cpp#1040, fixed by #1319 in 0.8.1): its parser returns the same
+// empty document again and again without moving on.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The text's one document; syntax errors become ConfigErrors at their position.
 YAML::Node load_document(const std::string& yaml_text, const std::string& source_name) {
-  std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(yaml_text);
+    std::istringstream stream(yaml_text);
+    YAML::Parser parser(stream);
+    DocumentStarts starts;
+    while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+    }
+    if (starts.marks.size() == 2) {
+      const YAML::Mark &first = starts.marks[0], &second = starts.marks[1];
+      if (second.pos == first.pos)  // the stuck parser: nothing it can read is there
+        config_detail::fail_at(source_name, second, "", "expected a YAML node here");
+      config_detail::fail_at(source_name, second, "", "a second YAML document (a configuration is one document)");
+    }
+    const YAML::Node root = YAML::Load(yaml_text);
+    if (root.IsNull())
+      config_detail::fail_at(source_name, YAML::Mark(), "", "empty configuration (expected a map with at least 'scenario')");
+    return root;
+  } catch (const YAML::DeepRecursion& error) {  // its own message is "bad file"
+    config_detail::fail_at(source_name, error.mark, "",
+                           "nested more than " + std::to_string(error.depth()) + " levels deep");
   } catch (const YAML::Exception& error) {
     config_detail::fail_at(source_name, error.mark, "", error.msg);
   }
-  const YAML::Mark start = YAML::Mark();  // line 0, column 0
-  if (documents.empty() || documents.front().IsNull())
-    config_detail::fail_at(source_name, start, "", "empty configuration (expected a map with at least 'scenario')");
-  if (documents.size() > 1)
-    config_detail::fail_at(source_name, documents[1].Mark(), "",
-                           "a second YAML document (a configuration is one document)");
-  return documents.front();
 }
 
 }  // namespace
@@ -180,6 +260,8 @@ Config parse_config(const std::string& yaml_text, const std::string& source_name
   config.link = read_link(top.section("link"));
   config.channel = read_channel(top.section("channel"));
   config.seeds = read_seeds(top.section("seeds"));
+  config.train = read_train(top.section("train"));
+  config.model_dir = read_model_dir(top, source_name);
   top.finish();
   return config;
 }
@@ -187,10 +269,13 @@ Config parse_config(const std::string& yaml_text, const std::string& source_name
 Config load_config(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw ConfigError(path, 0, 0, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad() || text.fail()) throw ConfigError(path, 0, 0, "", std::string("cannot read: ") + std::strerror(errno));
-  return parse_config(text.str(), path);
+  std::string text;
+  try {
+    text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  } catch (const std::ios_base::failure&) {  // libstdc++'s underflow throws when read() fails
+    throw ConfigError(path, 0, 0, "", std::string("cannot read: ") + std::strerror(errno));
+  }
+  return parse_config(text, path);
 }
 
 std::unique_ptr<CopyPolicy> make_copy_policy(const LinkSpec& link) {

@@ -133,16 +133,42 @@ void MapReader::fail_type(const Entry& entry, const std::string& expected) const
   fail_at(file_, value_mark(entry), path_of(entry.key), "expected " + expected + ", found " + describe(entry.value));
 }
 
-bool MapReader::get(const std::string& key, int& out, int min, int max) {
-  const Entry* entry = lookup(key);
-  if (!entry) return false;
-  if (!is_integer(entry->value)) fail_type(*entry, "an integer");
-  const std::string& text = entry->value.Scalar();
+template <typename T>
+T MapReader::integer_at(const YAML::Node& node, const YAML::Mark& mark, const std::string& key_path, T min,
+                        T max) const {
+  if (!is_integer(node)) fail_at(file_, mark, key_path, "expected an integer, found " + describe(node));
+  const std::string& text = node.Scalar();
   long long value = 0;
   const auto [ptr, ec] = std::from_chars(skip_plus(text), text.data() + text.size(), value);
   if (ec != std::errc{} || value < min || value > max)
-    fail(key, range_text(min, max) + ", got " + text);
-  out = static_cast<int>(value);
+    fail_at(file_, mark, key_path, range_text(min, max) + ", got " + text);
+  return static_cast<T>(value);
+}
+
+bool MapReader::get(const std::string& key, int& out, int min, int max) {
+  const Entry* entry = lookup(key);
+  if (!entry) return false;
+  out = integer_at(entry->value, value_mark(*entry), path_of(key), min, max);
+  return true;
+}
+
+bool MapReader::get(const std::string& key, long& out, long min, long max) {
+  const Entry* entry = lookup(key);
+  if (!entry) return false;
+  out = integer_at(entry->value, value_mark(*entry), path_of(key), min, max);
+  return true;
+}
+
+bool MapReader::get(const std::string& key, std::vector<int>& out, int min, int max) {
+  const Entry* entry = lookup(key);
+  if (!entry) return false;
+  if (!entry->value.IsSequence() || entry->value.size() == 0) fail_type(*entry, "a list of integers, e.g. [128, 128]");
+  std::vector<int> values;
+  for (size_t i = 0; i < entry->value.size(); ++i) {
+    const YAML::Node element = entry->value[i];
+    values.push_back(integer_at(element, element.Mark(), path_of(key) + "[" + std::to_string(i) + "]", min, max));
+  }
+  out = std::move(values);
   return true;
 }
 

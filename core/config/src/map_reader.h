@@ -34,6 +34,9 @@ class MapReader {
   // [min, max] throw.
   bool get(const std::string& key, int& out, int min = std::numeric_limits<int>::min(),
            int max = std::numeric_limits<int>::max());
+  bool get(const std::string& key, long& out, long min, long max);
+  // A non-empty list of integers, each in [min, max].
+  bool get(const std::string& key, std::vector<int>& out, int min, int max);
   bool get(const std::string& key, double& out, double min = std::numeric_limits<double>::lowest(),
            double max = std::numeric_limits<double>::max());
   bool get(const std::string& key, uint64_t& out);
@@ -71,6 +74,8 @@ class MapReader {
   // gives it the position of the next token, so it goes at its key.
   static YAML::Mark value_mark(const Entry& entry);
   [[noreturn]] void fail_type(const Entry& entry, const std::string& expected) const;
+  template <typename T>
+  T integer_at(const YAML::Node& node, const YAML::Mark& mark, const std::string& key_path, T min, T max) const;
 
   std::vector<Entry> entries_;
   std::vector<std::string> known_;  // keys asked for, in the order asked

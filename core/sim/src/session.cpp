@@ -30,6 +30,7 @@ EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
     world_.observe(observation_);
     const BitFrame& frame = guide_->frame(observation_, reward);
     const int v = guide_->copies();
+    result.copies_sent += v;
     for (size_t i = 0; i < scouts_.size(); ++i) {
       const auto receiver = static_cast<uint32_t>(i + 1);  // scout ids start at 1; the guide is 0
       for (int c = 0; c < v; ++c) {

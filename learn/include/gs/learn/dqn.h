@@ -9,20 +9,10 @@
 
 #include "gs/agent/q_network.h"
 #include "gs/agent/tensor_file.h"
+#include "gs/agent/train_spec.h"
 #include "gs/base/geometry.h"
 
 namespace gs {
-
-struct DqnParams {
-  std::vector<int> hidden = {128, 128};  // widths of the hidden layers (ReLU)
-  double lr = 1e-3;                      // Adam step size α
-  int batch = 32;                        // B
-  double gamma = 0.99;                   // discount γ
-  double tau = 0.005;                    // soft target update θ' ← τθ + (1−τ)θ'
-  int replay = 50000;                    // replay capacity N
-  double grad_clip = 100.0;              // gradients clipped to [−clip, clip]
-  double input_scale = 1.0;              // inputs are coordinates × input_scale while training
-};
 
 class DqnLearner {
  public:

@@ -10,20 +10,11 @@
 #include <vector>
 
 #include "gs/agent/q_network.h"
+#include "gs/agent/train_spec.h"
 #include "gs/base/spec.h"
 #include "gs/learn/dqn.h"
 
 namespace gs {
-
-struct TrainSpec {
-  DqnParams dqn;
-  long episodes = 100000;
-  int max_steps = 500;  // a training episode ends here even unsolved
-  double epsilon_start = 0.9;
-  double epsilon_end = 0.05;
-  double epsilon_decay = 16000;  // λ, in episodes
-  int threads = 2;               // learners optimise in parallel (one per scout at most)
-};
 
 struct TrainProgress {
   long episode = 0;           // episodes finished

@@ -5,6 +5,7 @@
 // same file loads into torch.nn.Sequential(Linear, ReLU, ..., Linear).
 #include <memory>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "gs/agent/tensor_file.h"
@@ -60,13 +61,26 @@ class QNetwork {
 };
 
 // Acts greedily with a Q-network: the deployed scout's policy.
+//
+// With loop escape on, a scout that receives an observation it already acted on
+// this episode takes a random action instead. The world and every scout's policy
+// are deterministic, so a repeated state means the team would repeat the same
+// steps for ever (until the 5000-step cap); it never fires otherwise. Off, the
+// policy is the report's pure greedy one.
 class GreedyPolicy final : public Policy {
  public:
-  explicit GreedyPolicy(std::shared_ptr<const QNetwork> net) : net_(std::move(net)) {}
-  Action act(const Fields& observation) override { return net_->greedy(observation); }
+  GreedyPolicy(std::shared_ptr<const QNetwork> net, bool escape_loops, uint64_t seed, int scout_index);
+  void begin_episode(uint64_t episode) override;
+  Action act(const Fields& observation) override;
+  long escapes() const { return escapes_; }  // random actions taken so far
 
  private:
   std::shared_ptr<const QNetwork> net_;
+  bool escape_loops_;
+  uint64_t seed_;
+  Rng rng_{0};
+  std::unordered_set<uint64_t> seen_;  // hashes of the observations acted on this episode
+  long escapes_ = 0;
 };
 
 // A trained model: one Q-network per scout, files scout1.safetensors ... in a folder.

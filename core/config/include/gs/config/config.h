@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gs/agent/train_spec.h"
 #include "gs/base/spec.h"
 #include "gs/link/codec.h"
 #include "gs/link/copy_policy.h"
@@ -48,6 +49,11 @@ struct Config {
   LinkSpec link;
   ChannelSpec channel;
   SeedSpec seeds;
+  TrainSpec train;
+  // The folder of the trained model (scout1.safetensors, ...): `model:` resolved
+  // against the config file's folder; the config's own folder when absent, so a
+  // model folder's config.yaml names its model by being there.
+  std::string model_dir;
 };
 
 // A configuration that cannot be used. what() is "FILE:LINE:COL: KEY: message";

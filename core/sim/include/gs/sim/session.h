@@ -21,6 +21,7 @@ struct EpisodeResult {
   long frames = 0;        // frames voted by all scouts
   long check_failures = 0;
   long bits_flipped = 0;
+  long copies_sent = 0;   // the guide's V, summed over the steps (per scout)
 };
 
 struct SessionSeeds {

@@ -1,0 +1,78 @@
+#pragma once
+// The report's evaluation protocol (§7) in one process: for each mode and each
+// p, the same evaluation episodes (seeded apart from training's), each to its
+// end or the step cap. Runs are independent and each is sequential (copy counts
+// persist across its episodes, as in the seed), so they go in parallel and the
+// results do not depend on the thread count.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gs/agent/q_network.h"
+#include "gs/config/config.h"
+#include "gs/scout/scout.h"
+
+namespace gs {
+
+enum class EvalMode : uint8_t {
+  Norm,      // p = 0, one copy, no check, no recovery: the trained policy as is
+  Noised,    // the channel's p, one copy, no handling (the paper's Norm_Noised)
+  Crc,       // the paper's handling: adaptive copies, CRC-8, the Message Recoverer
+  Checksum,  // the same with the sum-complement checksum
+  Random,    // uniform random actions: a baseline
+};
+const char* mode_name(EvalMode m);  // "norm", "noised", "crc", "checksum", "random"
+bool parse_mode(const std::string& name, EvalMode& out);
+bool mode_needs_model(EvalMode m);
+
+// The link a mode runs: its frame layout, copy policy and recovery.
+struct ModeLink {
+  ScoutLink scout;
+  std::unique_ptr<CopyPolicy> copies;  // a prototype; clone it per party
+  double p = 0;                       // the channel the mode runs over
+};
+ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& link, double p);
+
+struct EvalSpec {
+  std::vector<EvalMode> modes;
+  std::vector<double> ps;  // the report's: 0, 0.001, 0.01, 0.1, 0.2, 0.3, 0.4
+  int episodes = 100;
+  int max_steps = 5000;
+  uint64_t seed = 1;        // evaluation episodes: episode_seed(Eval, seed, e)
+  uint64_t noise_seed = 1;  // NoiseKey::seed
+  int threads = 2;
+  bool escape_loops = true;  // GreedyPolicy's loop escape
+};
+
+struct EvalRow {
+  EvalMode mode{};
+  double p = 0;
+  int episodes = 0;
+  double mean_steps = 0;
+  double ci95 = 0;  // half-width of the 95% confidence interval of the mean
+  int capped = 0;
+  double check_failure_rate = 0;  // failed checks / voted frames
+  double bit_error_rate = 0;      // flipped bits / bits sent
+  double mean_copies = 0;         // the guide's V, averaged over steps
+  int frame_bits = 0;
+  long steps = 0;
+  double seconds = 0;
+  std::vector<int> episode_steps;
+};
+
+struct EvalProgress {
+  long episodes_done = 0, episodes_total = 0, steps = 0;
+  double seconds = 0;
+};
+
+// nets: one per scout (unused by norm-free modes like random; may be empty then).
+std::vector<EvalRow> evaluate(const WorldSpec& world, const LinkSpec& link,
+                              const std::vector<std::shared_ptr<const QNetwork>>& nets, const EvalSpec& spec,
+                              const std::function<void(const EvalProgress&)>& progress);
+
+// Mean and 95% CI half-width (Student's t) of a sample.
+void mean_ci95(const std::vector<int>& values, double& mean, double& half_width);
+
+}  // namespace gs

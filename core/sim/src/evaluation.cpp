@@ -1,0 +1,180 @@
+#include "gs/sim/evaluation.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "gs/sim/session.h"
+
+namespace gs {
+
+const char* mode_name(EvalMode m) {
+  switch (m) {
+    case EvalMode::Norm: return "norm";
+    case EvalMode::Noised: return "noised";
+    case EvalMode::Crc: return "crc";
+    case EvalMode::Checksum: return "checksum";
+    case EvalMode::Random: return "random";
+  }
+  return "?";
+}
+
+bool parse_mode(const std::string& name, EvalMode& out) {
+  for (EvalMode m : {EvalMode::Norm, EvalMode::Noised, EvalMode::Crc, EvalMode::Checksum, EvalMode::Random})
+    if (name == mode_name(m)) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
+bool mode_needs_model(EvalMode m) { return m != EvalMode::Random; }
+
+ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& link, double p) {
+  ModeLink out;
+  const RecovererParams recoverer{link.recoverer.history, link.recoverer.valid_weight};
+  auto handled = [&](Check check) {
+    out.scout = ScoutLink{FrameLayout{world.field_count(), check}, link.recoverer.enabled, recoverer};
+    out.copies = make_copy_policy(link);
+  };
+  auto unhandled = [&] {
+    out.scout = ScoutLink{FrameLayout{world.field_count(), Check::None}, false, recoverer};
+    out.copies = std::make_unique<FixedCopies>(1);
+  };
+  switch (mode) {
+    case EvalMode::Norm: unhandled(); p = 0; break;
+    case EvalMode::Noised: unhandled(); break;
+    case EvalMode::Crc: handled(Check::Crc8); break;
+    case EvalMode::Checksum: handled(Check::SumComplement); break;
+    case EvalMode::Random: handled(link.check); break;
+  }
+  out.p = p;
+  return out;
+}
+
+void mean_ci95(const std::vector<int>& values, double& mean, double& half_width) {
+  const double n = static_cast<double>(values.size());
+  mean = half_width = 0;
+  if (values.empty()) return;
+  for (int v : values) mean += v;
+  mean /= n;
+  if (values.size() < 2) return;
+  double ss = 0;
+  for (int v : values) ss += (v - mean) * (v - mean);
+  const double sd = std::sqrt(ss / (n - 1));
+  // Student's t quantile (97.5%) by the Cornish-Fisher expansion around z = 1.96.
+  const double z = 1.959964, df = n - 1;
+  const double t = z + (z * z * z + z) / (4 * df) + (5 * std::pow(z, 5) + 16 * z * z * z + 3 * z) / (96 * df * df);
+  half_width = t * sd / std::sqrt(n);
+}
+
+namespace {
+
+struct Job {
+  EvalMode mode;
+  double p;
+};
+
+EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
+                const std::vector<std::shared_ptr<const QNetwork>>& nets, const EvalSpec& spec,
+                std::atomic<long>& episodes_done, std::atomic<long>& steps_done) {
+  const auto start = std::chrono::steady_clock::now();
+  ModeLink ml = link_for_mode(job.mode, world, link, job.p);
+  std::vector<Scout> scouts;
+  for (int i = 0; i < world.scouts; ++i) {
+    std::unique_ptr<Policy> policy;
+    if (job.mode == EvalMode::Random)
+      policy = std::make_unique<RandomPolicy>(spec.seed, i);
+    else
+      policy = std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(i)), spec.escape_loops, spec.seed, i);
+    scouts.emplace_back(world, i, ml.scout, ml.copies->clone(), std::move(policy));
+  }
+  Session session(world, std::make_unique<Guide>(ml.scout.layout, ml.copies->clone()), std::move(scouts),
+                  std::make_unique<BinarySymmetricChannel>(ml.p), SessionSeeds{spec.seed, SeedStream::Eval, spec.noise_seed});
+  EvalRow row;
+  row.mode = job.mode;
+  row.p = ml.p;
+  row.frame_bits = ml.scout.layout.frame_bits();
+  long frames = 0, failures = 0, flipped = 0, copies = 0;
+  for (int e = 0; e < spec.episodes; ++e) {
+    const EpisodeResult r = session.run_episode(static_cast<uint64_t>(e), spec.max_steps);
+    row.episode_steps.push_back(r.steps);
+    row.capped += r.capped ? 1 : 0;
+    row.steps += r.steps;
+    frames += r.frames;
+    failures += r.check_failures;
+    flipped += r.bits_flipped;
+    copies += r.copies_sent;
+    episodes_done.fetch_add(1);
+    steps_done.fetch_add(r.steps);
+  }
+  row.episodes = spec.episodes;
+  mean_ci95(row.episode_steps, row.mean_steps, row.ci95);
+  row.check_failure_rate = frames ? static_cast<double>(failures) / static_cast<double>(frames) : 0;
+  const double bits_sent = static_cast<double>(copies) * row.frame_bits * world.scouts;
+  row.bit_error_rate = bits_sent > 0 ? static_cast<double>(flipped) / bits_sent : 0;
+  row.mean_copies = row.steps ? static_cast<double>(copies) / static_cast<double>(row.steps) : 0;
+  row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return row;
+}
+
+}  // namespace
+
+std::vector<EvalRow> evaluate(const WorldSpec& world, const LinkSpec& link,
+                              const std::vector<std::shared_ptr<const QNetwork>>& nets, const EvalSpec& spec,
+                              const std::function<void(const EvalProgress&)>& progress) {
+  std::vector<Job> jobs;
+  for (EvalMode mode : spec.modes) {
+    if (mode_needs_model(mode) && static_cast<int>(nets.size()) != world.scouts)
+      throw std::invalid_argument(std::string("mode ") + mode_name(mode) + " needs a model with one network per scout");
+    // Norm ignores p: one run at p = 0 stands for every p.
+    if (mode == EvalMode::Norm) jobs.push_back({mode, 0});
+    else
+      for (double p : spec.ps) jobs.push_back({mode, p});
+  }
+  std::vector<EvalRow> rows(jobs.size());
+  std::atomic<size_t> next{0};
+  std::atomic<long> episodes_done{0}, steps_done{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (size_t j; (j = next.fetch_add(1)) < jobs.size();) {
+      try {
+        rows[j] = run_job(jobs[j], world, link, nets, spec, episodes_done, steps_done);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        failure = std::current_exception();
+      }
+    }
+  };
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::max(1, spec.threads); ++t) threads.emplace_back(worker);
+  const long total = static_cast<long>(jobs.size()) * spec.episodes;
+  auto report = [&] {
+    progress({episodes_done.load(), total, steps_done.load(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+  };
+  auto last_report = start;
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (failure) break;
+    }
+    if (episodes_done.load() >= total) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (std::chrono::steady_clock::now() - last_report >= std::chrono::seconds(1)) {
+      last_report = std::chrono::steady_clock::now();
+      report();
+    }
+  }
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  report();
+  return rows;
+}
+
+}  // namespace gs

@@ -1,0 +1,185 @@
+// gs-eval: the report's evaluation (§7) in one process. Prints the table in the
+// shape of Figures 8 and 12 (mean steps per episode ± 95% CI, a row per p, a
+// column per mode), and writes it as JSON and as a plot.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "cli/cli.h"
+#include "gs/base/atomic_file.h"
+#include "gs/config/config.h"
+#include "gs/sim/evaluation.h"
+#include "plot/svg_plot.h"
+
+namespace {
+
+using namespace gs;
+
+constexpr const char* kUsage =
+    "usage: gs-eval --config FILE --mode M[,M...] [--p P,P,...] [--episodes N] [--max-steps N]\n"
+    "               [--seed N] [--threads N] [--no-escape] [--json FILE] [--plot FILE]\n"
+    "  modes: norm (p = 0, no handling), noised (noise, no handling), crc and checksum (the\n"
+    "  paper's handling with that check), random (uniform random actions); or 'all' for the\n"
+    "  first four. The config names the scenario and the model (model:, default its folder).\n"
+    "  Defaults: p 0,0.001,0.01,0.1,0.2,0.3,0.4; 100 episodes; cap 5000; seed = seeds.eval.\n";
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream s(text);
+  for (std::string part; std::getline(s, part, ',');) parts.push_back(part);
+  return parts;
+}
+
+std::string p_text(double p) {
+  std::ostringstream s;
+  s << p;
+  return s.str();
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+void print_table(const Config& config, const EvalSpec& spec, const std::vector<EvalRow>& rows) {
+  std::printf("\n%s %dx%d, %d scouts, %d items: mean steps per episode (95%% CI), %d episodes per p, cap %d\n",
+              scenario_name(config.world.scenario), config.world.grid, config.world.grid, config.world.scouts,
+              config.world.items, spec.episodes, spec.max_steps);
+  std::printf("%-7s", "p");
+  for (EvalMode m : spec.modes) std::printf(" %20s", mode_name(m));
+  std::printf("\n");
+  std::map<std::pair<int, double>, const EvalRow*> by_key;
+  for (const EvalRow& r : rows) by_key[{static_cast<int>(r.mode), r.p}] = &r;
+  for (double p : spec.ps) {
+    std::printf("%-7s", p_text(p).c_str());
+    for (EvalMode m : spec.modes) {
+      const EvalRow* r = by_key[{static_cast<int>(m), m == EvalMode::Norm ? 0.0 : p}];
+      char cell[64];
+      std::snprintf(cell, sizeof cell, "%.2f ± %.2f%s", r->mean_steps, r->ci95, r->capped ? "*" : "");
+      std::printf(" %20s", cell);
+    }
+    std::printf("\n");
+  }
+  bool any_capped = false;
+  for (const EvalRow& r : rows) any_capped = any_capped || r.capped;
+  if (any_capped) std::printf("* some episodes hit the %d-step cap (see \"capped\" in the JSON)\n", spec.max_steps);
+}
+
+std::string to_json(const Config& config, const EvalSpec& spec, const std::vector<EvalRow>& rows) {
+  std::ostringstream j;
+  j << "{\n  \"config\": \"" << config.source << "\",\n  \"model\": \"" << config.model_dir << "\",\n  \"seed\": "
+    << spec.seed << ",\n  \"noise_seed\": " << spec.noise_seed << ",\n  \"max_steps\": " << spec.max_steps
+    << ",\n  \"escape_loops\": " << (spec.escape_loops ? "true" : "false") << ",\n  \"rows\": [\n";
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const EvalRow& r = rows[i];
+    j << "    {\"scenario\": \"" << scenario_name(config.world.scenario) << "\", \"mode\": \"" << mode_name(r.mode)
+      << "\", \"p\": " << json_number(r.p) << ", \"episodes\": " << r.episodes
+      << ", \"mean_steps\": " << json_number(r.mean_steps) << ", \"ci95\": " << json_number(r.ci95)
+      << ", \"capped\": " << r.capped << ", \"check_failure_rate\": " << json_number(r.check_failure_rate)
+      << ", \"bit_error_rate\": " << json_number(r.bit_error_rate) << ", \"mean_copies\": " << json_number(r.mean_copies)
+      << ", \"channel_bits_per_step\": " << json_number(r.mean_copies * r.frame_bits * config.world.scouts)
+      << ", \"steps\": " << r.steps << ", \"seconds\": " << json_number(r.seconds)
+      << ", \"steps_per_second\": " << json_number(r.seconds > 0 ? static_cast<double>(r.steps) / r.seconds : 0)
+      << ", \"episode_steps\": [";
+    for (size_t k = 0; k < r.episode_steps.size(); ++k) j << (k ? "," : "") << r.episode_steps[k];
+    j << "]}" << (i + 1 < rows.size() ? ",\n" : "\n");
+  }
+  j << "  ]\n}\n";
+  return j.str();
+}
+
+void write_plot(const std::string& path, const Config& config, const EvalSpec& spec, const std::vector<EvalRow>& rows) {
+  plot::Figure fig;
+  fig.title = std::string(scenario_name(config.world.scenario)) + ": mean steps per episode against p";
+  fig.x_label = "bit-flip probability p";
+  fig.y_label = "mean steps per episode (log)";
+  fig.log_y = true;
+  for (double p : spec.ps) fig.x_categories.push_back(p_text(p));
+  for (EvalMode m : spec.modes) {
+    plot::Series s{mode_name(m), {}, {}, {}};
+    for (size_t i = 0; i < spec.ps.size(); ++i)
+      for (const EvalRow& r : rows)
+        if (r.mode == m && (m == EvalMode::Norm || r.p == spec.ps[i])) {
+          s.x.push_back(static_cast<double>(i));
+          s.y.push_back(r.mean_steps);
+          s.error.push_back(r.ci95);
+        }
+    fig.series.push_back(s);
+  }
+  plot::write_svg(path, fig);
+}
+
+int run(int argc, char** argv) {
+  const cli::Args args(argc, argv, 1,
+                       {"config", "mode", "p", "episodes", "max-steps", "seed", "threads", "json", "plot"},
+                       {"no-escape", "help"});
+  if (args.flag("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
+  const Config config = load_config(args.required("config"));
+  EvalSpec spec;
+  const std::string modes = args.required("mode");
+  for (const std::string& name : split(modes == "all" ? "norm,noised,crc,checksum" : modes)) {
+    EvalMode m{};
+    if (!parse_mode(name, m))
+      throw cli::UsageError("--mode: '" + name + "' is not a mode (norm, noised, crc, checksum, random, all)");
+    spec.modes.push_back(m);
+  }
+  for (const std::string& p : split(args.value_or("p", "0,0.001,0.01,0.1,0.2,0.3,0.4")))
+    spec.ps.push_back(cli::parse_real(p, "--p", 0.0, 0.5));
+  spec.episodes = static_cast<int>(args.integer("episodes", 100, 1, 100000000));
+  spec.max_steps = static_cast<int>(args.integer("max-steps", 5000, 1, 100000000));
+  spec.seed = static_cast<uint64_t>(args.integer("seed", static_cast<long>(config.seeds.eval), 0, INT64_MAX));
+  spec.noise_seed = config.seeds.noise;
+  spec.threads = static_cast<int>(args.integer("threads", 2, 1, 256));
+  spec.escape_loops = !args.flag("no-escape");
+
+  std::vector<std::shared_ptr<const QNetwork>> nets;
+  bool need_model = false;
+  for (EvalMode m : spec.modes) need_model = need_model || mode_needs_model(m);
+  if (need_model) nets = load_model(config.model_dir, config.world.scouts);
+
+  const std::vector<EvalRow> rows = evaluate(config.world, config.link, nets, spec, [](const EvalProgress& p) {
+    const double rate = p.seconds > 0 ? static_cast<double>(p.steps) / p.seconds : 0;
+    const double eta = p.episodes_done > 0 ? p.seconds * static_cast<double>(p.episodes_total - p.episodes_done) /
+                                                 static_cast<double>(p.episodes_done)
+                                           : 0;
+    std::fprintf(stderr, "\rgs-eval: %ld/%ld episodes, %.0f steps/s, ETA %.0fs   ", p.episodes_done, p.episodes_total,
+                 rate, eta);
+  });
+  std::fprintf(stderr, "\n");
+  print_table(config, spec, rows);
+  if (const auto json = args.value("json")) {
+    write_file_atomic(*json, to_json(config, spec, rows));
+    std::printf("wrote %s\n", json->c_str());
+  }
+  if (const auto svg = args.value("plot")) {
+    write_plot(*svg, config, spec, rows);
+    std::printf("wrote %s\n", svg->c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  try {
+    return run(argc, argv);
+  } catch (const cli::UsageError& e) {
+    std::fprintf(stderr, "gs-eval: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "gs-eval: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gs-eval: error: %s\n", e.what());
+    return 1;
+  }
+}

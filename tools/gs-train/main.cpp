@@ -1,0 +1,183 @@
+// gs-train: trains the scouts' DQNs over the noise-free link (§6.2.1) and writes
+// the model folder: scout<i>.safetensors, config.yaml (the exact config used),
+// run.json, curve.csv and curve.svg. Ctrl-C leaves checkpoint.safetensors, from
+// which --resume continues bit-for-bit.
+#include <sys/stat.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "cli/cli.h"
+#include "gs/base/atomic_file.h"
+#include "gs/config/config.h"
+#include "gs/learn/trainer.h"
+#include "plot/svg_plot.h"
+
+namespace {
+
+using namespace gs;
+
+constexpr const char* kUsage =
+    "usage: gs-train --config FILE --out DIR [--resume] [--episodes N] [--threads N]\n"
+    "  trains one DQN per scout as the config's train: section says, over the noise-free link;\n"
+    "  Ctrl-C writes DIR/checkpoint.safetensors; --resume continues from it.\n";
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void make_folder(const std::string& dir) {
+  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
+    throw std::runtime_error(dir + ": cannot create folder (" + std::strerror(errno) + ")");
+}
+
+std::string duration(double seconds) {
+  const long s = static_cast<long>(seconds);
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, s % 3600 / 60);
+  else std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  return buf;
+}
+
+// curve.csv: one row per block of 100 episodes; and the same as a plot.
+void write_curve(const std::string& dir, const std::vector<int>& steps, const TrainSpec& spec) {
+  std::ostringstream csv;
+  csv << "episode,mean_steps_block,mean_steps_last_1000,epsilon\n";
+  plot::Series block{"mean of 100 episodes", {}, {}, {}}, running{"mean of the last 1,000", {}, {}, {}};
+  const size_t kBlock = 100;
+  long window_sum = 0;
+  for (size_t end = kBlock; end <= steps.size(); end += kBlock) {
+    long sum = 0;
+    for (size_t i = end - kBlock; i < end; ++i) sum += steps[i];
+    window_sum = 0;
+    const size_t from = end >= 1000 ? end - 1000 : 0;
+    for (size_t i = from; i < end; ++i) window_sum += steps[i];
+    const double mean_block = static_cast<double>(sum) / kBlock;
+    const double mean_window = static_cast<double>(window_sum) / static_cast<double>(end - from);
+    const double eps = epsilon_for(static_cast<long>(end), spec.epsilon_start, spec.epsilon_end, spec.epsilon_decay);
+    csv << end << ',' << mean_block << ',' << mean_window << ',' << eps << '\n';
+    block.x.push_back(static_cast<double>(end));
+    block.y.push_back(mean_block);
+    running.x.push_back(static_cast<double>(end));
+    running.y.push_back(mean_window);
+  }
+  write_file_atomic(dir + "/curve.csv", csv.str());
+  plot::Figure fig;
+  fig.title = "Training: steps per episode (epsilon-greedy)";
+  fig.x_label = "episode";
+  fig.y_label = "steps per episode";
+  fig.log_y = true;
+  fig.series = {block, running};
+  plot::write_svg(dir + "/curve.svg", fig);
+}
+
+void write_model(const std::string& dir, const Config& config, const Trainer& trainer) {
+  const auto nets = trainer.networks();
+  for (size_t i = 0; i < nets.size(); ++i) {
+    TensorFile f = nets[i].to_tensors();
+    f.metadata["format"] = "guidescout-qnet-1";
+    f.metadata["scenario"] = scenario_name(config.world.scenario);
+    f.metadata["grid"] = std::to_string(config.world.grid);
+    f.metadata["scouts"] = std::to_string(config.world.scouts);
+    f.metadata["items"] = std::to_string(config.world.items);
+    f.metadata["scout"] = std::to_string(i + 1);
+    f.metadata["input"] = "observation fields as float32 raw coordinates: guide, scouts, items (row, col)";
+    f.metadata["output"] = "Q-values of actions up, left, right, down, stay";
+    f.metadata["episodes"] = std::to_string(trainer.episodes_done());
+    write_tensor_file(dir + "/scout" + std::to_string(i + 1) + ".safetensors", f);
+  }
+}
+
+int run(int argc, char** argv) {
+  const cli::Args args(argc, argv, 1, {"config", "out", "episodes", "threads"}, {"resume", "help"});
+  if (args.flag("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
+  const std::string config_path = args.required("config");
+  const std::string dir = args.required("out");
+  Config config = load_config(config_path);
+  config.train.episodes = args.integer("episodes", config.train.episodes, 1, 1000000000L);
+  config.train.threads = static_cast<int>(args.integer("threads", config.train.threads, 1, 64));
+  make_folder(dir);
+  const std::string checkpoint = dir + "/checkpoint.safetensors";
+
+  // Signals go to a flag checked between episodes; the run then checkpoints.
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  Trainer trainer(config.world, config.train, config.seeds.train);
+  if (args.flag("resume")) {
+    trainer.load_checkpoint(checkpoint);
+    std::printf("gs-train: resumed from %s at episode %ld\n", checkpoint.c_str(), trainer.episodes_done());
+  }
+  std::printf("gs-train: %s %dx%d, %d scouts, %d items; %ld episodes, seed %llu, %d thread(s) -> %s\n",
+              scenario_name(config.world.scenario), config.world.grid, config.world.grid, config.world.scouts,
+              config.world.items, config.train.episodes, static_cast<unsigned long long>(config.seeds.train),
+              config.train.threads, dir.c_str());
+  std::fflush(stdout);
+  const long first = trainer.episodes_done();
+  const auto start = std::chrono::steady_clock::now();
+  trainer.run(g_stop, [&](const TrainProgress& p) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = static_cast<double>(p.episode - first) / std::max(seconds, 1e-9);
+    const double eta = rate > 0 ? static_cast<double>(config.train.episodes - p.episode) / rate : 0;
+    std::printf("episode %ld/%ld (%.1f%%)  mean steps (last 1000) %.2f  eps %.3f  %.0f steps/s  ETA %s\n", p.episode,
+                config.train.episodes, 100.0 * static_cast<double>(p.episode) / static_cast<double>(config.train.episodes),
+                p.mean_steps, p.epsilon, p.steps_per_second, duration(eta).c_str());
+    std::fflush(stdout);
+  });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_curve(dir, trainer.episode_steps(), config.train);
+  if (g_stop.load()) {
+    trainer.save_checkpoint(checkpoint);
+    std::printf("gs-train: interrupted at episode %ld; checkpoint %s (continue with --resume)\n",
+                trainer.episodes_done(), checkpoint.c_str());
+    return 130;
+  }
+  write_model(dir, config, trainer);
+  write_file_atomic(dir + "/config.yaml", read_text(config_path));
+  std::ostringstream info;
+  info << "{\n  \"config\": \"" << config_path << "\",\n  \"seed\": " << config.seeds.train
+       << ",\n  \"episodes\": " << trainer.episodes_done() << ",\n  \"seconds_this_run\": " << seconds
+       << ",\n  \"resumed_from_episode\": " << first << "\n}\n";
+  write_file_atomic(dir + "/run.json", info.str());
+  std::remove(checkpoint.c_str());
+  std::printf("gs-train: done, %ld episodes in %s; model in %s\n", trainer.episodes_done(), duration(seconds).c_str(),
+              dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  try {
+    return run(argc, argv);
+  } catch (const cli::UsageError& e) {
+    std::fprintf(stderr, "gs-train: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "gs-train: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gs-train: error: %s\n", e.what());
+    return 1;
+  }
+}
