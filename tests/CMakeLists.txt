@@ -1,10 +1,16 @@
-# Unit tests: one GoogleTest executable per *_test.cpp under unit/, labelled `unit`.
+# Unit tests, labelled `unit`: one GoogleTest executable per *_test.cpp; those
+# under unit/ link the core only, those under learn/ also the LibTorch learner.
 include(GoogleTest)
-file(GLOB GS_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
-foreach(src ${GS_UNIT_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE gs_core GTest::gtest_main gs_warnings)
-  target_compile_definitions(${name} PRIVATE GS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
-endforeach()
+function(gs_unit_tests folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE gs_core ${ARGN} GTest::gtest_main gs_warnings)
+    target_compile_definitions(${name} PRIVATE GS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                               GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+gs_unit_tests(unit)
+gs_unit_tests(learn gs_learn)

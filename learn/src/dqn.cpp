@@ -65,7 +65,7 @@ struct DqnLearner::Impl {
 
   // Preallocated batch buffers and activations.
   at::Tensor index, b_obs, b_next, b_action, b_reward, b_done, target_q, dq;
-  std::vector<at::Tensor> act, target_act, delta;
+  std::vector<at::Tensor> act, target_act, delta, relu_grad;
 };
 
 DqnLearner::Impl::Impl(int inputs, int actions, const DqnParams& p, uint64_t seed)
@@ -113,6 +113,7 @@ DqnLearner::Impl::Impl(int inputs, int actions, const DqnParams& p, uint64_t see
     act.push_back(zeros({b, widths[k]}));
     target_act.push_back(zeros({b, widths[k]}));
     delta.push_back(zeros({b, widths[k]}));
+    relu_grad.push_back(zeros({b, widths[k]}));
   }
 }
 
@@ -168,10 +169,10 @@ void DqnLearner::remember(const Fields& obs, Action action, float reward, const 
   if (m.size < m.capacity) ++m.size;
 }
 
-double DqnLearner::optimize() {
+void DqnLearner::optimize() {
   Impl& m = *impl_;
   const int64_t b = m.params.batch;
-  if (m.size < b) return -1;
+  if (m.size < b) return;
   int64_t* idx = m.index.data_ptr<int64_t>();
   for (int64_t i = 0; i < b; ++i) idx[i] = m.rng.uniform(static_cast<uint32_t>(m.size));
   at::index_select_out(m.b_obs, m.r_obs, 0, m.index);
@@ -188,7 +189,6 @@ double DqnLearner::optimize() {
   m.forward(m.online, m.b_obs, m.act);
   const at::Tensor taken = m.b_action.unsqueeze(1);
   const at::Tensor diff = m.act.back().gather(1, taken).squeeze(1) - m.target_q;
-  const double loss = diff.pow(2).mean().item<double>();
 
   // Explicit backward of the mean squared error through the MLP.
   m.dq.zero_();
@@ -199,8 +199,8 @@ double DqnLearner::optimize() {
     at::mm_out(m.grad.weight[k], d->t(), input);
     at::sum_out(m.grad.bias[k], *d, {0});
     if (k == 0) break;
-    at::mm_out(m.delta[k - 1], *d, m.online.weight[k]);
-    m.delta[k - 1].mul_(m.act[k - 1] > 0);  // ReLU's derivative, from its output
+    at::mm_out(m.relu_grad[k - 1], *d, m.online.weight[k]);
+    at::threshold_backward_out(m.delta[k - 1], m.relu_grad[k - 1], m.act[k - 1], 0);  // ReLU's, from its output
     d = &m.delta[k - 1];
   }
   m.grad.flat.clamp_(-m.params.grad_clip, m.params.grad_clip);
@@ -216,7 +216,6 @@ double DqnLearner::optimize() {
   m.online.flat.addcdiv_(m.adam_m, m.adam_denom, -m.params.lr / bc1);
 
   m.target.flat.mul_(1 - m.params.tau).add_(m.online.flat, m.params.tau);
-  return loss;
 }
 
 std::vector<float> DqnLearner::q_values(const std::vector<Fields>& obs) const {

@@ -124,8 +124,11 @@ int run(int argc, char** argv) {
   if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
   const Config config = load_config(args.required("config"));
   EvalSpec spec;
-  const std::string modes = args.required("mode");
-  for (const std::string& name : split(modes == "all" ? "norm,noised,crc,checksum" : modes)) {
+  for (const std::string& name : split(args.required("mode"))) {
+    if (name == "all") {
+      for (EvalMode m : {EvalMode::Norm, EvalMode::Noised, EvalMode::Crc, EvalMode::Checksum}) spec.modes.push_back(m);
+      continue;
+    }
     EvalMode m{};
     if (!parse_mode(name, m))
       throw cli::UsageError("--mode: '" + name + "' is not a mode (norm, noised, crc, checksum, random, all)");

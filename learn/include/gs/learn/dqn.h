@@ -27,8 +27,8 @@ class DqnLearner {
   Action act(const Fields& obs, double epsilon);
   void remember(const Fields& obs, Action action, float reward, const Fields& next_obs, bool done);
   // One gradient step on a sampled batch, then the soft target update. Does
-  // nothing until the replay holds a batch. Returns the loss (or -1).
-  double optimize();
+  // nothing until the replay holds a batch.
+  void optimize();
 
   // Q-values of the online network for a batch, computed by LibTorch (the same
   // forward the optimiser uses); row-major, obs.size() x actions.

@@ -1,0 +1,69 @@
+// Learning speed: one DQN optimise step (Algorithm 2's inner loop) at the
+// report's batch sizes and networks, and whole training steps; each beside the
+// seed's figure (shared/reference/seed-facts.md).
+#include <atomic>
+#include <cstdio>
+#include <vector>
+
+#include "gs/base/rng.h"
+#include "gs/learn/dqn.h"
+#include "gs/learn/trainer.h"
+#include "harness.h"
+
+namespace {
+
+using namespace gs;
+
+double optimize_rate(const std::vector<int>& hidden, int batch) {
+  DqnParams p;
+  p.hidden = hidden;
+  p.batch = batch;
+  p.input_scale = 0.25;
+  DqnLearner learner(10, kActionCount, p, 1);
+  Rng rng(2);
+  Fields a(10), b(10);
+  for (int i = 0; i < 5000; ++i) {
+    for (auto& v : a) v = static_cast<uint8_t>(rng.uniform(5));
+    for (auto& v : b) v = static_cast<uint8_t>(rng.uniform(5));
+    learner.remember(a, action_from_index(static_cast<int>(rng.uniform(5))), -5, b, rng.uniform(10) == 0);
+  }
+  return bench::rate([&](long n) {
+    for (long i = 0; i < n; ++i) learner.optimize();
+  });
+}
+
+// Env steps per second of training, measured over `episodes` episodes from the start
+// of a run (ε high, so these are the long early episodes).
+double training_rate(const WorldSpec& world, const std::vector<int>& hidden, int batch, int threads) {
+  TrainSpec spec;
+  spec.dqn.hidden = hidden;
+  spec.dqn.batch = batch;
+  spec.threads = threads;
+  spec.episodes = 300;
+  Trainer trainer(world, spec, 1);
+  std::atomic<bool> stop{false};
+  double rate = 0;
+  trainer.run(stop, [&](const TrainProgress& p) { rate = p.steps_per_second; }, 1e9);
+  return rate;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string out = argc > 1 ? argv[1] : "bench/results/learn.json";
+  const double seed_optimize = 1.0 / 1.8e-3;  // "one optimize ≈ 1.6–2.0 ms"
+  std::vector<bench::Result> r;
+  r.push_back({"optimize, FindingTreat net 10-128-128-5, B=32", "optimize", optimize_rate({128, 128}, 32),
+               seed_optimize, "seed one optimize, B=32 (1.6-2.0 ms)"});
+  r.push_back({"optimize, FindingTreat net 10-128-128-5, B=128", "optimize", optimize_rate({128, 128}, 128),
+               seed_optimize, "seed one optimize, B=32 (no B=128 figure)"});
+  r.push_back({"optimize, Spread net 10-256-128-128-5, B=32", "optimize", optimize_rate({256, 128, 128}, 32),
+               seed_optimize, "seed one optimize, B=32, FindingTreat net"});
+  r.push_back({"optimize, Spread net 10-256-128-128-5, B=128", "optimize", optimize_rate({256, 128, 128}, 128),
+               seed_optimize, "seed one optimize, B=32, FindingTreat net"});
+  r.push_back({"training, FindingTreat, B=32, 2 learners, 1 thread", "env step",
+               training_rate(WorldSpec::finding_treat(), {128, 128}, 32, 1), 203,
+               "seed training (DQN optimize every step, B=32)"});
+  bench::report("learning (one thread, OpenBLAS serial)", r, out);
+  return 0;
+}
