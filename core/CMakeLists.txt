@@ -20,7 +20,7 @@ gs_core_library(world DEPS gs_base SOURCES world/src/world.cpp)
 gs_core_library(scout DEPS gs_link SOURCES scout/src/recoverer.cpp scout/src/scout.cpp)
 gs_core_library(agent DEPS gs_scout Eigen3::Eigen SOURCES agent/src/tensor_file.cpp agent/src/q_network.cpp)
 gs_core_library(guide DEPS gs_link SOURCES guide/src/guide.cpp)
-gs_core_library(config DEPS gs_link gs_scout gs_agent yaml-cpp SOURCES config/src/map_reader.cpp config/src/config.cpp)
+gs_core_library(config DEPS gs_link gs_scout gs_agent yaml-cpp SOURCES config/src/map_reader.cpp config/src/config.cpp config/src/config_yaml.cpp)
 gs_core_library(sim DEPS gs_world gs_guide gs_scout gs_agent gs_config Threads::Threads SOURCES sim/src/session.cpp sim/src/evaluation.cpp)
 
 # Everything, for tools and tests.

@@ -10,7 +10,7 @@ packages=(
   libtorch-dev libopenblas0-serial
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev
-  python3
+  python3 python3-yaml python3-torch python3-numpy
 )
 
 missing=()

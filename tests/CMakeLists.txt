@@ -1,5 +1,6 @@
 # Unit tests, labelled `unit`: one GoogleTest executable per *_test.cpp; those
-# under unit/ link the core only, those under learn/ also the LibTorch learner.
+# under unit/ link the core only, learn/ also the LibTorch learner, node/ the
+# processes' shared code.
 include(GoogleTest)
 function(gs_unit_tests folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
@@ -14,3 +15,5 @@ function(gs_unit_tests folder)
 endfunction()
 gs_unit_tests(unit)
 gs_unit_tests(learn gs_learn)
+gs_unit_tests(node gs_node)
+add_subdirectory(integration)

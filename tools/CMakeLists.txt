@@ -1,9 +1,9 @@
-add_library(gs_cli STATIC cli/cli.cpp)
+add_library(gs_cli STATIC cli/cli.cpp cli/main_guard.cpp)
 target_include_directories(gs_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gs_cli PRIVATE gs_warnings)
+target_link_libraries(gs_cli PRIVATE gs_config gs_warnings)
 
-add_executable(gsctl gsctl/main.cpp gsctl/frame_command.cpp)
-target_link_libraries(gsctl PRIVATE gs_cli gs_link gs_warnings)
+add_executable(gsctl gsctl/main.cpp gsctl/frame_command.cpp gsctl/live_commands.cpp)
+target_link_libraries(gsctl PRIVATE gs_cli gs_link gs_transport gs_warnings)
 
 add_library(gs_plot STATIC plot/svg_plot.cpp)
 target_include_directories(gs_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -14,3 +14,6 @@ target_link_libraries(gs-train PRIVATE gs_learn gs_config gs_cli gs_plot gs_warn
 
 add_executable(gs-eval gs-eval/main.cpp)
 target_link_libraries(gs-eval PRIVATE gs_sim gs_config gs_cli gs_plot gs_warnings)
+
+add_executable(gs-sweep gs-sweep/main.cpp)
+target_link_libraries(gs-sweep PRIVATE gs_sim gs_config gs_cli gs_plot gs_warnings)

@@ -163,7 +163,7 @@ void DqnLearner::remember(const Fields& obs, Action action, float reward, const 
   m.copy_to_tensor(obs, m.r_obs.data_ptr<float>() + i * in);
   m.copy_to_tensor(next_obs, m.r_next.data_ptr<float>() + i * in);
   m.r_action.data_ptr<int64_t>()[i] = action_index(action);
-  m.r_reward.data_ptr<float>()[i] = reward;
+  m.r_reward.data_ptr<float>()[i] = static_cast<float>(reward * m.params.reward_scale);
   m.r_done.data_ptr<float>()[i] = done ? 1.0f : 0.0f;
   m.next = (m.next + 1) % m.capacity;
   if (m.size < m.capacity) ++m.size;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/cli.h"
+#include "cli/main_guard.h"
 #include "gs/base/atomic_file.h"
 #include "gs/config/config.h"
 #include "gs/sim/evaluation.h"
@@ -173,16 +174,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  try {
-    return run(argc, argv);
-  } catch (const cli::UsageError& e) {
-    std::fprintf(stderr, "gs-eval: %s\n%s", e.what(), kUsage);
-    return 2;
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "gs-eval: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "gs-eval: error: %s\n", e.what());
-    return 1;
-  }
+  return gs::cli::main_guard("gs-eval", argc, argv, run);
 }

@@ -1,7 +1,7 @@
 // gs-train: trains the scouts' DQNs over the noise-free link (§6.2.1) and writes
-// the model folder: scout<i>.safetensors, config.yaml (the exact config used),
-// run.json, curve.csv and curve.svg. Ctrl-C leaves checkpoint.safetensors, from
-// which --resume continues bit-for-bit.
+// the model folder: scout<i>.safetensors, config.yaml (the effective config, every
+// key written out), run.json, curve.csv and curve.svg. Ctrl-C leaves
+// checkpoint.safetensors, from which --resume continues bit-for-bit.
 #include <sys/stat.h>
 
 #include <atomic>
@@ -10,10 +10,10 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 #include "cli/cli.h"
+#include "cli/main_guard.h"
 #include "gs/base/atomic_file.h"
 #include "gs/config/config.h"
 #include "gs/learn/trainer.h"
@@ -32,11 +32,13 @@ std::atomic<bool> g_stop{false};
 
 extern "C" void on_signal(int) { g_stop.store(true); }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// The command as typed, on one line, for the written config's first comment.
+std::string command_line(int argc, char** argv) {
+  std::string line = "gs-train";
+  for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+  for (char& c : line)
+    if (c == '\n' || c == '\r') c = ' ';
+  return line;
 }
 
 void make_folder(const std::string& dir) {
@@ -152,7 +154,9 @@ int run(int argc, char** argv) {
     return 130;
   }
   write_model(dir, config, trainer);
-  write_file_atomic(dir + "/config.yaml", read_text(config_path));
+  // The effective config (after --episodes, --threads), so the folder says exactly what trained it.
+  write_file_atomic(dir + "/config.yaml", "# Trained from " + config_path + " by: " + command_line(argc, argv) + "\n" +
+                                              to_yaml(config));
   std::ostringstream info;
   info << "{\n  \"config\": \"" << config_path << "\",\n  \"seed\": " << config.seeds.train
        << ",\n  \"episodes\": " << trainer.episodes_done() << ",\n  \"seconds_this_run\": " << seconds
@@ -168,16 +172,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  try {
-    return run(argc, argv);
-  } catch (const cli::UsageError& e) {
-    std::fprintf(stderr, "gs-train: %s\n%s", e.what(), kUsage);
-    return 2;
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "gs-train: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "gs-train: error: %s\n", e.what());
-    return 1;
-  }
+  return gs::cli::main_guard("gs-train", argc, argv, run);
 }

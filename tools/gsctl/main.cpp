@@ -6,12 +6,17 @@
 
 #include "cli/cli.h"
 #include "frame_command.h"
+#include "live_commands.h"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: gsctl COMMAND ...\n"
-    "  frame encode|decode   show a link frame bit by bit (gsctl frame --help)\n";
+    "  frame encode|decode   show a link frame bit by bit (gsctl frame --help)\n"
+    "  noise --p P [--model bsc] [--seed N] [--domain D] [--dds V]\n"
+    "                        change the running channel proxy's channel; waits until it is in force\n"
+    "  stats [--domain D] [--dds V] [--listen-ms MS]\n"
+    "                        per-scout frames, bit error rate, check failures and V, live\n";
 
 }  // namespace
 
@@ -23,6 +28,8 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   try {
     if (command == "frame") return gs::frame_command(argc, argv, 2);
+    if (command == "noise") return gs::noise_command(argc, argv, 2);
+    if (command == "stats") return gs::stats_command(argc, argv, 2);
     throw gs::cli::UsageError("unknown command '" + command + "'");
   } catch (const gs::cli::UsageError& e) {
     std::fprintf(stderr, "gsctl %s: %s\n", command.c_str(), e.what());

@@ -169,6 +169,7 @@ TrainSpec read_train(MapReader train) {
   positive("lr", dqn.lr);
   positive("grad_clip", dqn.grad_clip);
   positive("input_scale", dqn.input_scale);
+  positive("reward_scale", dqn.reward_scale);
   train.get("batch", dqn.batch, 1, 65536);
   train.get("gamma", dqn.gamma, 0.0, 1.0);
   if (train.get("tau", dqn.tau) && !(dqn.tau > 0 && dqn.tau <= 1))

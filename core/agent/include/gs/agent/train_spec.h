@@ -14,6 +14,8 @@ struct DqnParams {
   int replay = 50000;                    // replay capacity N
   double grad_clip = 100.0;              // gradients clipped to [−clip, clip]
   double input_scale = 1.0;              // inputs are coordinates × input_scale while training
+  double reward_scale = 1.0;             // rewards are multiplied by this while training (the greedy
+                                         // policy is the same; smaller Q-values keep the MSE tame)
 };
 
 struct TrainSpec {

@@ -84,6 +84,10 @@ Config load_config(const std::string& path);
 // Parses YAML text; source_name stands for the file in messages. Throws ConfigError.
 Config parse_config(const std::string& yaml_text, const std::string& source_name);
 
+// Every key parse_config reads, as YAML that parses back to the same values (no
+// `model:`: the file's folder is the model). fixed_copies is written only when !adaptive.
+std::string to_yaml(const Config& config);
+
 // The copy policy the link spec describes (AdaptiveCopies or FixedCopies).
 std::unique_ptr<CopyPolicy> make_copy_policy(const LinkSpec& link);
 

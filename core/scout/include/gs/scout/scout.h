@@ -39,6 +39,7 @@ class Scout {
   // The V this scout broadcasts after its last act(), or 0.
   int pending_adjust() const { return pending_adjust_; }
   void on_adjust(int copies) { copies_->on_adjust(copies); }
+  int copies() const { return copies_->copies(); }  // V as this scout's policy has it
 
   const Message& last_message() const { return message_; }
   const ScoutCounters& counters() const { return counters_; }

@@ -1,0 +1,138 @@
+// gs-channel-proxy: the only bridge from the guide's transmit topic to each scout's
+// receive topic. It corrupts every copy of every frame with the channel model, per
+// receiver, with the library's counter-based noise (so the flips equal gs-eval's),
+// takes channel changes from gsctl noise at the next frame, and publishes what it
+// did per scout.
+#include <memory>
+#include <sstream>
+
+#include "cli/main_guard.h"
+#include "gs/link/channel.h"
+#include "link_wire.h"
+#include "node.h"
+
+namespace {
+
+using namespace gs;
+
+struct PerScout {
+  uint64_t frames = 0, bits = 0, flipped = 0;
+};
+
+int run(int argc, char** argv) {
+  const cli::Args args(argc, argv, 1, node::option_names({"stats-ms"}), {});
+  const node::Options o = node::parse_options(args);
+  const auto stats_every = std::chrono::milliseconds(args.integer("stats-ms", 500, 10, 600000));
+  node::init_log("gs-channel-proxy");
+  node::Inbox inbox;
+  node::handle_termination([&] { inbox.close(); });
+  auto dds = transport::open_participant(o.vendor, o.domain);
+  const int scouts = o.config.world.scouts;
+  const ModeLink link = link_for_mode(o.mode, o.config.world, o.config.link, o.p);
+  std::unique_ptr<ChannelModel> channel = std::make_unique<BinarySymmetricChannel>(link.p);
+  uint64_t noise_seed = o.config.seeds.noise;
+  node::log("vendor %s, domain %d, config %s, mode %s, channel %s, noise seed %llu", dds->vendor(), o.domain,
+            o.config.source.c_str(), mode_name(o.mode), channel->describe().c_str(),
+            static_cast<unsigned long long>(noise_seed));
+
+  std::vector<transport::Writer<wire::LinkFrame>> rx;
+  for (int id = 1; id <= scouts; ++id) rx.push_back(dds->writer<wire::LinkFrame>(topics::link_rx(id), topics::data_qos()));
+  auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
+  auto stats = dds->writer<wire::ChannelStats>(topics::kChannelStats, topics::stats_qos());
+  auto tx = inbox.subscribe<wire::LinkFrame>(*dds, topics::kLinkTx, topics::data_qos());
+  auto controls = inbox.subscribe<wire::EpisodeControl>(*dds, topics::kEpisodeControl, topics::control_qos());
+  auto channel_control = inbox.subscribe<wire::ChannelControl>(*dds, topics::kChannelControl, topics::channel_control_qos());
+  const bool matched = node::wait_until(
+      [&] {
+        for (const auto& w : rx)
+          if (w.matched() < 1) return false;
+        return tx->matched() >= 1 && controls->matched() >= 1;
+      },
+      [&] {
+        std::ostringstream s;
+        s << "guide " << tx->matched() << "/1, scouts";
+        for (size_t i = 0; i < rx.size(); ++i) s << ' ' << i + 1 << ':' << rx[i].matched();
+        return s.str();
+      },
+      std::chrono::seconds(60), inbox);
+  if (!matched) return inbox.closed() ? 0 : 3;
+  control.write(node::ready(node::kRoleProxy));
+  node::log("ready");
+
+  const int frame_bits = link.scout.layout.frame_bits();
+  std::vector<PerScout> counts(static_cast<size_t>(scouts));
+  std::vector<BitFrame> copies;
+  wire::LinkFrame out;
+  uint32_t last_sequence = 0;
+  bool have_command = false;
+  bool channel_changed = false;
+  uint32_t last_episode = 0, last_step = 0;
+  auto last_stats = std::chrono::steady_clock::now();
+  for (;;) {
+    node::Event event;
+    if (!inbox.pop(event, std::chrono::steady_clock::now() + stats_every)) {
+      if (inbox.closed()) break;
+    } else if (auto* f = std::get_if<wire::LinkFrame>(&event)) {
+      const std::string bad = unpack_copies(*f, frame_bits, copies);
+      if (!bad.empty()) {
+        node::log("dropped a frame on %s: %s", topics::kLinkTx.c_str(), bad.c_str());
+        continue;
+      }
+      if (channel_changed) {
+        node::log("channel %s in force from episode %u step %u", channel->describe().c_str(), f->episode, f->step);
+        channel_changed = false;
+      }
+      last_episode = f->episode;
+      last_step = f->step;
+      for (int id = 1; id <= scouts; ++id) {
+        std::vector<BitFrame> noisy(copies.begin(), copies.begin() + f->copies);
+        PerScout& n = counts[static_cast<size_t>(id - 1)];
+        for (int c = 0; c < f->copies; ++c)
+          n.flipped += static_cast<uint64_t>(channel->apply(
+              {noise_seed, f->episode, f->step, static_cast<uint32_t>(id), static_cast<uint32_t>(c)},
+              noisy[static_cast<size_t>(c)]));
+        ++n.frames;
+        n.bits += static_cast<uint64_t>(f->copies) * static_cast<uint64_t>(f->bit_length);
+        pack_copies(noisy.data(), f->copies, out);
+        out.episode = f->episode;
+        out.step = f->step;
+        out.sender = f->sender;
+        out.receiver = static_cast<uint16_t>(id);
+        rx[static_cast<size_t>(id - 1)].write(out);
+      }
+    } else if (auto* cc = std::get_if<wire::ChannelControl>(&event)) {
+      if (have_command && cc->sequence == last_sequence) continue;  // the same command again
+      have_command = true;
+      last_sequence = cc->sequence;
+      if (cc->model != "bsc" || !(cc->p >= 0 && cc->p <= 0.5)) {
+        node::log("refused channel control %u: model '%s' p %g (only bsc with p in [0, 0.5])", cc->sequence,
+                  cc->model.c_str(), cc->p);
+        continue;
+      }
+      channel = std::make_unique<BinarySymmetricChannel>(cc->p);
+      noise_seed = cc->seed;
+      channel_changed = true;
+      node::log("channel control %u: %s, noise seed %llu, after episode %u step %u", cc->sequence,
+                channel->describe().c_str(), static_cast<unsigned long long>(noise_seed), last_episode, last_step);
+    } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
+      if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) break;
+    }
+    if (std::chrono::steady_clock::now() - last_stats >= stats_every) {
+      last_stats = std::chrono::steady_clock::now();
+      for (int id = 1; id <= scouts; ++id) {
+        const PerScout& n = counts[static_cast<size_t>(id - 1)];
+        stats.write({static_cast<uint16_t>(id), n.frames, n.bits, n.flipped, channel->describe()});
+      }
+    }
+  }
+  for (int id = 1; id <= scouts; ++id) {
+    const PerScout& n = counts[static_cast<size_t>(id - 1)];
+    node::log("scout %d: %llu frames, %llu of %llu bits flipped", id, static_cast<unsigned long long>(n.frames),
+              static_cast<unsigned long long>(n.flipped), static_cast<unsigned long long>(n.bits));
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return gs::cli::main_guard("gs-channel-proxy", argc, argv, run); }

@@ -1,0 +1,199 @@
+// gs-env-server: owns the world and runs the episodes in lockstep. Each step it
+// publishes the state (to the guide only), waits for every scout's action (a
+// missing one becomes STAY, and is counted), and steps the world. It records every
+// episode and writes the results table at the end.
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "cli/main_guard.h"
+#include "gs/base/atomic_file.h"
+#include "gs/base/rng.h"
+#include "gs/world/world.h"
+#include "node.h"
+
+namespace {
+
+using namespace gs;
+using Clock = std::chrono::steady_clock;
+
+struct EpisodeRecord {
+  uint32_t episode = 0;
+  int steps = 0;
+  bool capped = false;
+  long team_return = 0;
+  int missed = 0;
+};
+
+std::string results_json(const node::Options& o, const std::string& vendor, const std::vector<EpisodeRecord>& runs,
+                         double seconds) {
+  std::vector<int> steps;
+  long total = 0;
+  int capped = 0, missed = 0;
+  for (const auto& r : runs) {
+    steps.push_back(r.steps);
+    total += r.steps;
+    capped += r.capped;
+    missed += r.missed;
+  }
+  double mean = 0, ci = 0;
+  mean_ci95(steps, mean, ci);
+  std::ostringstream j;
+  j << "{\n  \"scenario\": \"" << scenario_name(o.config.world.scenario) << "\",\n  \"mode\": \"" << mode_name(o.mode)
+    << "\",\n  \"p\": " << o.p << ",\n  \"dds\": \"" << vendor << "\",\n  \"seed\": " << o.seed
+    << ",\n  \"episodes\": " << runs.size() << ",\n  \"mean_steps\": " << mean << ",\n  \"ci95\": " << ci
+    << ",\n  \"capped\": " << capped << ",\n  \"missed_actions\": " << missed << ",\n  \"steps\": " << total
+    << ",\n  \"seconds\": " << seconds << ",\n  \"steps_per_second\": " << (seconds > 0 ? static_cast<double>(total) / seconds : 0)
+    << ",\n  \"episode_steps\": [";
+  for (size_t i = 0; i < steps.size(); ++i) j << (i ? "," : "") << steps[i];
+  j << "]\n}\n";
+  return j.str();
+}
+
+int run(int argc, char** argv) {
+  const cli::Args args(argc, argv, 1, node::option_names({"episodes", "max-steps", "step-timeout-ms", "results"}), {});
+  const node::Options o = node::parse_options(args);
+  const long episodes = args.integer("episodes", 100, 1, 100000000);
+  const int max_steps = static_cast<int>(args.integer("max-steps", 5000, 1, 100000000));
+  const auto step_timeout = std::chrono::milliseconds(args.integer("step-timeout-ms", 2000, 1, 600000));
+  const auto results_path = args.value("results");
+  node::init_log("gs-env-server");
+  node::Inbox inbox;
+  node::handle_termination([&] { inbox.close(); });
+  auto dds = transport::open_participant(o.vendor, o.domain);
+  node::log("vendor %s, domain %d, config %s, mode %s, p %g, seed %llu, %ld episodes", dds->vendor(), o.domain,
+            o.config.source.c_str(), mode_name(o.mode), o.p, static_cast<unsigned long long>(o.seed), episodes);
+
+  const int scouts = o.config.world.scouts;
+  World world(o.config.world);
+  auto state = dds->writer<wire::WorldState>(topics::kWorldState, topics::data_qos());
+  auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
+  auto actions = inbox.subscribe<wire::ScoutAction>(*dds, topics::kScoutAction, topics::data_qos());
+  auto controls = inbox.subscribe<wire::EpisodeControl>(*dds, topics::kEpisodeControl, topics::control_qos());
+
+  // Start only when every process says it is matched at its end, and we at ours.
+  std::set<uint16_t> ready;
+  const std::set<uint16_t> expected = [&] {
+    std::set<uint16_t> roles{node::kRoleGuide, node::kRoleProxy};
+    for (int i = 1; i <= scouts; ++i) roles.insert(static_cast<uint16_t>(i));
+    return roles;
+  }();
+  auto drain = [&] {
+    node::Event e;
+    while (inbox.pop(e, Clock::now()))
+      if (auto* c = std::get_if<wire::EpisodeControl>(&e); c && c->kind == static_cast<uint8_t>(wire::ControlKind::Ready))
+        ready.insert(c->sender);
+  };
+  const bool all_ready = node::wait_until(
+      [&] {
+        drain();
+        return ready == expected && state.matched() >= 1 && actions->matched() >= scouts &&
+               control.matched() >= scouts + 2;
+      },
+      [&] {
+        std::string missing;
+        for (uint16_t r : expected)
+          if (!ready.count(r))
+            missing += (missing.empty() ? "" : ", ") +
+                       (r == node::kRoleGuide ? std::string("guide") : r == node::kRoleProxy ? std::string("proxy")
+                                                                                              : "scout " + std::to_string(r));
+        return "ready: " + (missing.empty() ? std::string("all") : "not yet " + missing);
+      },
+      std::chrono::seconds(60), inbox);
+  if (!all_ready) {
+    node::log(inbox.closed() ? "stopped before the run started" : "gave up: not every process became ready in 60 s");
+    return inbox.closed() ? 130 : 3;
+  }
+  node::log("all %zu processes ready; running", expected.size());
+
+  std::vector<EpisodeRecord> runs;
+  std::vector<Action> chosen(static_cast<size_t>(scouts));
+  std::vector<uint8_t> have(static_cast<size_t>(scouts));
+  Fields fields;
+  const auto start = Clock::now();
+  auto last_progress = start;
+  long total_steps = 0;
+  for (long e = 0; e < episodes && !inbox.closed(); ++e) {
+    const auto ep = static_cast<uint32_t>(e);
+    wire::EpisodeControl begin;
+    begin.kind = static_cast<uint8_t>(wire::ControlKind::Start);
+    begin.sender = node::kRoleEnvServer;
+    begin.episode = ep;
+    begin.seed = o.seed;
+    control.write(begin);
+    world.reset(episode_seed(SeedStream::Eval, o.seed, static_cast<uint64_t>(e)));
+    EpisodeRecord rec;
+    rec.episode = ep;
+    int reward = 0;
+    for (int t = 0; t < max_steps && !inbox.closed(); ++t) {
+      world.observe(fields);
+      state.write({ep, static_cast<uint32_t>(t), reward, std::vector<uint8_t>(fields.begin(), fields.end())});
+      std::fill(have.begin(), have.end(), 0);
+      std::fill(chosen.begin(), chosen.end(), Action::Stay);
+      int got = 0;
+      const auto deadline = Clock::now() + step_timeout;
+      while (got < scouts) {
+        node::Event event;
+        if (!inbox.pop(event, deadline)) break;
+        const auto* a = std::get_if<wire::ScoutAction>(&event);
+        if (!a || a->episode != ep || a->step != static_cast<uint32_t>(t)) continue;  // stale or not an action
+        if (a->scout < 1 || a->scout > scouts || a->action >= kActionCount) {
+          node::log("dropped %s: scout %u action %u out of range", topics::kScoutAction.c_str(), a->scout, a->action);
+          continue;
+        }
+        const auto i = static_cast<size_t>(a->scout - 1);
+        if (have[i]) continue;
+        have[i] = 1;
+        chosen[i] = action_from_index(a->action);
+        ++got;
+      }
+      if (got < scouts) {
+        for (int i = 0; i < scouts; ++i)
+          if (!have[static_cast<size_t>(i)])
+            node::log("episode %u step %d: no action from scout %d in %lld ms; it stays", ep, t, i + 1,
+                      static_cast<long long>(step_timeout.count()));
+        rec.missed += scouts - got;
+      }
+      const StepOutcome out = world.step(chosen);
+      reward = out.reward;
+      rec.team_return += out.reward;
+      rec.steps = t + 1;
+      if (out.done) break;
+    }
+    rec.capped = !world.done();
+    total_steps += rec.steps;
+    wire::EpisodeControl end = begin;
+    end.kind = static_cast<uint8_t>(wire::ControlKind::End);
+    end.steps = static_cast<uint32_t>(rec.steps);
+    end.capped = rec.capped;
+    end.team_return = rec.team_return;
+    end.missed_actions = static_cast<uint32_t>(rec.missed);
+    control.write(end);
+    runs.push_back(rec);
+    if (Clock::now() - last_progress > std::chrono::seconds(2) || e + 1 == episodes) {
+      last_progress = Clock::now();
+      const double s = std::chrono::duration<double>(last_progress - start).count();
+      node::log("episode %ld/%ld, %.0f steps/s, ETA %.0f s", e + 1, episodes, static_cast<double>(total_steps) / s,
+                s / static_cast<double>(e + 1) * static_cast<double>(episodes - e - 1));
+    }
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  wire::EpisodeControl bye;
+  bye.kind = static_cast<uint8_t>(wire::ControlKind::Shutdown);
+  bye.sender = node::kRoleEnvServer;
+  control.write(bye);
+  const std::string json = results_json(o, dds->vendor(), runs, seconds);
+  if (results_path) write_file_atomic(*results_path, json);
+  std::vector<int> steps;
+  for (const auto& r : runs) steps.push_back(r.steps);
+  double mean = 0, ci = 0;
+  mean_ci95(steps, mean, ci);
+  node::log("done: %zu episodes, mean steps %.3f ± %.3f, %.0f steps/s", runs.size(), mean, ci, static_cast<double>(total_steps) / seconds);
+  // Give reliable writers a moment to deliver SHUTDOWN before the participant goes.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  return inbox.closed() && static_cast<long>(runs.size()) < episodes ? 130 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return gs::cli::main_guard("gs-env-server", argc, argv, run); }

@@ -1,0 +1,121 @@
+// gs-guide: the guide as a process. It reads the world state, frames it, and sends
+// V copies on the link's transmit topic, its only output. Before each frame it
+// collects every scout's copy-adjust signal for the frame before, so V changes at
+// the same step as in one process.
+#include <map>
+#include <optional>
+
+#include "cli/main_guard.h"
+#include "gs/guide/guide.h"
+#include "gs/link/vote.h"
+#include "link_wire.h"
+#include "node.h"
+
+namespace {
+
+using namespace gs;
+using Clock = std::chrono::steady_clock;
+
+struct Step {
+  uint32_t episode = 0, step = 0;
+  bool operator<(const Step& o) const { return episode != o.episode ? episode < o.episode : step < o.step; }
+  bool operator==(const Step& o) const { return episode == o.episode && step == o.step; }
+};
+
+int run(int argc, char** argv) {
+  const cli::Args args(argc, argv, 1, node::option_names({"adjust-timeout-ms"}), {});
+  const node::Options o = node::parse_options(args);
+  const auto adjust_timeout = std::chrono::milliseconds(args.integer("adjust-timeout-ms", 1000, 1, 600000));
+  node::init_log("gs-guide");
+  node::Inbox inbox;
+  node::handle_termination([&] { inbox.close(); });
+  auto dds = transport::open_participant(o.vendor, o.domain);
+  node::log("vendor %s, domain %d, config %s, mode %s", dds->vendor(), o.domain, o.config.source.c_str(),
+            mode_name(o.mode));
+
+  const int scouts = o.config.world.scouts;
+  ModeLink link = link_for_mode(o.mode, o.config.world, o.config.link, o.p);
+  Guide guide(link.scout.layout, link.copies->clone());
+
+  auto tx = dds->writer<wire::LinkFrame>(topics::kLinkTx, topics::data_qos());
+  auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
+  auto states = inbox.subscribe<wire::WorldState>(*dds, topics::kWorldState, topics::data_qos());
+  auto adjusts = inbox.subscribe<wire::CopyAdjust>(*dds, topics::kCopyAdjust, topics::data_qos());
+  auto controls = inbox.subscribe<wire::EpisodeControl>(*dds, topics::kEpisodeControl, topics::control_qos());
+  const bool matched = node::wait_until(
+      [&] { return tx.matched() >= 1 && states->matched() >= 1 && adjusts->matched() >= scouts && controls->matched() >= 1; },
+      [&] {
+        return "proxy " + std::to_string(tx.matched()) + "/1, env server " + std::to_string(states->matched()) +
+               "/1, scouts " + std::to_string(adjusts->matched()) + "/" + std::to_string(scouts);
+      },
+      std::chrono::seconds(60), inbox);
+  if (!matched) return inbox.closed() ? 0 : 3;
+  control.write(node::ready(node::kRoleGuide));
+  node::log("ready");
+
+  std::optional<Step> last_sent;           // the frame whose adjust signals we await
+  std::map<Step, int> adjust_count;        // signals received per frame
+  std::optional<wire::WorldState> pending;  // a state waiting for those signals
+  Clock::time_point pending_since;
+  std::vector<BitFrame> copies(kMaxCopies);
+  wire::LinkFrame frame;
+  Fields fields;
+  long frames_sent = 0;
+
+  auto send = [&](const wire::WorldState& s) {
+    fields.assign(s.fields.begin(), s.fields.end());
+    if (static_cast<int>(fields.size()) != link.scout.layout.fields) {
+      node::log("dropped %s: field count %zu, expected %d", topics::kWorldState.c_str(), fields.size(),
+                link.scout.layout.fields);
+      return;
+    }
+    const BitFrame& f = guide.frame(fields, s.reward);
+    const int v = guide.copies();
+    for (int c = 0; c < v; ++c) copies[static_cast<size_t>(c)] = f;
+    pack_copies(copies.data(), v, frame);
+    frame.episode = s.episode;
+    frame.step = s.step;
+    frame.sender = 0;
+    frame.receiver = 0;
+    tx.write(frame);
+    last_sent = Step{s.episode, s.step};
+    ++frames_sent;
+  };
+  auto try_send = [&](bool timed_out) {
+    if (!pending) return;
+    const int got = last_sent ? adjust_count[*last_sent] : scouts;
+    if (got < scouts && !timed_out) return;
+    if (got < scouts)
+      node::log("episode %u step %u: %d of %d copy-adjust signals after %lld ms; sending", pending->episode,
+                pending->step, got, scouts, static_cast<long long>(adjust_timeout.count()));
+    if (last_sent) adjust_count.erase(*last_sent);
+    send(*pending);
+    pending.reset();
+  };
+
+  for (;;) {
+    node::Event event;
+    const auto deadline = pending ? pending_since + adjust_timeout : Clock::now() + std::chrono::seconds(1);
+    if (!inbox.pop(event, deadline)) {
+      if (inbox.closed()) break;
+      try_send(true);
+      continue;
+    }
+    if (auto* s = std::get_if<wire::WorldState>(&event)) {
+      pending = *s;
+      pending_since = Clock::now();
+    } else if (auto* a = std::get_if<wire::CopyAdjust>(&event)) {
+      if (a->copies > 0) guide.on_adjust(a->copies);
+      ++adjust_count[Step{a->episode, a->step}];
+    } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
+      if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) break;
+    }
+    try_send(false);
+  }
+  node::log("stopped after %ld frames", frames_sent);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return gs::cli::main_guard("gs-guide", argc, argv, run); }

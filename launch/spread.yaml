@@ -1,0 +1,7 @@
+# launch/run's defaults for Spread; every key can be overridden on the command line.
+config: ../models/spread/config.yaml  # the world, link and model (relative to this file)
+mode: crc          # norm | noised | crc | checksum | random (gs-eval's modes)
+episodes: 10
+p: 0.1             # the channel proxy's bit-flip probability at start (gsctl noise changes it)
+dds: cyclonedds    # fastdds | cyclonedds | mixed (vendors alternate across processes)
+domain: 0

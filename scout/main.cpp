@@ -1,0 +1,123 @@
+// gs-scout --id N: one scout as a process. Its only inputs are the frames on its
+// receive topic (what crossed the channel), episode start/end, and its own
+// actions: it holds a gs::Scout, which cannot see the world by construction.
+#include <deque>
+#include <optional>
+
+#include "cli/main_guard.h"
+#include "gs/scout/scout.h"
+#include "link_wire.h"
+#include "node.h"
+
+namespace {
+
+using namespace gs;
+
+std::unique_ptr<Policy> make_policy(const node::Options& o, int index, const std::string& model_dir) {
+  if (o.mode == EvalMode::Random) return std::make_unique<RandomPolicy>(o.seed, index);
+  // The same network as gs-eval's scout `index`, loaded from the same file.
+  const std::string path = scout_model_path(model_dir, index);
+  auto net = std::make_shared<const QNetwork>(QNetwork::from_tensors(read_tensor_file(path), path));
+  return std::make_unique<GreedyPolicy>(net, true, o.seed, index);
+}
+
+int run(int argc, char** argv) {
+  const cli::Args args(argc, argv, 1, node::option_names({"id", "stats-ms"}), {});
+  const node::Options o = node::parse_options(args);
+  const int scouts = o.config.world.scouts;
+  const int id = static_cast<int>(args.integer("id", 0, 1, scouts));
+  if (!args.value("id")) throw cli::UsageError("--id is required (1 to " + std::to_string(scouts) + ")");
+  const auto stats_every = std::chrono::milliseconds(args.integer("stats-ms", 500, 10, 600000));
+  const int index = id - 1;
+  node::init_log("gs-scout-" + std::to_string(id));
+  node::Inbox inbox;
+  node::handle_termination([&] { inbox.close(); });
+  auto dds = transport::open_participant(o.vendor, o.domain);
+  node::log("vendor %s, domain %d, config %s, mode %s, model %s", dds->vendor(), o.domain, o.config.source.c_str(),
+            mode_name(o.mode), o.config.model_dir.c_str());
+
+  ModeLink link = link_for_mode(o.mode, o.config.world, o.config.link, o.p);
+  Scout scout(o.config.world, index, link.scout, link.copies->clone(), make_policy(o, index, o.config.model_dir));
+
+  auto actions = dds->writer<wire::ScoutAction>(topics::kScoutAction, topics::data_qos());
+  auto adjusts = dds->writer<wire::CopyAdjust>(topics::kCopyAdjust, topics::data_qos());
+  auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
+  auto stats = dds->writer<wire::ScoutStats>(topics::kScoutStats, topics::stats_qos());
+  auto frames = inbox.subscribe<wire::LinkFrame>(*dds, topics::link_rx(id), topics::data_qos());
+  auto controls = inbox.subscribe<wire::EpisodeControl>(*dds, topics::kEpisodeControl, topics::control_qos());
+  const bool matched = node::wait_until(
+      [&] { return actions.matched() >= 1 && adjusts.matched() >= 1 && frames->matched() >= 1 && controls->matched() >= 1; },
+      [&] {
+        return "env server " + std::to_string(actions.matched()) + "/1, guide " + std::to_string(adjusts.matched()) +
+               "/1, proxy " + std::to_string(frames->matched()) + "/1";
+      },
+      std::chrono::seconds(60), inbox);
+  if (!matched) return inbox.closed() ? 0 : 3;
+  control.write(node::ready(static_cast<uint16_t>(id)));
+  node::log("ready");
+
+  std::optional<uint32_t> episode;  // the episode in progress
+  std::deque<wire::LinkFrame> early;  // frames that came before their episode's START
+  std::vector<BitFrame> copies;
+  long dropped = 0;
+  auto act_on = [&](const wire::LinkFrame& f) {
+    const std::string bad = unpack_copies(f, link.scout.layout.frame_bits(), copies);
+    if (!bad.empty()) {
+      ++dropped;
+      node::log("dropped a frame on %s: %s", topics::link_rx(id).c_str(), bad.c_str());
+      return;
+    }
+    // Another scout's broadcast shows as a new V in the frame: adopt it.
+    if (f.copies != scout.copies()) scout.on_adjust(f.copies);
+    const Action a = scout.act(copies.data(), f.copies);
+    adjusts.write({f.episode, f.step, static_cast<uint16_t>(id), scout.last_message().verdict != Verdict::Failed,
+                   static_cast<uint8_t>(scout.pending_adjust())});
+    actions.write({f.episode, f.step, static_cast<uint16_t>(id), static_cast<uint8_t>(action_index(a))});
+  };
+  auto last_stats = std::chrono::steady_clock::now();
+  for (;;) {
+    node::Event event;
+    if (!inbox.pop(event, std::chrono::steady_clock::now() + stats_every)) {
+      if (inbox.closed()) break;
+    } else if (auto* f = std::get_if<wire::LinkFrame>(&event)) {
+      if (!episode || f->episode != *episode) {
+        // A frame may overtake its episode's START (they come by different paths):
+        // keep it for then. One of a finished episode is stale.
+        if ((!episode || f->episode > *episode) && early.size() < 64) early.push_back(*f);
+        else ++dropped;
+        continue;
+      }
+      act_on(*f);
+    } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
+      const auto kind = static_cast<wire::ControlKind>(c->kind);
+      if (kind == wire::ControlKind::Start) {
+        if (c->seed != o.seed)
+          node::log("warning: the env server runs seed %llu, this scout %llu: runs will differ from gs-eval",
+                    static_cast<unsigned long long>(c->seed), static_cast<unsigned long long>(o.seed));
+        episode = c->episode;
+        scout.begin_episode(c->episode);
+        std::deque<wire::LinkFrame> waiting;
+        waiting.swap(early);
+        for (const auto& held : waiting)
+          if (held.episode == *episode) act_on(held);
+      } else if (kind == wire::ControlKind::End) {
+        episode.reset();
+      } else if (kind == wire::ControlKind::Shutdown) {
+        break;
+      }
+    }
+    if (std::chrono::steady_clock::now() - last_stats >= stats_every) {
+      last_stats = std::chrono::steady_clock::now();
+      const ScoutCounters& n = scout.counters();
+      stats.write({static_cast<uint16_t>(id), static_cast<uint64_t>(n.frames), static_cast<uint64_t>(n.failures),
+                   static_cast<uint8_t>(scout.copies())});
+    }
+  }
+  node::log("stopped: %ld frames voted, %ld failed the check, %ld dropped", scout.counters().frames,
+            scout.counters().failures, dropped);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return gs::cli::main_guard("gs-scout", argc, argv, run); }

@@ -1,0 +1,88 @@
+#!/usr/bin/python3
+"""Integration test: `gsctl noise` changes the channel of a running system.
+
+Starts the whole system (launch/run, many episodes, p = 0), then steps the noise
+0 -> 0.3 -> 0 with gsctl noise, and checks with gsctl stats that the measured bit
+error rate and the scouts' check failures follow: none at 0, about 0.3 of the bits
+and most frames failing at 0.3, and no new flips once back at 0.
+
+usage: noise_at_runtime_test.py BIN_DIR DOMAIN VENDOR
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+bin_dir, domain, vendor = sys.argv[1], sys.argv[2], sys.argv[3]
+gsctl = os.path.join(bin_dir, "gsctl")
+env = dict(os.environ)
+env["CYCLONEDDS_URI"] = "file://" + os.path.join(ROOT, "launch", "dds", "cyclone_lo.xml")
+env["FASTRTPS_DEFAULT_PROFILES_FILE"] = os.path.join(ROOT, "launch", "dds", "fastdds_lo.xml")
+
+
+def stats():
+    """{scout: {bits, flipped, voted, failed}} (cumulative) from gsctl stats."""
+    out = subprocess.run([gsctl, "stats", "--domain", domain, "--dds", vendor, "--listen-ms", "1200"],
+                         env=env, capture_output=True, text=True, timeout=30)
+    assert out.returncode == 0, out.stderr
+    rows = {}
+    for line in out.stdout.splitlines()[1:]:
+        f = line.split()
+        # scout channel frames bits flipped BER voted failed failed% V
+        rows[int(f[0])] = {"bits": int(f[3]), "flipped": int(f[4]), "voted": int(f[6]), "failed": int(f[7])}
+    return rows, out.stdout
+
+
+def noise(p):
+    out = subprocess.run([gsctl, "noise", "--p", str(p), "--domain", domain, "--dds", vendor],
+                         env=env, capture_output=True, text=True, timeout=30)
+    assert out.returncode == 0, out.stderr
+    print(out.stdout.strip())
+
+
+run_dir = tempfile.mkdtemp(prefix="gs-noise-")
+system = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", "100000", "--p", "0", "--mode", "crc",
+                           "--dds", vendor, "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+try:
+    time.sleep(4)  # discovery and the first episodes
+    base, text = stats()
+    print(text)
+    assert base and all(r["flipped"] == 0 and r["failed"] == 0 for r in base.values()), "bits flipped at p = 0"
+
+    noise(0.3)
+    time.sleep(2)
+    a, _ = stats()
+    time.sleep(1.5)
+    b, text = stats()
+    print(text)
+    for s in b:
+        bits = b[s]["bits"] - a[s]["bits"]
+        flipped = b[s]["flipped"] - a[s]["flipped"]
+        rate = flipped / bits
+        assert bits > 10000 and 0.27 < rate < 0.33, f"scout {s}: bit error rate {rate:.3f} over {bits} bits at p = 0.3"
+        voted, failed = b[s]["voted"] - a[s]["voted"], b[s]["failed"] - a[s]["failed"]
+        assert voted > 0 and failed > 0.5 * voted, f"scout {s}: {failed} of {voted} frames failed the CRC at p = 0.3"
+    log = open(os.path.join(run_dir, "channel_proxy.log")).read()
+    assert re.search(r"channel bsc\(p=0\.3\) in force from episode \d+ step \d+", log), "the proxy did not log the switch"
+
+    noise(0)
+    time.sleep(1.5)
+    c, _ = stats()
+    time.sleep(1.5)
+    d, text = stats()
+    print(text)
+    for s in d:
+        assert d[s]["bits"] > c[s]["bits"], "no traffic after switching back"
+        assert d[s]["flipped"] == c[s]["flipped"], "bits still flipping at p = 0"
+        assert d[s]["failed"] == c[s]["failed"], "frames still failing the CRC at p = 0"
+    print("noise at runtime: OK")
+finally:
+    system.terminate()
+    try:
+        system.wait(20)
+    except subprocess.TimeoutExpired:
+        system.kill()
+    print(system.stdout.read()[-2000:])

@@ -1,0 +1,174 @@
+// to_yaml(config) parses back to the same config, field for field.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "gs/config/config.h"
+
+namespace {
+
+using gs::Config;
+
+// Every field parse_config sets, but source and model_dir (which come from the file's name).
+void expect_same(const Config& a, const Config& b) {
+  EXPECT_EQ(a.world.scenario, b.world.scenario);
+  EXPECT_EQ(a.world.grid, b.world.grid);
+  EXPECT_EQ(a.world.scouts, b.world.scouts);
+  EXPECT_EQ(a.world.items, b.world.items);
+  EXPECT_EQ(a.world.rewards.step, b.world.rewards.step);
+  EXPECT_EQ(a.world.rewards.treat, b.world.rewards.treat);
+  EXPECT_EQ(a.world.rewards.remaining, b.world.rewards.remaining);
+  EXPECT_EQ(a.world.rewards.collision, b.world.rewards.collision);
+  EXPECT_EQ(a.world.rewards.distance, b.world.rewards.distance);
+  EXPECT_EQ(a.world.rewards.done, b.world.rewards.done);
+
+  EXPECT_EQ(a.link.check, b.link.check);
+  EXPECT_EQ(a.link.adaptive, b.link.adaptive);
+  if (!a.link.adaptive) {  // `copies:` holds either "adaptive" or the fixed count
+    EXPECT_EQ(a.link.fixed_copies, b.link.fixed_copies);
+  }
+  EXPECT_EQ(a.link.adaptive_params.start, b.link.adaptive_params.start);
+  EXPECT_EQ(a.link.adaptive_params.step, b.link.adaptive_params.step);
+  EXPECT_EQ(a.link.adaptive_params.cap, b.link.adaptive_params.cap);
+  EXPECT_EQ(a.link.adaptive_params.min_frames, b.link.adaptive_params.min_frames);
+  EXPECT_EQ(a.link.adaptive_params.threshold, b.link.adaptive_params.threshold);
+  EXPECT_EQ(a.link.recoverer.enabled, b.link.recoverer.enabled);
+  EXPECT_EQ(a.link.recoverer.history, b.link.recoverer.history);
+  EXPECT_EQ(a.link.recoverer.valid_weight, b.link.recoverer.valid_weight);
+
+  EXPECT_EQ(a.channel.model, b.channel.model);
+  EXPECT_EQ(a.channel.p, b.channel.p);
+
+  EXPECT_EQ(a.seeds.train, b.seeds.train);
+  EXPECT_EQ(a.seeds.eval, b.seeds.eval);
+  EXPECT_EQ(a.seeds.noise, b.seeds.noise);
+
+  const gs::TrainSpec &t = a.train, &u = b.train;
+  EXPECT_EQ(t.episodes, u.episodes);
+  EXPECT_EQ(t.max_steps, u.max_steps);
+  EXPECT_EQ(t.threads, u.threads);
+  EXPECT_EQ(t.epsilon_start, u.epsilon_start);
+  EXPECT_EQ(t.epsilon_end, u.epsilon_end);
+  EXPECT_EQ(t.epsilon_decay, u.epsilon_decay);
+  EXPECT_EQ(t.dqn.hidden, u.dqn.hidden);
+  EXPECT_EQ(t.dqn.lr, u.dqn.lr);
+  EXPECT_EQ(t.dqn.batch, u.dqn.batch);
+  EXPECT_EQ(t.dqn.gamma, u.dqn.gamma);
+  EXPECT_EQ(t.dqn.tau, u.dqn.tau);
+  EXPECT_EQ(t.dqn.replay, u.dqn.replay);
+  EXPECT_EQ(t.dqn.grad_clip, u.dqn.grad_clip);
+  EXPECT_EQ(t.dqn.input_scale, u.dqn.input_scale);
+  EXPECT_EQ(t.dqn.reward_scale, u.dqn.reward_scale);
+}
+
+Config round_trip(const Config& config) {
+  const std::string yaml = to_yaml(config);
+  SCOPED_TRACE(yaml);
+  return gs::parse_config(yaml, "some/folder/config.yaml");
+}
+
+TEST(ConfigYaml, ShippedConfigsRoundTrip) {
+  for (const char* file : {"/configs/finding_treat.yaml", "/configs/spread.yaml", "/models/finding_treat/config.yaml",
+                           "/models/spread/config.yaml"}) {
+    SCOPED_TRACE(file);
+    const Config original = gs::load_config(GS_SOURCE_DIR + std::string(file));
+    expect_same(original, round_trip(original));
+  }
+}
+
+// Every field away from its default; doubles that need all 17 digits.
+Config everything_changed() {
+  Config c;
+  c.world = gs::WorldSpec::spread();
+  c.world.grid = 6;
+  c.world.scouts = 3;
+  c.world.items = 4;
+  c.world.rewards = {-3, 7, -5, -4, -2.5, 250};
+  c.link.check = gs::Check::SumComplement;
+  c.link.adaptive = false;
+  c.link.fixed_copies = 7;
+  c.link.adaptive_params = {3, 4, 21, 9, 2.0 / 3.0};
+  c.link.recoverer = {false, 11, 5};
+  c.channel.p = 0.1 + 0.2;  // 0.30000000000000004
+  c.seeds = {std::numeric_limits<uint64_t>::max(), 9007199254740993ULL, 42};
+  c.train.episodes = 1000000000L;  // the loader's maximum
+  c.train.max_steps = 777;
+  c.train.threads = 3;
+  c.train.epsilon_start = 1.0;
+  c.train.epsilon_end = 1e-7;
+  c.train.epsilon_decay = 12345.678;
+  c.train.dqn.hidden = {256, 64, 32, 7};
+  c.train.dqn.lr = 1.0 / 3e4;
+  c.train.dqn.batch = 256;
+  c.train.dqn.gamma = 0.999;
+  c.train.dqn.tau = 5e-4;
+  c.train.dqn.replay = 123457;
+  c.train.dqn.grad_clip = 0.1;
+  c.train.dqn.input_scale = 1.0 / 7.0;
+  c.train.dqn.reward_scale = 0.01;
+  return c;
+}
+
+TEST(ConfigYaml, EveryFieldChangedRoundTrips) {
+  const Config c = everything_changed();
+  expect_same(c, round_trip(c));
+}
+
+TEST(ConfigYaml, AdaptiveCopiesRoundTrip) {
+  Config c = everything_changed();
+  c.link.adaptive = true;
+  const Config back = round_trip(c);
+  EXPECT_TRUE(back.link.adaptive);
+  expect_same(c, back);
+}
+
+TEST(ConfigYaml, HasNoModelKeySoTheFilesFolderIsTheModel) {
+  const Config c = gs::load_config(GS_SOURCE_DIR "/models/finding_treat/config.yaml");
+  const std::string yaml = to_yaml(c);
+  EXPECT_EQ(yaml.find("\nmodel:"), std::string::npos) << yaml;  // channel's "  model: bsc" is indented
+  EXPECT_EQ(gs::parse_config(yaml, "/tmp/run7/config.yaml").model_dir, "/tmp/run7");
+}
+
+// The keys the loader knows in one section, read from its "unknown key" message, are
+// all in to_yaml's text: a key added to config.cpp but not to to_yaml fails here.
+TEST(ConfigYaml, WritesEveryKeyTheLoaderReads) {
+  const std::string yaml = to_yaml(gs::load_config(GS_SOURCE_DIR "/models/finding_treat/config.yaml"));
+  const struct {
+    const char* header;  // the section's line in to_yaml's text; "" for the top level
+    const char* indent;  // of its keys
+  } sections[] = {{"", ""},           {"rewards:\n", "  "},       {"link:\n", "  "},  {"  adaptive:\n", "    "},
+                  {"  recoverer:\n", "    "}, {"channel:\n", "  "}, {"seeds:\n", "  "}, {"train:\n", "  "},
+                  {"  epsilon:\n", "    "}};
+  for (const auto& section : sections) {
+    SCOPED_TRACE(section.header);
+    std::string with_unknown = yaml;
+    const std::string unknown = section.indent + std::string("zz_unknown: 1\n");
+    if (*section.header == 0) {
+      with_unknown += unknown;
+    } else {
+      const size_t at = with_unknown.find(std::string("\n") + section.header);
+      ASSERT_NE(at, std::string::npos);
+      with_unknown.insert(at + 1 + std::string(section.header).size(), unknown);
+    }
+    std::string message;
+    try {
+      gs::parse_config(with_unknown, "cfg.yaml");
+    } catch (const gs::ConfigError& error) {
+      message = error.message();
+    }
+    const std::string expected = "(expected one of: ";
+    const size_t list = message.find(expected);
+    ASSERT_NE(list, std::string::npos) << message;
+    std::stringstream keys(message.substr(list + expected.size(), message.size() - list - expected.size() - 1));
+    for (std::string key; std::getline(keys, key, ',');) {
+      key.erase(0, key.find_first_not_of(' '));
+      if (*section.header == 0 && key == "model") continue;  // left out on purpose
+      EXPECT_NE(yaml.find("\n" + std::string(section.indent) + key + ":"), std::string::npos) << key;
+    }
+  }
+}
+
+}  // namespace

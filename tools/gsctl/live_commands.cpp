@@ -1,0 +1,136 @@
+#include "live_commands.h"
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "cli/cli.h"
+#include "gs/link/channel.h"
+#include "gs/transport/participant.h"
+#include "gs/transport/topics.h"
+
+namespace gs {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Target {
+  std::string vendor;
+  int domain = 0;
+};
+
+Target target_from(const cli::Args& args) {
+  Target t;
+  try {
+    t.vendor = transport::choose_vendor(args.value("dds"));
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(e.what());
+  }
+  t.domain = static_cast<int>(args.integer("domain", 0, 0, 232));
+  return t;
+}
+
+template <class Pred>
+bool poll(Pred done, std::chrono::milliseconds timeout) {
+  const auto end = Clock::now() + timeout;
+  while (!done()) {
+    if (Clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+}  // namespace
+
+int noise_command(int argc, char** argv, int first) {
+  const cli::Args args(argc, argv, first, {"p", "model", "seed", "domain", "dds", "timeout-ms"}, {});
+  const Target target = target_from(args);
+  wire::ChannelControl command;
+  command.model = args.value_or("model", "bsc");
+  if (command.model != "bsc") throw cli::UsageError("--model: '" + command.model + "' is not a channel model (bsc)");
+  command.p = args.real("p", 0, 0.0, 0.5);
+  if (!args.value("p")) throw cli::UsageError("--p is required");
+  command.seed = static_cast<uint64_t>(args.integer("seed", 1, 0, INT64_MAX));
+  const auto timeout = std::chrono::milliseconds(args.integer("timeout-ms", 5000, 1, 600000));
+  // Any value unlike the last command's will do; the clock gives one.
+  command.sequence = static_cast<uint32_t>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+  const std::string wanted = BinarySymmetricChannel(command.p).describe();
+
+  auto dds = transport::open_participant(target.vendor, target.domain);
+  auto writer = dds->writer<wire::ChannelControl>(topics::kChannelControl, topics::channel_control_qos());
+  std::mutex mutex;
+  std::string in_force;
+  auto stats = dds->subscribe<wire::ChannelStats>(topics::kChannelStats, topics::stats_qos(),
+                                                  [&](const wire::ChannelStats& s) {
+                                                    std::lock_guard<std::mutex> lock(mutex);
+                                                    in_force = s.model;
+                                                  });
+  if (!poll([&] { return writer.matched() >= 1; }, timeout)) {
+    std::fprintf(stderr, "gsctl noise: no channel proxy on domain %d (%s) within %lld ms\n", target.domain,
+                 target.vendor.c_str(), static_cast<long long>(timeout.count()));
+    return 1;
+  }
+  writer.write(command);
+  // The proxy's statistics name the channel in force: wait until they show ours.
+  const bool confirmed = poll(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return in_force == wanted;
+      },
+      timeout);
+  if (!confirmed) {
+    std::fprintf(stderr, "gsctl noise: sent %s, but the proxy did not report it within %lld ms\n", wanted.c_str(),
+                 static_cast<long long>(timeout.count()));
+    return 1;
+  }
+  std::printf("channel now %s (noise seed %llu)\n", wanted.c_str(), static_cast<unsigned long long>(command.seed));
+  return 0;
+}
+
+int stats_command(int argc, char** argv, int first) {
+  const cli::Args args(argc, argv, first, {"domain", "dds", "listen-ms"}, {});
+  const Target target = target_from(args);
+  const auto listen = std::chrono::milliseconds(args.integer("listen-ms", 1500, 1, 600000));
+  auto dds = transport::open_participant(target.vendor, target.domain);
+  std::mutex mutex;
+  std::map<int, wire::ChannelStats> channel;
+  std::map<int, wire::ScoutStats> scouts;
+  auto a = dds->subscribe<wire::ChannelStats>(topics::kChannelStats, topics::stats_qos(), [&](const wire::ChannelStats& s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    channel[s.scout] = s;
+  });
+  auto b = dds->subscribe<wire::ScoutStats>(topics::kScoutStats, topics::stats_qos(), [&](const wire::ScoutStats& s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    scouts[s.scout] = s;
+  });
+  std::this_thread::sleep_for(listen);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (channel.empty() && scouts.empty()) {
+    std::fprintf(stderr, "gsctl stats: nothing heard on domain %d (%s) in %lld ms\n", target.domain,
+                 target.vendor.c_str(), static_cast<long long>(listen.count()));
+    return 1;
+  }
+  std::printf("%-6s %-16s %10s %12s %12s %10s %10s %10s %8s %4s\n", "scout", "channel", "frames", "bits", "flipped",
+              "BER", "voted", "failed", "failed%", "V");
+  std::map<int, bool> ids;
+  for (const auto& [id, s] : channel) ids[id] = true;
+  for (const auto& [id, s] : scouts) ids[id] = true;
+  for (const auto& [id, unused] : ids) {
+    const auto c = channel.count(id) ? channel[id] : wire::ChannelStats{};
+    const auto s = scouts.count(id) ? scouts[id] : wire::ScoutStats{};
+    const double ber = c.bits ? static_cast<double>(c.flipped) / static_cast<double>(c.bits) : 0;
+    const double fail = s.frames ? static_cast<double>(s.check_failures) / static_cast<double>(s.frames) : 0;
+    std::printf("%-6d %-16s %10llu %12llu %12llu %10.6f %10llu %10llu %7.1f%% %4u\n", id, c.model.c_str(),
+                static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.bits),
+                static_cast<unsigned long long>(c.flipped), ber,
+                static_cast<unsigned long long>(s.frames), static_cast<unsigned long long>(s.check_failures),
+                100 * fail, s.copies);
+  }
+  return 0;
+}
+
+}  // namespace gs

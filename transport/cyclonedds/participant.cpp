@@ -1,0 +1,296 @@
+// The Cyclone DDS 0.10 backend (C API): one participant, a writer per Writer, a
+// reader with an on_data_available listener per Subscription. Types come from idlc
+// (gs_idl_* C structs); gs::wire::* are converted to and from them field by field.
+// CYCLONEDDS_URI is read by the library itself when the domain is first created.
+//
+// Ownership: the Participant, every Writer and every Subscription hold a shared_ptr to
+// one CycloneDomain (the participant and its topics). A Writer or Subscription deletes its
+// own entity; the last owner to go deletes the participant (and with it the topics).
+// So any destruction order is safe, and a Writer outliving its Participant still writes.
+#include <dds/dds.h>
+
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "backends.h"
+#include "guidescout.h"  // idlc's, from idl_cyclonedds/
+#include "seam.h"
+
+namespace gs::transport {
+namespace {
+
+[[noreturn]] void fail(const std::string& what, dds_return_t rc) {
+  throw std::runtime_error("cyclonedds: " + what + ": " + dds_strretcode(rc));
+}
+
+// ---- Conversion. One field list per type, used in both directions: ToVendor copies
+// gs::wire -> gs_idl_* (and rejects what the IDL cannot carry), FromVendor the reverse.
+
+struct ToVendor {
+  const std::string& topic;
+  template <class T> void operator()(const char*, const T& w, T& v) const { v = w; }
+  // The sequence borrows the vector's bytes: the sample lives only for one dds_write.
+  void operator()(const char* field, const std::vector<uint8_t>& w, dds_sequence_uint8& v, size_t bound) const {
+    seam::check_bound(topic, field, w.size(), bound);
+    v._buffer = const_cast<uint8_t*>(w.data());
+    v._length = v._maximum = static_cast<uint32_t>(w.size());
+    v._release = false;
+  }
+  template <size_t N> void operator()(const char* field, const std::string& w, char (&v)[N], size_t bound) const {
+    static_assert(N > 0);
+    seam::check_bound(topic, field, w.size(), bound < N - 1 ? bound : N - 1);
+    std::memcpy(v, w.data(), w.size());
+    v[w.size()] = '\0';
+  }
+};
+
+struct FromVendor {
+  const std::string& topic;
+  template <class T> void operator()(const char*, T& w, const T& v) const { w = v; }
+  void operator()(const char* field, std::vector<uint8_t>& w, const dds_sequence_uint8& v, size_t bound) const {
+    seam::check_bound(topic, field, v._length, bound);
+    w.assign(v._buffer, v._buffer + v._length);
+  }
+  template <size_t N> void operator()(const char* field, std::string& w, const char (&v)[N], size_t bound) const {
+    size_t length = strnlen(v, N);  // N: unterminated, past any bound
+    seam::check_bound(topic, field, length, bound);
+    w.assign(v, length);
+  }
+};
+
+// W is gs::wire::X or const gs::wire::X; the vendor type picks the overload.
+template <class W, class F> void fields(W& w, gs_idl_LinkFrame& v, F&& f) {
+  f("episode", w.episode, v.episode);
+  f("step", w.step, v.step);
+  f("sender", w.sender, v.sender);
+  f("receiver", w.receiver, v.receiver);
+  f("copies", w.copies, v.copies);
+  f("bit_length", w.bit_length, v.bit_length);
+  f("bits", w.bits, v.bits, wire::kMaxFrameBytes);
+}
+template <class W, class F> void fields(W& w, gs_idl_WorldState& v, F&& f) {
+  f("episode", w.episode, v.episode);
+  f("step", w.step, v.step);
+  f("reward", w.reward, v.reward);
+  f("fields", w.fields, v.fields, wire::kMaxFields);
+}
+template <class W, class F> void fields(W& w, gs_idl_ScoutAction& v, F&& f) {
+  f("episode", w.episode, v.episode);
+  f("step", w.step, v.step);
+  f("scout", w.scout, v.scout);
+  f("action", w.action, v.action);
+}
+template <class W, class F> void fields(W& w, gs_idl_CopyAdjust& v, F&& f) {
+  f("episode", w.episode, v.episode);
+  f("step", w.step, v.step);
+  f("scout", w.scout, v.scout);
+  f("check_passed", w.check_passed, v.check_passed);
+  f("copies", w.copies, v.copies);
+}
+template <class W, class F> void fields(W& w, gs_idl_EpisodeControl& v, F&& f) {
+  f("kind", w.kind, v.kind);
+  f("sender", w.sender, v.sender);
+  f("episode", w.episode, v.episode);
+  f("seed", w.seed, v.seed);
+  f("steps", w.steps, v.steps);
+  f("capped", w.capped, v.capped);
+  f("team_return", w.team_return, v.team_return);
+  f("missed_actions", w.missed_actions, v.missed_actions);
+}
+template <class W, class F> void fields(W& w, gs_idl_ChannelControl& v, F&& f) {
+  f("sequence", w.sequence, v.sequence);
+  f("model", w.model, v.model, wire::kMaxModelName);
+  f("p", w.p, v.p);
+  f("seed", w.seed, v.seed);
+}
+template <class W, class F> void fields(W& w, gs_idl_ChannelStats& v, F&& f) {
+  f("scout", w.scout, v.scout);
+  f("frames", w.frames, v.frames);
+  f("bits", w.bits, v.bits);
+  f("flipped", w.flipped, v.flipped);
+  f("model", w.model, v.model, wire::kMaxModelDescription);
+}
+template <class W, class F> void fields(W& w, gs_idl_ScoutStats& v, F&& f) {
+  f("scout", w.scout, v.scout);
+  f("frames", w.frames, v.frames);
+  f("check_failures", w.check_failures, v.check_failures);
+  f("copies", w.copies, v.copies);
+}
+
+// ---- One wire type bound to its generated type and its descriptor (the table of all
+// eight is Cyclone::with_binding, below).
+
+template <class Wire, class Vendor, const dds_topic_descriptor_t* Desc> struct Binding {
+  using wire_t = Wire;
+  using vendor_t = Vendor;
+  static const dds_topic_descriptor_t* descriptor() { return Desc; }
+};
+
+// ---- QoS, set explicitly on writers and readers alike. A transient-local writer
+// keeps `depth` samples for late joiners: Cyclone takes that from durability_service
+// (default KEEP_LAST 1), not from history.
+struct QosDeleter {
+  void operator()(dds_qos_t* q) const { dds_delete_qos(q); }
+};
+using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
+
+QosPtr make_qos(const TopicQos& t) {
+  QosPtr q(dds_create_qos());
+  dds_qset_reliability(q.get(), t.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_SECS(1));
+  dds_qset_durability(q.get(), t.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, t.depth);
+  if (t.transient_local)
+    dds_qset_durability_service(q.get(), 0, DDS_HISTORY_KEEP_LAST, t.depth, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED);
+  return q;
+}
+
+// ---- Entities.
+
+class CycloneDomain {
+ public:
+  explicit CycloneDomain(int domain_id) {
+    participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain_id), nullptr, nullptr);
+    if (participant_ < 0) fail("cannot create a participant on domain " + std::to_string(domain_id), participant_);
+  }
+  ~CycloneDomain() { dds_delete(participant_); }
+  CycloneDomain(const CycloneDomain&) = delete;
+  CycloneDomain& operator=(const CycloneDomain&) = delete;
+
+  dds_entity_t participant() const { return participant_; }
+
+  // The topic `name` of type `desc`, created on first use and shared by the writers
+  // and readers of this participant; kept until the participant goes.
+  dds_entity_t topic(const std::string& name, const dds_topic_descriptor_t* desc) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = topics_.find(name);
+    if (it != topics_.end()) {
+      if (it->second.desc != desc)
+        throw std::invalid_argument("cyclonedds: topic '" + name + "' has type " + it->second.desc->m_typename +
+                                    ", not " + desc->m_typename);
+      return it->second.entity;
+    }
+    dds_entity_t topic = dds_create_topic(participant_, desc, name.c_str(), nullptr, nullptr);
+    if (topic < 0) fail("cannot create topic '" + name + "'", topic);
+    topics_.emplace(name, Topic{topic, desc});
+    return topic;
+  }
+
+ private:
+  struct Topic {
+    dds_entity_t entity;
+    const dds_topic_descriptor_t* desc;
+  };
+  dds_entity_t participant_;
+  std::mutex mutex_;
+  std::map<std::string, Topic> topics_;
+};
+
+template <class B> class CycloneWriter final : public RawWriter {
+ public:
+  CycloneWriter(std::shared_ptr<CycloneDomain> domain, const std::string& topic, const TopicQos& qos)
+      : domain_(std::move(domain)), topic_(topic) {
+    writer_ = dds_create_writer(domain_->participant(), domain_->topic(topic_, B::descriptor()), make_qos(qos).get(),
+                                nullptr);
+    if (writer_ < 0) fail("cannot create a writer on '" + topic_ + "'", writer_);
+  }
+  ~CycloneWriter() override { dds_delete(writer_); }
+
+  void write(const void* sample) override {
+    typename B::vendor_t v{};
+    fields(*static_cast<const typename B::wire_t*>(sample), v, ToVendor{topic_});
+    if (dds_return_t rc = dds_write(writer_, &v); rc < 0) fail("write on '" + topic_ + "'", rc);
+  }
+  int matched() const override {
+    dds_publication_matched_status_t status{};
+    dds_get_publication_matched_status(writer_, &status);
+    return static_cast<int>(status.current_count);
+  }
+
+ private:
+  std::shared_ptr<CycloneDomain> domain_;
+  std::string topic_;
+  dds_entity_t writer_;
+};
+
+template <class B> class CycloneReader final : public Subscription {
+ public:
+  CycloneReader(std::shared_ptr<CycloneDomain> domain, const std::string& topic, const TopicQos& qos,
+                std::function<void(const void*)> on_sample)
+      : domain_(std::move(domain)), topic_(topic), on_sample_(std::move(on_sample)) {
+    dds_entity_t t = domain_->topic(topic_, B::descriptor());
+    dds_listener_t* listener = dds_create_listener(this);
+    dds_lset_data_available(listener, &CycloneReader::on_data_available);
+    reader_ = dds_create_reader(domain_->participant(), t, make_qos(qos).get(), listener);
+    dds_delete_listener(listener);  // the reader keeps a copy
+    if (reader_ < 0) fail("cannot create a reader on '" + topic_ + "'", reader_);
+  }
+  // dds_delete resets the listener and waits for a call in progress: on_sample never
+  // runs after this.
+  ~CycloneReader() override { dds_delete(reader_); }
+
+  int matched() const override {
+    dds_subscription_matched_status_t status{};
+    dds_get_subscription_matched_status(reader_, &status);
+    return static_cast<int>(status.current_count);
+  }
+
+ private:
+  // Takes everything available (the samples are loaned), valid data only.
+  static void on_data_available(dds_entity_t reader, void* arg) {
+    auto* self = static_cast<CycloneReader*>(arg);
+    constexpr size_t kBatch = 16;
+    void* samples[kBatch];
+    dds_sample_info_t infos[kBatch];
+    for (;;) {
+      samples[0] = nullptr;  // loan
+      dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
+      if (n <= 0) return;
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (!infos[i].valid_data) continue;
+        auto& v = *static_cast<typename B::vendor_t*>(samples[i]);
+        seam::deliver<typename B::wire_t>(self->topic_, self->drops_, self->on_sample_,
+                                          [&](auto& w) { fields(w, v, FromVendor{self->topic_}); });
+      }
+      dds_return_loan(reader, samples, n);
+      if (static_cast<size_t>(n) < kBatch) return;
+    }
+  }
+
+  std::shared_ptr<CycloneDomain> domain_;
+  std::string topic_;
+  std::function<void(const void*)> on_sample_;
+  seam::DropCounter drops_;
+  dds_entity_t reader_ = 0;
+};
+
+// ---- The backend, as seam::VendorParticipant uses it; with_binding is the type table.
+struct Cyclone {
+  static constexpr const char* kName = "cyclonedds";
+  using Domain = CycloneDomain;
+  template <class B> using Writer = CycloneWriter<B>;
+  template <class B> using Reader = CycloneReader<B>;
+  template <class F> static decltype(auto) with_binding(WireType type, F&& f) {
+    switch (type) {
+      case WireType::LinkFrame: return f(Binding<wire::LinkFrame, gs_idl_LinkFrame, &gs_idl_LinkFrame_desc>{});
+      case WireType::WorldState: return f(Binding<wire::WorldState, gs_idl_WorldState, &gs_idl_WorldState_desc>{});
+      case WireType::ScoutAction: return f(Binding<wire::ScoutAction, gs_idl_ScoutAction, &gs_idl_ScoutAction_desc>{});
+      case WireType::CopyAdjust: return f(Binding<wire::CopyAdjust, gs_idl_CopyAdjust, &gs_idl_CopyAdjust_desc>{});
+      case WireType::EpisodeControl:
+        return f(Binding<wire::EpisodeControl, gs_idl_EpisodeControl, &gs_idl_EpisodeControl_desc>{});
+      case WireType::ChannelControl:
+        return f(Binding<wire::ChannelControl, gs_idl_ChannelControl, &gs_idl_ChannelControl_desc>{});
+      case WireType::ChannelStats: return f(Binding<wire::ChannelStats, gs_idl_ChannelStats, &gs_idl_ChannelStats_desc>{});
+      case WireType::ScoutStats: return f(Binding<wire::ScoutStats, gs_idl_ScoutStats, &gs_idl_ScoutStats_desc>{});
+    }
+    throw std::invalid_argument("cyclonedds: unknown wire type " + std::to_string(static_cast<int>(type)));
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Participant> open_cyclonedds(int domain) { return std::make_unique<seam::VendorParticipant<Cyclone>>(domain); }
+
+}  // namespace gs::transport

@@ -1,0 +1,308 @@
+// The Fast DDS 2.9 backend: one participant with one publisher and one subscriber,
+// a DataWriter per Writer, a DataReader with a listener per Subscription. Types come
+// from fastddsgen (gs::idl::*, without TypeObjects); gs::wire::* are converted to and
+// from them field by field.
+//
+// Ownership: the Participant, every Writer and every Subscription hold a shared_ptr to
+// one FastDomain (the DomainParticipant, its publisher, subscriber and topics, and the
+// factory). A Writer or Subscription deletes its own DataWriter/DataReader; the last
+// owner to go deletes the DomainParticipant. So any destruction order is safe, and a
+// Writer outliving its Participant still writes.
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <mutex>
+#include <stdexcept>
+
+#include "backends.h"
+#include "guidescoutPubSubTypes.h"  // fastddsgen's, from fastdds_gen/
+#include "seam.h"
+
+namespace gs::transport {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+// ---- Conversion. One field list per type, used in both directions: ToVendor copies
+// gs::wire -> gs::idl (and rejects what the IDL cannot carry), FromVendor the reverse.
+
+struct ToVendor {
+  const std::string& topic;
+  template <class T> void operator()(const char*, const T& w, T& v) const { v = w; }
+  void operator()(const char* field, const std::vector<uint8_t>& w, std::vector<uint8_t>& v, size_t bound) const {
+    seam::check_bound(topic, field, w.size(), bound);
+    v = w;
+  }
+  template <size_t N>
+  void operator()(const char* field, const std::string& w, eprosima::fastrtps::fixed_string<N>& v, size_t bound) const {
+    seam::check_bound(topic, field, w.size(), bound);  // fixed_string would truncate silently
+    v = w;
+  }
+};
+
+struct FromVendor {
+  const std::string& topic;
+  template <class T> void operator()(const char*, T& w, const T& v) const { w = v; }
+  void operator()(const char* field, std::vector<uint8_t>& w, const std::vector<uint8_t>& v, size_t bound) const {
+    seam::check_bound(topic, field, v.size(), bound);  // fastcdr does not check sequence bounds
+    w = v;
+  }
+  template <size_t N>
+  void operator()(const char* field, std::string& w, const eprosima::fastrtps::fixed_string<N>& v, size_t bound) const {
+    seam::check_bound(topic, field, v.size(), bound);
+    w = v.to_string();
+  }
+};
+
+// W is gs::wire::X or const gs::wire::X; the vendor type picks the overload.
+template <class W, class F> void fields(W& w, idl::LinkFrame& v, F&& f) {
+  f("episode", w.episode, v.episode());
+  f("step", w.step, v.step());
+  f("sender", w.sender, v.sender());
+  f("receiver", w.receiver, v.receiver());
+  f("copies", w.copies, v.copies());
+  f("bit_length", w.bit_length, v.bit_length());
+  f("bits", w.bits, v.bits(), wire::kMaxFrameBytes);
+}
+template <class W, class F> void fields(W& w, idl::WorldState& v, F&& f) {
+  f("episode", w.episode, v.episode());
+  f("step", w.step, v.step());
+  f("reward", w.reward, v.reward());
+  f("fields", w.fields, v.fields(), wire::kMaxFields);
+}
+template <class W, class F> void fields(W& w, idl::ScoutAction& v, F&& f) {
+  f("episode", w.episode, v.episode());
+  f("step", w.step, v.step());
+  f("scout", w.scout, v.scout());
+  f("action", w.action, v.action());
+}
+template <class W, class F> void fields(W& w, idl::CopyAdjust& v, F&& f) {
+  f("episode", w.episode, v.episode());
+  f("step", w.step, v.step());
+  f("scout", w.scout, v.scout());
+  f("check_passed", w.check_passed, v.check_passed());
+  f("copies", w.copies, v.copies());
+}
+template <class W, class F> void fields(W& w, idl::EpisodeControl& v, F&& f) {
+  f("kind", w.kind, v.kind());
+  f("sender", w.sender, v.sender());
+  f("episode", w.episode, v.episode());
+  f("seed", w.seed, v.seed());
+  f("steps", w.steps, v.steps());
+  f("capped", w.capped, v.capped());
+  f("team_return", w.team_return, v.team_return());
+  f("missed_actions", w.missed_actions, v.missed_actions());
+}
+template <class W, class F> void fields(W& w, idl::ChannelControl& v, F&& f) {
+  f("sequence", w.sequence, v.sequence());
+  f("model", w.model, v.model(), wire::kMaxModelName);
+  f("p", w.p, v.p());
+  f("seed", w.seed, v.seed());
+}
+template <class W, class F> void fields(W& w, idl::ChannelStats& v, F&& f) {
+  f("scout", w.scout, v.scout());
+  f("frames", w.frames, v.frames());
+  f("bits", w.bits, v.bits());
+  f("flipped", w.flipped, v.flipped());
+  f("model", w.model, v.model(), wire::kMaxModelDescription);
+}
+template <class W, class F> void fields(W& w, idl::ScoutStats& v, F&& f) {
+  f("scout", w.scout, v.scout());
+  f("frames", w.frames, v.frames());
+  f("check_failures", w.check_failures, v.check_failures());
+  f("copies", w.copies, v.copies());
+}
+
+// ---- One wire type bound to its generated type and its TopicDataType (the table of all
+// eight is Fast::with_binding, below).
+
+template <class Wire, class Vendor, class PubSub> struct Binding {
+  using wire_t = Wire;
+  using vendor_t = Vendor;
+  using pubsub_t = PubSub;
+};
+
+// ---- QoS, set explicitly on writers and readers alike (Fast's defaults differ:
+// writers TRANSIENT_LOCAL, readers BEST_EFFORT). Resource limits follow the depth
+// (one instance: the topics are unkeyed). Data sharing is off, so Fast-to-Fast goes
+// over the XML profile's transports like everything else (no /dev/shm segments).
+template <class Qos> void apply_qos(Qos& q, const TopicQos& t) {
+  q.reliability().kind = t.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.durability().kind = t.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = t.depth;
+  q.resource_limits().max_instances = 1;
+  q.resource_limits().max_samples_per_instance = t.depth;
+  q.resource_limits().max_samples = t.depth;
+  q.resource_limits().allocated_samples = t.depth;
+  q.data_sharing().off();
+}
+
+// A reliable writer also heartbeats every 100 ms (as Cyclone does; Fast's default is
+// 3 s): a Cyclone late joiner waits for a heartbeat before it asks for the history, and
+// a sample lost just after matching is repaired only on the next one.
+void apply_qos(dds::DataWriterQos& q, const TopicQos& t) {
+  apply_qos<dds::DataWriterQos>(q, t);
+  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+}
+
+// ---- Entities.
+
+class FastDomain {
+ public:
+  explicit FastDomain(int domain_id) : factory_(dds::DomainParticipantFactory::get_shared_instance()) {
+    factory_->load_profiles();  // FASTRTPS_DEFAULT_PROFILES_FILE; before the default QoS is read
+    participant_ = factory_->create_participant(static_cast<dds::DomainId_t>(domain_id),
+                                                factory_->get_default_participant_qos());
+    if (participant_ == nullptr)
+      throw std::runtime_error("fastdds: cannot create a participant on domain " + std::to_string(domain_id));
+    publisher_ = participant_->create_publisher(participant_->get_default_publisher_qos());
+    subscriber_ = participant_->create_subscriber(participant_->get_default_subscriber_qos());
+    if (publisher_ == nullptr || subscriber_ == nullptr) {
+      release();
+      throw std::runtime_error("fastdds: cannot create a publisher and a subscriber on domain " +
+                               std::to_string(domain_id));
+    }
+  }
+  ~FastDomain() { release(); }
+  FastDomain(const FastDomain&) = delete;
+  FastDomain& operator=(const FastDomain&) = delete;
+
+  dds::Publisher* publisher() const { return publisher_; }
+  dds::Subscriber* subscriber() const { return subscriber_; }
+
+  // The topic `name` of `type`, created on first use (a participant has one Topic per
+  // name; writers and readers share it); kept until the participant goes.
+  dds::Topic* topic(const std::string& name, dds::TypeSupport type) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (dds::TopicDescription* existing = participant_->lookup_topicdescription(name)) {
+      if (existing->get_type_name() != type.get_type_name())
+        throw std::invalid_argument("fastdds: topic '" + name + "' has type " + existing->get_type_name() + ", not " +
+                                    type.get_type_name());
+      return static_cast<dds::Topic*>(existing);  // this backend creates no other TopicDescription
+    }
+    if (participant_->find_type(type.get_type_name()).empty() && type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+      throw std::runtime_error("fastdds: cannot register type " + type.get_type_name());
+    dds::Topic* topic = participant_->create_topic(name, type.get_type_name(), participant_->get_default_topic_qos());
+    if (topic == nullptr) throw std::runtime_error("fastdds: cannot create topic '" + name + "'");
+    return topic;
+  }
+
+ private:
+  void release() {
+    participant_->delete_contained_entities();
+    factory_->delete_participant(participant_);
+  }
+
+  std::shared_ptr<dds::DomainParticipantFactory> factory_;  // outlives every participant, even at exit
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+};
+
+template <class B> class FastWriter final : public RawWriter {
+ public:
+  FastWriter(std::shared_ptr<FastDomain> domain, const std::string& topic, const TopicQos& qos)
+      : domain_(std::move(domain)), topic_(topic) {
+    dds::DataWriterQos q = domain_->publisher()->get_default_datawriter_qos();
+    apply_qos(q, qos);
+    writer_ = domain_->publisher()->create_datawriter(
+        domain_->topic(topic_, dds::TypeSupport(new typename B::pubsub_t())), q);
+    if (writer_ == nullptr) throw std::runtime_error("fastdds: cannot create a writer on '" + topic_ + "'");
+  }
+  ~FastWriter() override { domain_->publisher()->delete_datawriter(writer_); }
+
+  void write(const void* sample) override {
+    typename B::vendor_t v;
+    fields(*static_cast<const typename B::wire_t*>(sample), v, ToVendor{topic_});
+    if (!writer_->write(&v)) throw std::runtime_error("fastdds: write on '" + topic_ + "' failed");
+  }
+  int matched() const override {
+    dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+
+ private:
+  std::shared_ptr<FastDomain> domain_;
+  std::string topic_;
+  dds::DataWriter* writer_ = nullptr;
+};
+
+template <class B> class FastReader final : public Subscription, private dds::DataReaderListener {
+ public:
+  FastReader(std::shared_ptr<FastDomain> domain, const std::string& topic, const TopicQos& qos,
+             std::function<void(const void*)> on_sample)
+      : domain_(std::move(domain)), topic_(topic), on_sample_(std::move(on_sample)) {
+    dds::DataReaderQos q = domain_->subscriber()->get_default_datareader_qos();
+    apply_qos(q, qos);
+    reader_ = domain_->subscriber()->create_datareader(
+        domain_->topic(topic_, dds::TypeSupport(new typename B::pubsub_t())), q, this,
+        dds::StatusMask::data_available());
+    if (reader_ == nullptr) throw std::runtime_error("fastdds: cannot create a reader on '" + topic_ + "'");
+  }
+  // Deleting the DataReader waits for a listener call in progress (it takes the RTPS
+  // reader's mutex, which Fast holds while notifying): on_sample never runs after this.
+  ~FastReader() override { domain_->subscriber()->delete_datareader(reader_); }
+
+  int matched() const override {
+    dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return status.current_count;
+  }
+
+ private:
+  void on_data_available(dds::DataReader* reader) override {
+    typename B::vendor_t v;
+    dds::SampleInfo info;
+    // A payload that does not deserialize is removed by take_next_sample itself.
+    while (reader->take_next_sample(&v, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      seam::deliver<typename B::wire_t>(topic_, drops_, on_sample_, [&](auto& w) { fields(w, v, FromVendor{topic_}); });
+    }
+  }
+
+  std::shared_ptr<FastDomain> domain_;
+  std::string topic_;
+  std::function<void(const void*)> on_sample_;
+  seam::DropCounter drops_;
+  dds::DataReader* reader_ = nullptr;
+};
+
+// ---- The backend, as seam::VendorParticipant uses it; with_binding is the type table.
+struct Fast {
+  static constexpr const char* kName = "fastdds";
+  using Domain = FastDomain;
+  template <class B> using Writer = FastWriter<B>;
+  template <class B> using Reader = FastReader<B>;
+  template <class F> static decltype(auto) with_binding(WireType type, F&& f) {
+    switch (type) {
+      case WireType::LinkFrame: return f(Binding<wire::LinkFrame, idl::LinkFrame, idl::LinkFramePubSubType>{});
+      case WireType::WorldState: return f(Binding<wire::WorldState, idl::WorldState, idl::WorldStatePubSubType>{});
+      case WireType::ScoutAction: return f(Binding<wire::ScoutAction, idl::ScoutAction, idl::ScoutActionPubSubType>{});
+      case WireType::CopyAdjust: return f(Binding<wire::CopyAdjust, idl::CopyAdjust, idl::CopyAdjustPubSubType>{});
+      case WireType::EpisodeControl:
+        return f(Binding<wire::EpisodeControl, idl::EpisodeControl, idl::EpisodeControlPubSubType>{});
+      case WireType::ChannelControl:
+        return f(Binding<wire::ChannelControl, idl::ChannelControl, idl::ChannelControlPubSubType>{});
+      case WireType::ChannelStats: return f(Binding<wire::ChannelStats, idl::ChannelStats, idl::ChannelStatsPubSubType>{});
+      case WireType::ScoutStats: return f(Binding<wire::ScoutStats, idl::ScoutStats, idl::ScoutStatsPubSubType>{});
+    }
+    throw std::invalid_argument("fastdds: unknown wire type " + std::to_string(static_cast<int>(type)));
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Participant> open_fastdds(int domain) { return std::make_unique<seam::VendorParticipant<Fast>>(domain); }
+
+}  // namespace gs::transport

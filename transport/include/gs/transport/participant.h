@@ -1,0 +1,98 @@
+#pragma once
+// The transport seam: a DDS participant with typed writers and callback readers,
+// and nothing vendor-specific. One backend per vendor (Fast DDS, Cyclone DDS) is
+// built into every binary; the vendor is picked per process at start, as ROS 2
+// picks its RMW implementation.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "gs/transport/wire.h"
+
+namespace gs::transport {
+
+enum class WireType : uint8_t {
+  LinkFrame,
+  WorldState,
+  ScoutAction,
+  CopyAdjust,
+  EpisodeControl,
+  ChannelControl,
+  ChannelStats,
+  ScoutStats,
+};
+
+template <class T> struct WireTypeOf;
+template <> struct WireTypeOf<wire::LinkFrame> { static constexpr WireType value = WireType::LinkFrame; };
+template <> struct WireTypeOf<wire::WorldState> { static constexpr WireType value = WireType::WorldState; };
+template <> struct WireTypeOf<wire::ScoutAction> { static constexpr WireType value = WireType::ScoutAction; };
+template <> struct WireTypeOf<wire::CopyAdjust> { static constexpr WireType value = WireType::CopyAdjust; };
+template <> struct WireTypeOf<wire::EpisodeControl> { static constexpr WireType value = WireType::EpisodeControl; };
+template <> struct WireTypeOf<wire::ChannelControl> { static constexpr WireType value = WireType::ChannelControl; };
+template <> struct WireTypeOf<wire::ChannelStats> { static constexpr WireType value = WireType::ChannelStats; };
+template <> struct WireTypeOf<wire::ScoutStats> { static constexpr WireType value = WireType::ScoutStats; };
+
+struct TopicQos {
+  bool reliable = true;
+  bool transient_local = false;  // late joiners get the last `depth` samples
+  int depth = 64;                // KEEP_LAST depth (writer history and reader queue)
+};
+
+class RawWriter {
+ public:
+  virtual ~RawWriter() = default;
+  virtual void write(const void* sample) = 0;  // the wire struct of the writer's type
+  virtual int matched() const = 0;             // matched remote readers
+};
+
+class Subscription {
+ public:
+  virtual ~Subscription() = default;
+  virtual int matched() const = 0;  // matched remote writers
+};
+
+template <class T>
+class Writer {
+ public:
+  explicit Writer(std::unique_ptr<RawWriter> raw) : raw_(std::move(raw)) {}
+  void write(const T& sample) { raw_->write(&sample); }
+  int matched() const { return raw_->matched(); }
+
+ private:
+  std::unique_ptr<RawWriter> raw_;
+};
+
+class Participant {
+ public:
+  virtual ~Participant() = default;
+  virtual const char* vendor() const = 0;  // "fastdds" or "cyclonedds"
+
+  template <class T>
+  Writer<T> writer(const std::string& topic, const TopicQos& qos) {
+    return Writer<T>(make_writer(WireTypeOf<T>::value, topic, qos));
+  }
+
+  // on_sample runs on a DDS thread, once per sample, in arrival order per writer.
+  // Samples that violate the IDL's bounds never reach it (the backend counts them).
+  template <class T>
+  std::unique_ptr<Subscription> subscribe(const std::string& topic, const TopicQos& qos,
+                                          std::function<void(const T&)> on_sample) {
+    return make_reader(WireTypeOf<T>::value, topic, qos,
+                       [f = std::move(on_sample)](const void* s) { f(*static_cast<const T*>(s)); });
+  }
+
+ protected:
+  virtual std::unique_ptr<RawWriter> make_writer(WireType type, const std::string& topic, const TopicQos& qos) = 0;
+  virtual std::unique_ptr<Subscription> make_reader(WireType type, const std::string& topic, const TopicQos& qos,
+                                                    std::function<void(const void*)> on_sample) = 0;
+};
+
+// "fastdds" or "cyclonedds"; throws std::invalid_argument naming the valid ones.
+std::unique_ptr<Participant> open_participant(const std::string& vendor, int domain);
+
+// The vendor a process runs: the --dds flag if given, else $GS_DDS, else cyclonedds.
+// Throws std::invalid_argument for an unknown name (saying where it came from).
+std::string choose_vendor(const std::optional<std::string>& flag);
+
+}  // namespace gs::transport

@@ -1,0 +1,29 @@
+#pragma once
+// Every topic of the system, with its QoS: the one place both are defined.
+// docs/PROTOCOL.md lists them with who writes and who reads each.
+#include <string>
+
+#include "gs/transport/participant.h"
+
+namespace gs::topics {
+
+// The link: raw frames. The guide writes tx; only the channel proxy reads it and
+// writes each scout's rx. Reliable: loss is the channel model's job, not DDS's.
+inline const std::string kLinkTx = "gs/link/tx";
+inline std::string link_rx(int scout_id) { return "gs/link/rx/" + std::to_string(scout_id); }
+// Lockstep data: env server -> guide, scouts -> env server, scouts -> guide.
+inline const std::string kWorldState = "gs/world/state";
+inline const std::string kScoutAction = "gs/scout/action";
+inline const std::string kCopyAdjust = "gs/link/copy_adjust";
+// Control: episodes and readiness (late joiners see them), the channel, statistics.
+inline const std::string kEpisodeControl = "gs/episode/control";
+inline const std::string kChannelControl = "gs/channel/control";
+inline const std::string kChannelStats = "gs/channel/stats";
+inline const std::string kScoutStats = "gs/scout/stats";
+
+inline transport::TopicQos data_qos() { return {true, false, 64}; }
+inline transport::TopicQos control_qos() { return {true, true, 64}; }
+inline transport::TopicQos channel_control_qos() { return {true, true, 1}; }
+inline transport::TopicQos stats_qos() { return {false, false, 8}; }
+
+}  // namespace gs::topics

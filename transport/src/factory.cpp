@@ -1,0 +1,38 @@
+// open_participant and choose_vendor: the vendor-neutral entry to the seam.
+#include <cstdlib>
+#include <stdexcept>
+
+#include "backends.h"
+#include "gs/transport/participant.h"
+
+namespace gs::transport {
+namespace {
+
+bool known_vendor(const std::string& name) { return name == "fastdds" || name == "cyclonedds"; }
+
+std::string unknown_vendor(const std::string& name) {
+  return "unknown DDS vendor '" + name + "' (fastdds, cyclonedds)";
+}
+
+}  // namespace
+
+std::unique_ptr<Participant> open_participant(const std::string& vendor, int domain) {
+  if (vendor == "fastdds") return open_fastdds(domain);
+  if (vendor == "cyclonedds") return open_cyclonedds(domain);
+  throw std::invalid_argument(unknown_vendor(vendor));
+}
+
+std::string choose_vendor(const std::optional<std::string>& flag) {
+  if (flag) {
+    if (!known_vendor(*flag)) throw std::invalid_argument("--dds=" + *flag + ": " + unknown_vendor(*flag));
+    return *flag;
+  }
+  const char* env = std::getenv("GS_DDS");
+  if (env != nullptr && *env != '\0') {
+    if (!known_vendor(env)) throw std::invalid_argument(std::string("GS_DDS=") + env + ": " + unknown_vendor(env));
+    return env;
+  }
+  return "cyclonedds";
+}
+
+}  // namespace gs::transport
