@@ -94,7 +94,8 @@ auto fields_of(const wire::ScoutStats& s) { return std::tie(s.scout, s.frames, s
 template <class T> class Link {
  public:
   Link(gt::Participant& writer_side, gt::Participant& reader_side, const std::string& topic, const gt::TopicQos& qos)
-      : subscription_(reader_side.subscribe<T>(topic, qos, inbox_.sink())), writer_(writer_side.writer<T>(topic, qos)) {}
+      : subscription_(reader_side.subscribe<T>(topic, qos, inbox_.sink())),
+        writer_(writer_side.writer<T>(topic, qos)) {}
 
   bool matched() const { return writer_.matched() >= 1 && subscription_->matched() >= 1; }
   gt::Writer<T>& writer() { return writer_; }
@@ -186,8 +187,9 @@ TEST_P(PairTest, EveryTypeArrivesExactly) {
       },
       kMatchTimeout))
       << "not all 9 writer/reader pairs matched";
-  std::printf("[ info ] %s -> %s: 9 topics matched in %lld ms\n", GetParam().writer, GetParam().reader,
-              static_cast<long long>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start).count()));
+  std::printf(
+      "[ info ] %s -> %s: 9 topics matched in %lld ms\n", GetParam().writer, GetParam().reader,
+      static_cast<long long>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start).count()));
 
   expect_exact(tx, frame);
   expect_exact(rx, full);
@@ -250,10 +252,11 @@ TEST_P(PairTest, TransientLocalServesLateJoiners) {
   // control_qos keeps 64: all three arrive, in order; channel_control_qos keeps 1.
   const auto start = Clock::now();
   EXPECT_TRUE(got_episodes.wait([](const auto& s) { return s.size() >= 3; }, kMatchTimeout + kArriveTimeout));
-  std::printf("[ info ] %s -> late %s: history arrived %lld ms after the reader was created (matched: %d)\n",
-              GetParam().writer, GetParam().reader,
-              static_cast<long long>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start).count()),
-              sub_episodes->matched());
+  std::printf(
+      "[ info ] %s -> late %s: history arrived %lld ms after the reader was created (matched: %d)\n", GetParam().writer,
+      GetParam().reader,
+      static_cast<long long>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start).count()),
+      sub_episodes->matched());
   EXPECT_TRUE(got_channels.wait([](const auto& s) { return !s.empty(); }, kArriveTimeout));
   std::this_thread::sleep_for(200ms);  // nothing more may follow
   std::vector<wire::EpisodeControl> e = got_episodes.samples();
@@ -464,7 +467,8 @@ TEST_P(VendorTest, AnyDestructionOrderIsClean) {
     Inbox<wire::ScoutAction> inbox;
     auto p = gt::open_participant(GetParam(), d);
     auto sub = p->subscribe<wire::ScoutAction>(topics::kScoutAction, topics::data_qos(), inbox.sink());
-    std::optional<gt::Writer<wire::ScoutAction>> w(p->writer<wire::ScoutAction>(topics::kScoutAction, topics::data_qos()));
+    std::optional<gt::Writer<wire::ScoutAction>> w(
+        p->writer<wire::ScoutAction>(topics::kScoutAction, topics::data_qos()));
     p.reset();
     ASSERT_TRUE(eventually([&] { return w->matched() >= 1 && sub->matched() >= 1; }, kMatchTimeout));
     w->write(action);
@@ -562,11 +566,13 @@ TEST(ChooseVendor, BadNamesSayWhereTheyCameFrom) {
   }
 }
 
-TEST(OpenParticipant, UnknownVendorThrows) {
+TEST(OpenParticipant, UnknownVendorOrDomainThrows) {
   EXPECT_EQ(invalid_argument_of([] { gt::open_participant("opendds", 0); }),
             "unknown DDS vendor 'opendds' (fastdds, cyclonedds)");
   EXPECT_EQ(invalid_argument_of([] { gt::open_participant("FastDDS", 0); }),
             "unknown DDS vendor 'FastDDS' (fastdds, cyclonedds)");
+  EXPECT_EQ(invalid_argument_of([] { gt::open_participant("cyclonedds", -1); }),
+            "DDS domain -1 out of range (0 to 232)");
 }
 
 }  // namespace

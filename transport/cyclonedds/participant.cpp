@@ -282,7 +282,8 @@ struct Cyclone {
         return f(Binding<wire::EpisodeControl, gs_idl_EpisodeControl, &gs_idl_EpisodeControl_desc>{});
       case WireType::ChannelControl:
         return f(Binding<wire::ChannelControl, gs_idl_ChannelControl, &gs_idl_ChannelControl_desc>{});
-      case WireType::ChannelStats: return f(Binding<wire::ChannelStats, gs_idl_ChannelStats, &gs_idl_ChannelStats_desc>{});
+      case WireType::ChannelStats:
+        return f(Binding<wire::ChannelStats, gs_idl_ChannelStats, &gs_idl_ChannelStats_desc>{});
       case WireType::ScoutStats: return f(Binding<wire::ScoutStats, gs_idl_ScoutStats, &gs_idl_ScoutStats_desc>{});
     }
     throw std::invalid_argument("cyclonedds: unknown wire type " + std::to_string(static_cast<int>(type)));
@@ -291,6 +292,8 @@ struct Cyclone {
 
 }  // namespace
 
-std::unique_ptr<Participant> open_cyclonedds(int domain) { return std::make_unique<seam::VendorParticipant<Cyclone>>(domain); }
+std::unique_ptr<Participant> open_cyclonedds(int domain) {
+  return std::make_unique<seam::VendorParticipant<Cyclone>>(domain);
+}
 
 }  // namespace gs::transport

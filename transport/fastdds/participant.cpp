@@ -189,7 +189,8 @@ class FastDomain {
                                     type.get_type_name());
       return static_cast<dds::Topic*>(existing);  // this backend creates no other TopicDescription
     }
-    if (participant_->find_type(type.get_type_name()).empty() && type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+    if (participant_->find_type(type.get_type_name()).empty() &&
+        type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("fastdds: cannot register type " + type.get_type_name());
     dds::Topic* topic = participant_->create_topic(name, type.get_type_name(), participant_->get_default_topic_qos());
     if (topic == nullptr) throw std::runtime_error("fastdds: cannot create topic '" + name + "'");
@@ -294,7 +295,8 @@ struct Fast {
         return f(Binding<wire::EpisodeControl, idl::EpisodeControl, idl::EpisodeControlPubSubType>{});
       case WireType::ChannelControl:
         return f(Binding<wire::ChannelControl, idl::ChannelControl, idl::ChannelControlPubSubType>{});
-      case WireType::ChannelStats: return f(Binding<wire::ChannelStats, idl::ChannelStats, idl::ChannelStatsPubSubType>{});
+      case WireType::ChannelStats:
+        return f(Binding<wire::ChannelStats, idl::ChannelStats, idl::ChannelStatsPubSubType>{});
       case WireType::ScoutStats: return f(Binding<wire::ScoutStats, idl::ScoutStats, idl::ScoutStatsPubSubType>{});
     }
     throw std::invalid_argument("fastdds: unknown wire type " + std::to_string(static_cast<int>(type)));
@@ -303,6 +305,8 @@ struct Fast {
 
 }  // namespace
 
-std::unique_ptr<Participant> open_fastdds(int domain) { return std::make_unique<seam::VendorParticipant<Fast>>(domain); }
+std::unique_ptr<Participant> open_fastdds(int domain) {
+  return std::make_unique<seam::VendorParticipant<Fast>>(domain);
+}
 
 }  // namespace gs::transport

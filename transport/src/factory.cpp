@@ -1,6 +1,7 @@
 // open_participant and choose_vendor: the vendor-neutral entry to the seam.
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 #include "backends.h"
 #include "gs/transport/participant.h"
@@ -17,6 +18,10 @@ std::string unknown_vendor(const std::string& name) {
 }  // namespace
 
 std::unique_ptr<Participant> open_participant(const std::string& vendor, int domain) {
+  // RTPS ports are 7400 + 250 * domain + ...: past 232 they leave the port range (and
+  // Cyclone would read -1 as its default domain).
+  if (domain < 0 || domain > 232)
+    throw std::invalid_argument("DDS domain " + std::to_string(domain) + " out of range (0 to 232)");
   if (vendor == "fastdds") return open_fastdds(domain);
   if (vendor == "cyclonedds") return open_cyclonedds(domain);
   throw std::invalid_argument(unknown_vendor(vendor));

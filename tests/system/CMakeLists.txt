@@ -1,0 +1,30 @@
+# System tests, labelled `integration`: the real processes over real DDS on
+# localhost, started by launch/run, each run on its own domain id.
+set(gs_launch ${PROJECT_SOURCE_DIR}/launch/run)
+set(gs_bin ${PROJECT_BINARY_DIR}/bin)
+set(gs_programs gs-env-server gs-guide gs-channel-proxy gs-scout gs-eval gsctl)
+
+# The same episodes over DDS as in one process (gs-eval), for each vendor and mixed.
+foreach(dds_domain cyclonedds:71 fastdds:72 mixed:73)
+  string(REPLACE ":" ";" parts ${dds_domain})
+  list(GET parts 0 dds)
+  list(GET parts 1 domain)
+  add_test(NAME System.SameEpisodesAsOneProcess.${dds}
+           COMMAND ${gs_launch} --scenario finding_treat --mode crc --episodes 30 --p 0.2 --dds ${dds}
+                   --domain ${domain} --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_${dds}
+                   --timeout 90 --compare)
+  set_tests_properties(System.SameEpisodesAsOneProcess.${dds} PROPERTIES LABELS integration TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "same episodes as gs-eval in one process: yes")
+endforeach()
+
+# A short evaluation of the shipped Spread model through launch/run, noise-free.
+add_test(NAME System.ShortSpreadEvaluation
+         COMMAND ${gs_launch} --scenario spread --mode norm --episodes 20 --dds cyclonedds --domain 74
+                 --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_spread --timeout 90 --compare)
+set_tests_properties(System.ShortSpreadEvaluation PROPERTIES LABELS integration TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "missed actions          0")
+
+# gsctl noise mid-run: p 0 -> 0.3 -> 0 shows in the bit error rate and CRC failures.
+add_test(NAME System.NoiseChangesAtRuntime
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/noise_at_runtime_test.py ${gs_bin} 75 cyclonedds)
+set_tests_properties(System.NoiseChangesAtRuntime PROPERTIES LABELS integration TIMEOUT 120)
