@@ -18,3 +18,6 @@ add_custom_target(bench
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   COMMENT "Running benchmarks (results in bench/results/)"
   USES_TERMINAL)
+
+add_executable(dds_pingpong dds_pingpong.cpp)
+target_link_libraries(dds_pingpong PRIVATE gs_transport gs_cli gs_warnings)

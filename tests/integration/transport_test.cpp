@@ -4,7 +4,8 @@
 // readers drop malformed samples from a foreign writer; destruction in any order is
 // clean; choose_vendor and open_participant validate names.
 //
-// Every test has its own DDS domain id (60-79) and every wait has a deadline.
+// Every test has its own DDS domain id, 40-59 (tests/system uses 71-75), and every
+// wait has a deadline.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -38,6 +39,8 @@ namespace topics = gs::topics;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
+// PairTest 40-51 (4 per kind of test), MalformedTest 52-53, VendorTest 54-59.
+constexpr int kFirstDomain = 40;
 constexpr auto kMatchTimeout = 8s;    // cross-vendor discovery can take ~1.3 s; 2 busy cores
 constexpr auto kArriveTimeout = 5s;
 
@@ -135,7 +138,7 @@ std::vector<uint8_t> pattern(size_t n, uint8_t seed) {
 struct Pair {
   const char* writer;
   const char* reader;
-  int index;  // 0..3: the test's domain is 60 + 4 * kind + index
+  int index;  // 0..3: the test's domain is kFirstDomain + 4 * kind + index
 };
 
 void PrintTo(const Pair& pair, std::ostream* os) { *os << pair.writer << "->" << pair.reader; }  // ctest names
@@ -146,7 +149,7 @@ std::string pair_name(const testing::TestParamInfo<Pair>& info) {
 
 class PairTest : public testing::TestWithParam<Pair> {
  protected:
-  int domain(int kind) const { return 60 + 4 * kind + GetParam().index; }
+  int domain(int kind) const { return kFirstDomain + 4 * kind + GetParam().index; }
   void open(int kind) {
     writer_side = gt::open_participant(GetParam().writer, domain(kind));
     reader_side = gt::open_participant(GetParam().reader, domain(kind));
@@ -352,7 +355,7 @@ std::string vendor_name(const testing::TestParamInfo<const char*>& info) { retur
 class MalformedTest : public testing::TestWithParam<const char*> {};
 
 TEST_P(MalformedTest, ReaderDropsThemAndGoesOn) {
-  const int domain = 72 + (std::string(GetParam()) == "fastdds" ? 0 : 1);
+  const int domain = kFirstDomain + 12 + (std::string(GetParam()) == "fastdds" ? 0 : 1);
   const std::string topic = "gs/test/malformed";
   ForeignWriter raw(domain, topic);
   ASSERT_TRUE(raw.ok());
@@ -397,8 +400,8 @@ INSTANTIATE_TEST_SUITE_P(Readers, MalformedTest, testing::Values("fastdds", "cyc
 
 class VendorTest : public testing::TestWithParam<const char*> {
  protected:
-  // kind 0, 1, 2 -> domains 74-75, 76-77, 78-79
-  int domain(int kind) const { return 74 + 2 * kind + (std::string(GetParam()) == "fastdds" ? 0 : 1); }
+  // kind 0, 1, 2 -> two domains each, from kFirstDomain + 14
+  int domain(int kind) const { return kFirstDomain + 14 + 2 * kind + (std::string(GetParam()) == "fastdds" ? 0 : 1); }
 };
 
 TEST_P(VendorTest, OneParticipantWritesAndReadsItsOwnTopic) {

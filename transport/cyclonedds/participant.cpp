@@ -138,6 +138,7 @@ using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
 
 QosPtr make_qos(const TopicQos& t) {
   QosPtr q(dds_create_qos());
+  // A reliable write blocks at most 1 s for acknowledgements (then write() throws).
   dds_qset_reliability(q.get(), t.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_SECS(1));
   dds_qset_durability(q.get(), t.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, t.depth);

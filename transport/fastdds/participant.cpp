@@ -136,6 +136,7 @@ template <class Wire, class Vendor, class PubSub> struct Binding {
 // over the XML profile's transports like everything else (no /dev/shm segments).
 template <class Qos> void apply_qos(Qos& q, const TopicQos& t) {
   q.reliability().kind = t.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(1, 0);  // as the Cyclone backend
   q.durability().kind = t.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
   q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   q.history().depth = t.depth;
