@@ -67,16 +67,12 @@ int run(int argc, char** argv) {
   bool have_command = false;
   bool channel_changed = false;
   uint32_t last_episode = 0, last_step = 0;
-  auto last_stats = std::chrono::steady_clock::now();
-  for (;;) {
-    node::Event event;
-    if (!inbox.pop(event, std::chrono::steady_clock::now() + stats_every)) {
-      if (inbox.closed()) break;
-    } else if (auto* f = std::get_if<wire::LinkFrame>(&event)) {
+  inbox.dispatch([&](node::Event& event) {
+    if (auto* f = std::get_if<wire::LinkFrame>(&event)) {
       const std::string bad = unpack_copies(*f, frame_bits, copies);
       if (!bad.empty()) {
         node::log("dropped a frame on %s: %s", topics::kLinkTx.c_str(), bad.c_str());
-        continue;
+        return;
       }
       if (channel_changed) {
         node::log("channel %s in force from episode %u step %u", channel->describe().c_str(), f->episode, f->step);
@@ -101,13 +97,13 @@ int run(int argc, char** argv) {
         rx[static_cast<size_t>(id - 1)].write(out);
       }
     } else if (auto* cc = std::get_if<wire::ChannelControl>(&event)) {
-      if (have_command && cc->sequence == last_sequence) continue;  // the same command again
+      if (have_command && cc->sequence == last_sequence) return;  // the same command again
       have_command = true;
       last_sequence = cc->sequence;
       if (cc->model != "bsc" || !(cc->p >= 0 && cc->p <= 0.5)) {
         node::log("refused channel control %u: model '%s' p %g (only bsc with p in [0, 0.5])", cc->sequence,
                   cc->model.c_str(), cc->p);
-        continue;
+        return;
       }
       channel = std::make_unique<BinarySymmetricChannel>(cc->p);
       noise_seed = cc->seed;
@@ -115,16 +111,15 @@ int run(int argc, char** argv) {
       node::log("channel control %u: %s, noise seed %llu, after episode %u step %u", cc->sequence,
                 channel->describe().c_str(), static_cast<unsigned long long>(noise_seed), last_episode, last_step);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
-      if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) break;
+      if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) inbox.close();
     }
-    if (std::chrono::steady_clock::now() - last_stats >= stats_every) {
-      last_stats = std::chrono::steady_clock::now();
-      for (int id = 1; id <= scouts; ++id) {
-        const PerScout& n = counts[static_cast<size_t>(id - 1)];
-        stats.write({static_cast<uint16_t>(id), n.frames, n.bits, n.flipped, channel->describe()});
-      }
+  });
+  inbox.wait_closed(stats_every, [&] {
+    for (int id = 1; id <= scouts; ++id) {
+      const PerScout& n = counts[static_cast<size_t>(id - 1)];
+      stats.write({static_cast<uint16_t>(id), n.frames, n.bits, n.flipped, channel->describe()});
     }
-  }
+  });
   for (int id = 1; id <= scouts; ++id) {
     const PerScout& n = counts[static_cast<size_t>(id - 1)];
     node::log("scout %d: %llu frames, %llu of %llu bits flipped", id, static_cast<unsigned long long>(n.frames),

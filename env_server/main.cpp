@@ -106,6 +106,12 @@ int run(int argc, char** argv) {
   }
   node::log("all %zu processes ready; running", expected.size());
 
+  // Our own control messages would come back to this process's reader, synchronously,
+  // from inside the handler: READY was all we read, so stop reading.
+  controls.reset();
+
+  // The run as a state machine, driven by the scouts' actions (on DDS threads) and
+  // by the step timeout (on the main thread's tick).
   std::vector<EpisodeRecord> runs;
   std::vector<Action> chosen(static_cast<size_t>(scouts));
   std::vector<uint8_t> have(static_cast<size_t>(scouts));
@@ -113,53 +119,34 @@ int run(int argc, char** argv) {
   const auto start = Clock::now();
   auto last_progress = start;
   long total_steps = 0;
-  for (long e = 0; e < episodes && !inbox.closed(); ++e) {
-    const auto ep = static_cast<uint32_t>(e);
-    wire::EpisodeControl begin;
+  uint32_t ep = 0;
+  int t = 0, got = 0, reward = 0;
+  EpisodeRecord rec;
+  Clock::time_point deadline;
+  wire::EpisodeControl begin;
+  begin.sender = node::kRoleEnvServer;
+  begin.seed = o.seed;
+
+  auto publish_state = [&] {
+    world.observe(fields);
+    state.write({ep, static_cast<uint32_t>(t), reward, std::vector<uint8_t>(fields.begin(), fields.end())});
+    std::fill(have.begin(), have.end(), 0);
+    std::fill(chosen.begin(), chosen.end(), Action::Stay);
+    got = 0;
+    deadline = Clock::now() + step_timeout;
+  };
+  auto start_episode = [&] {
     begin.kind = static_cast<uint8_t>(wire::ControlKind::Start);
-    begin.sender = node::kRoleEnvServer;
     begin.episode = ep;
-    begin.seed = o.seed;
     control.write(begin);
-    world.reset(episode_seed(SeedStream::Eval, o.seed, static_cast<uint64_t>(e)));
-    EpisodeRecord rec;
+    world.reset(episode_seed(SeedStream::Eval, o.seed, ep));
+    rec = EpisodeRecord{};
     rec.episode = ep;
-    int reward = 0;
-    for (int t = 0; t < max_steps && !inbox.closed(); ++t) {
-      world.observe(fields);
-      state.write({ep, static_cast<uint32_t>(t), reward, std::vector<uint8_t>(fields.begin(), fields.end())});
-      std::fill(have.begin(), have.end(), 0);
-      std::fill(chosen.begin(), chosen.end(), Action::Stay);
-      int got = 0;
-      const auto deadline = Clock::now() + step_timeout;
-      while (got < scouts) {
-        node::Event event;
-        if (!inbox.pop(event, deadline)) break;
-        const auto* a = std::get_if<wire::ScoutAction>(&event);
-        if (!a || a->episode != ep || a->step != static_cast<uint32_t>(t)) continue;  // stale or not an action
-        if (a->scout < 1 || a->scout > scouts || a->action >= kActionCount) {
-          node::log("dropped %s: scout %u action %u out of range", topics::kScoutAction.c_str(), a->scout, a->action);
-          continue;
-        }
-        const auto i = static_cast<size_t>(a->scout - 1);
-        if (have[i]) continue;
-        have[i] = 1;
-        chosen[i] = action_from_index(a->action);
-        ++got;
-      }
-      if (got < scouts) {
-        for (int i = 0; i < scouts; ++i)
-          if (!have[static_cast<size_t>(i)])
-            node::log("episode %u step %d: no action from scout %d in %lld ms; it stays", ep, t, i + 1,
-                      static_cast<long long>(step_timeout.count()));
-        rec.missed += scouts - got;
-      }
-      const StepOutcome out = world.step(chosen);
-      reward = out.reward;
-      rec.team_return += out.reward;
-      rec.steps = t + 1;
-      if (out.done) break;
-    }
+    t = 0;
+    reward = 0;
+    publish_state();
+  };
+  auto end_episode = [&] {
     rec.capped = !world.done();
     total_steps += rec.steps;
     wire::EpisodeControl end = begin;
@@ -170,13 +157,56 @@ int run(int argc, char** argv) {
     end.missed_actions = static_cast<uint32_t>(rec.missed);
     control.write(end);
     runs.push_back(rec);
-    if (Clock::now() - last_progress > std::chrono::seconds(2) || e + 1 == episodes) {
+    const long done = static_cast<long>(runs.size());
+    if (Clock::now() - last_progress > std::chrono::seconds(2) || done == episodes) {
       last_progress = Clock::now();
       const double s = std::chrono::duration<double>(last_progress - start).count();
-      node::log("episode %ld/%ld, %.0f steps/s, ETA %.0f s", e + 1, episodes, static_cast<double>(total_steps) / s,
-                s / static_cast<double>(e + 1) * static_cast<double>(episodes - e - 1));
+      node::log("episode %ld/%ld, %.0f steps/s, ETA %.0f s", done, episodes, static_cast<double>(total_steps) / s,
+                s / static_cast<double>(done) * static_cast<double>(episodes - done));
     }
-  }
+    if (done == episodes) {
+      inbox.close();  // the run is over
+      return;
+    }
+    ++ep;
+    start_episode();
+  };
+  // Every action is in, or the step timed out: step the world.
+  auto advance = [&] {
+    if (got < scouts) {
+      for (int i = 0; i < scouts; ++i)
+        if (!have[static_cast<size_t>(i)])
+          node::log("episode %u step %d: no action from scout %d in %lld ms; it stays", ep, t, i + 1,
+                    static_cast<long long>(step_timeout.count()));
+      rec.missed += scouts - got;
+    }
+    const StepOutcome out = world.step(chosen);
+    reward = out.reward;
+    rec.team_return += out.reward;
+    rec.steps = t + 1;
+    if (out.done || t + 1 >= max_steps) return end_episode();
+    ++t;
+    publish_state();
+  };
+
+  inbox.dispatch([&](node::Event& event) {
+    const auto* a = std::get_if<wire::ScoutAction>(&event);
+    if (!a || a->episode != ep || a->step != static_cast<uint32_t>(t)) return;  // stale, or not an action
+    if (a->scout < 1 || a->scout > scouts || a->action >= kActionCount) {
+      node::log("dropped %s: scout %u action %u out of range", topics::kScoutAction.c_str(), a->scout, a->action);
+      return;
+    }
+    const auto i = static_cast<size_t>(a->scout - 1);
+    if (have[i]) return;
+    have[i] = 1;
+    chosen[i] = action_from_index(a->action);
+    if (++got == scouts) advance();
+  });
+  inbox.locked(start_episode);
+  inbox.wait_closed(std::chrono::milliseconds(5), [&] {
+    if (got < scouts && Clock::now() >= deadline) advance();
+  });
+  const bool interrupted = static_cast<long>(runs.size()) < episodes;
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   wire::EpisodeControl bye;
   bye.kind = static_cast<uint8_t>(wire::ControlKind::Shutdown);
@@ -191,7 +221,7 @@ int run(int argc, char** argv) {
   node::log("done: %zu episodes, mean steps %.3f ± %.3f, %.0f steps/s", runs.size(), mean, ci, static_cast<double>(total_steps) / seconds);
   // Give reliable writers a moment to deliver SHUTDOWN before the participant goes.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  return inbox.closed() && static_cast<long>(runs.size()) < episodes ? 130 : 0;
+  return interrupted ? 130 : 0;
 }
 
 }  // namespace

@@ -93,14 +93,7 @@ int run(int argc, char** argv) {
     pending.reset();
   };
 
-  for (;;) {
-    node::Event event;
-    const auto deadline = pending ? pending_since + adjust_timeout : Clock::now() + std::chrono::seconds(1);
-    if (!inbox.pop(event, deadline)) {
-      if (inbox.closed()) break;
-      try_send(true);
-      continue;
-    }
+  inbox.dispatch([&](node::Event& event) {
     if (auto* s = std::get_if<wire::WorldState>(&event)) {
       pending = *s;
       pending_since = Clock::now();
@@ -108,10 +101,13 @@ int run(int argc, char** argv) {
       if (a->copies > 0) guide.on_adjust(a->copies);
       ++adjust_count[Step{a->episode, a->step}];
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
-      if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) break;
+      if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) inbox.close();
     }
     try_send(false);
-  }
+  });
+  inbox.wait_closed(std::chrono::milliseconds(5), [&] {
+    if (pending && Clock::now() - pending_since >= adjust_timeout) try_send(true);
+  });
   node::log("stopped after %ld frames", frames_sent);
   return 0;
 }

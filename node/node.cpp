@@ -73,15 +73,19 @@ void handle_termination(std::function<void()> on_signal) {
 
 void Inbox::push(Event e) {
   {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     if (closed_) return;
+    if (handler_) {
+      handler_(e);
+      return;
+    }
     events_.push_back(std::move(e));
   }
   ready_.notify_one();
 }
 
 bool Inbox::pop(Event& out, std::chrono::steady_clock::time_point deadline) {
-  std::unique_lock<std::mutex> lock(mutex_);
+  std::unique_lock<std::recursive_mutex> lock(mutex_);
   if (!ready_.wait_until(lock, deadline, [&] { return closed_ || !events_.empty(); })) return false;
   if (closed_) return false;
   out = std::move(events_.front());
@@ -89,17 +93,41 @@ bool Inbox::pop(Event& out, std::chrono::steady_clock::time_point deadline) {
   return true;
 }
 
+void Inbox::dispatch(std::function<void(Event&)> handler) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  handler_ = std::move(handler);
+  while (!events_.empty() && !closed_) {
+    Event e = std::move(events_.front());
+    events_.pop_front();
+    handler_(e);
+  }
+}
+
+void Inbox::locked(const std::function<void()>& f) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  f();
+}
+
 void Inbox::close() {
   {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     closed_ = true;
   }
   ready_.notify_all();
 }
 
 bool Inbox::closed() const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   return closed_;
+}
+
+void Inbox::wait_closed(std::chrono::milliseconds tick, const std::function<void()>& on_tick) {
+  while (!closed()) {
+    std::unique_lock<std::recursive_mutex> lock(mutex_);
+    ready_.wait_for(lock, tick, [&] { return closed_; });
+    if (closed_) return;
+    on_tick();
+  }
 }
 
 bool wait_until(const std::function<bool()>& matched, const std::function<std::string()>& waiting_for,

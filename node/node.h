@@ -53,13 +53,25 @@ void handle_termination(std::function<void()> on_signal);
 using Event = std::variant<wire::LinkFrame, wire::WorldState, wire::ScoutAction, wire::CopyAdjust,
                            wire::EpisodeControl, wire::ChannelControl>;
 
+// Until dispatch() is called, events queue for pop(). After it, each event is
+// handled at once on the DDS thread that delivers it, one at a time: a step then
+// costs no hand-over to another thread at any hop (a futex wake and a context
+// switch each, which on two cores dominate the loop).
 class Inbox {
  public:
   void push(Event e);
   // Waits until an event arrives (true), the deadline passes or the inbox closes (false).
   bool pop(Event& out, std::chrono::steady_clock::time_point deadline);
+  // From now on events go to handler (those queued first). Handlers run one at a
+  // time, under the inbox's lock; a handler may write to DDS.
+  void dispatch(std::function<void(Event&)> handler);
+  // Runs f under the same lock, between handlers (timers, final reports).
+  void locked(const std::function<void()>& f);
   void close();
   bool closed() const;
+  // The main thread's loop in dispatch mode: calls on_tick (under the lock) every
+  // tick until the inbox closes (a signal, or a handler saying the run is over).
+  void wait_closed(std::chrono::milliseconds tick, const std::function<void()>& on_tick);
 
   // A subscription whose samples land here.
   template <class T>
@@ -69,9 +81,12 @@ class Inbox {
   }
 
  private:
-  mutable std::mutex mutex_;
-  std::condition_variable ready_;
+  // Recursive: a write inside a handler may deliver to a reader of this very
+  // process synchronously, on the same thread.
+  mutable std::recursive_mutex mutex_;
+  std::condition_variable_any ready_;
   std::deque<Event> events_;
+  std::function<void(Event&)> handler_;
   bool closed_ = false;
 };
 

@@ -74,18 +74,19 @@ int run(int argc, char** argv) {
                    static_cast<uint8_t>(scout.pending_adjust())});
     actions.write({f.episode, f.step, static_cast<uint16_t>(id), static_cast<uint8_t>(action_index(a))});
   };
-  auto last_stats = std::chrono::steady_clock::now();
-  for (;;) {
-    node::Event event;
-    if (!inbox.pop(event, std::chrono::steady_clock::now() + stats_every)) {
-      if (inbox.closed()) break;
-    } else if (auto* f = std::get_if<wire::LinkFrame>(&event)) {
+  auto publish_stats = [&] {
+    const ScoutCounters& n = scout.counters();
+    stats.write({static_cast<uint16_t>(id), static_cast<uint64_t>(n.frames), static_cast<uint64_t>(n.failures),
+                 static_cast<uint8_t>(scout.copies())});
+  };
+  inbox.dispatch([&](node::Event& event) {
+    if (auto* f = std::get_if<wire::LinkFrame>(&event)) {
       if (!episode || f->episode != *episode) {
         // A frame may overtake its episode's START (they come by different paths):
         // keep it for then. One of a finished episode is stale.
         if ((!episode || f->episode > *episode) && early.size() < 64) early.push_back(*f);
         else ++dropped;
-        continue;
+        return;
       }
       act_on(*f);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
@@ -103,16 +104,11 @@ int run(int argc, char** argv) {
       } else if (kind == wire::ControlKind::End) {
         episode.reset();
       } else if (kind == wire::ControlKind::Shutdown) {
-        break;
+        inbox.close();
       }
     }
-    if (std::chrono::steady_clock::now() - last_stats >= stats_every) {
-      last_stats = std::chrono::steady_clock::now();
-      const ScoutCounters& n = scout.counters();
-      stats.write({static_cast<uint16_t>(id), static_cast<uint64_t>(n.frames), static_cast<uint64_t>(n.failures),
-                   static_cast<uint8_t>(scout.copies())});
-    }
-  }
+  });
+  inbox.wait_closed(stats_every, publish_stats);
   node::log("stopped: %ld frames voted, %ld failed the check, %ld dropped", scout.counters().frames,
             scout.counters().failures, dropped);
   return 0;
