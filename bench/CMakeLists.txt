@@ -5,15 +5,17 @@ target_link_libraries(gs_bench_harness PRIVATE gs_base gs_warnings)
 
 add_executable(core_bench core_bench.cpp)
 target_link_libraries(core_bench PRIVATE gs_core gs_bench_harness gs_warnings)
+target_compile_definitions(core_bench PRIVATE GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 
 
 add_executable(learn_bench learn_bench.cpp)
-target_link_libraries(learn_bench PRIVATE gs_learn gs_bench_harness gs_warnings)
+target_link_libraries(learn_bench PRIVATE gs_learn gs_config gs_bench_harness gs_warnings)
+target_compile_definitions(learn_bench PRIVATE GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_custom_target(bench
   COMMAND core_bench ${CMAKE_CURRENT_SOURCE_DIR}/results/core.json
-  COMMAND learn_bench ${CMAKE_CURRENT_SOURCE_DIR}/results/learn.json
+  COMMAND learn_bench ${CMAKE_CURRENT_SOURCE_DIR}/results/learn.json --full
   DEPENDS core_bench learn_bench
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   COMMENT "Running benchmarks (results in bench/results/)"

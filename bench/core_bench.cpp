@@ -1,5 +1,6 @@
 // Core speed: the world alone, the link path per step, and a whole in-process
 // evaluation step, each beside the seed's figure (shared/reference/seed-facts.md).
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "gs/link/codec.h"
 #include "gs/link/vote.h"
 #include "gs/scout/scout.h"
+#include "gs/sim/evaluation.h"
 #include "gs/sim/session.h"
 #include "gs/world/world.h"
 #include "harness.h"
@@ -85,6 +87,24 @@ double session_steps(double p) {
   });
 }
 
+// The report's evaluation of the shipped FindingTreat model, one mode at a time,
+// on one thread (gs::evaluate, as gs-eval runs it).
+double evaluation_steps(EvalMode mode, double p) {
+  const Config config = load_config(std::string(GS_SOURCE_DIR) + "/models/finding_treat/config.yaml");
+  const auto nets = load_model(config.model_dir, config.world.scouts);
+  EvalSpec spec;
+  spec.modes = {mode};
+  spec.ps = {p};
+  spec.episodes = 2000;
+  spec.threads = 1;
+  double rate = 0;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    const auto rows = evaluate(config.world, config.link, nets, spec, [](const EvalProgress&) {});
+    rate = std::max(rate, static_cast<double>(rows[0].steps) / rows[0].seconds);
+  }
+  return rate;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,6 +118,14 @@ int main(int argc, char** argv) {
                      "seed full evaluation step, noise handling on, p=0.1"});
   results.push_back({"evaluation step, crc mode, p=0, random policy", "step", session_steps(0.0), 192,
                      "seed full evaluation step, noise handling on, p=0"});
+  results.push_back({"gs-eval norm mode (p=0), shipped model, 1 thread", "step", evaluation_steps(EvalMode::Norm, 0),
+                     3357, "seed full evaluation step, no handling, p=0"});
+  results.push_back({"gs-eval noised mode, p=0.1, shipped model, 1 thread", "step",
+                     evaluation_steps(EvalMode::Noised, 0.1), 3357, "seed full evaluation step, no handling, p=0"});
+  results.push_back({"gs-eval crc mode, p=0.1, shipped model, 1 thread", "step", evaluation_steps(EvalMode::Crc, 0.1),
+                     65, "seed full evaluation step, noise handling on, p=0.1"});
+  results.push_back({"gs-eval checksum mode, p=0.1, shipped model, 1 thread", "step",
+                     evaluation_steps(EvalMode::Checksum, 0.1), 65, "seed full evaluation step, noise handling on, p=0.1"});
   bench::report("core (FindingTreat 5x5, 2 scouts, 2 treats)", results, out);
   return 0;
 }

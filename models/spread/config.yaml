@@ -1,4 +1,4 @@
-# Trained by: gs-train --config models/spread/config.yaml --out models/spread (Norm 3.28 over 1,000 episodes)
+# Trained by: gs-train --config models/spread/config.yaml --out models/spread
 # The world: its scenario, size and reward constants.
 scenario: spread
 grid: 3
@@ -44,14 +44,15 @@ train:
   max_steps: 200
   threads: 1
   hidden: [256, 128, 128]
-  lr: 0.001
+  lr: 5e-04
   batch: 64
   gamma: 0.99
-  tau: 0.005
+  tau: 0.01
   replay: 50000
   grad_clip: 100
   input_scale: 0.5
+  reward_scale: 0.1
   epsilon:
     start: 0.9
-    end: 0.05
-    decay: 14000
+    end: 0.01
+    decay: 8000
