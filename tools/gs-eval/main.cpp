@@ -82,7 +82,7 @@ std::string to_json(const Config& config, const EvalSpec& spec, const std::vecto
       << ", \"mean_steps\": " << json_number(r.mean_steps) << ", \"ci95\": " << json_number(r.ci95)
       << ", \"capped\": " << r.capped << ", \"check_failure_rate\": " << json_number(r.check_failure_rate)
       << ", \"bit_error_rate\": " << json_number(r.bit_error_rate) << ", \"mean_copies\": " << json_number(r.mean_copies)
-      << ", \"channel_bits_per_step\": " << json_number(r.mean_copies * r.frame_bits * config.world.scouts)
+      << ", \"channel_bits_per_step\": " << json_number(r.mean_copies * r.frame_bits)
       << ", \"steps\": " << r.steps << ", \"seconds\": " << json_number(r.seconds)
       << ", \"steps_per_second\": " << json_number(r.seconds > 0 ? static_cast<double>(r.steps) / r.seconds : 0)
       << ", \"episode_steps\": [";
