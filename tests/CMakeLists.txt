@@ -9,7 +9,8 @@ function(gs_unit_tests folder)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE gs_core ${ARGN} GTest::gtest_main gs_warnings)
     target_compile_definitions(${name} PRIVATE GS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                               GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                                               GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               GS_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
     gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()

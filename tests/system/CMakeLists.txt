@@ -28,3 +28,8 @@ set_tests_properties(System.ShortSpreadEvaluation PROPERTIES LABELS integration 
 add_test(NAME System.NoiseChangesAtRuntime
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/noise_at_runtime_test.py ${gs_bin} 75 cyclonedds)
 set_tests_properties(System.NoiseChangesAtRuntime PROPERTIES LABELS integration TIMEOUT 120)
+
+# A process killed mid-run: launch/run stops the rest, shows its log, exits non-zero.
+add_test(NAME System.ProcessDeathStopsTheRun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/process_death_test.py ${gs_bin} 76)
+set_tests_properties(System.ProcessDeathStopsTheRun PROPERTIES LABELS integration TIMEOUT 60)

@@ -1,0 +1,113 @@
+#include "gs/sim/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace gs {
+namespace {
+
+const std::string kModels = std::string(GS_SOURCE_DIR) + "/models/";
+
+struct Shipped {
+  Config config;
+  std::vector<std::shared_ptr<const QNetwork>> nets;
+  explicit Shipped(const std::string& scenario)
+      : config(load_config(kModels + scenario + "/config.yaml")),
+        nets(load_model(config.model_dir, config.world.scouts)) {}
+};
+
+EvalSpec spec_for(std::vector<EvalMode> modes, std::vector<double> ps, int episodes, int threads) {
+  EvalSpec s;
+  s.modes = std::move(modes);
+  s.ps = std::move(ps);
+  s.episodes = episodes;
+  s.threads = threads;
+  return s;
+}
+
+TEST(Evaluation, GivesTheSameEpisodesWhateverTheThreadCount) {
+  const Shipped m("finding_treat");
+  const auto spec1 = spec_for({EvalMode::Noised, EvalMode::Crc, EvalMode::Checksum}, {0.1, 0.3}, 60, 1);
+  auto spec3 = spec1;
+  spec3.threads = 3;
+  const auto a = evaluate(m.config.world, m.config.link, m.nets, spec1, [](const EvalProgress&) {});
+  const auto b = evaluate(m.config.world, m.config.link, m.nets, spec3, [](const EvalProgress&) {});
+  ASSERT_EQ(a.size(), 6U);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].episode_steps, b[i].episode_steps) << mode_name(a[i].mode) << " p " << a[i].p;
+    EXPECT_EQ(a[i].check_failure_rate, b[i].check_failure_rate);
+  }
+}
+
+TEST(Evaluation, DependsOnTheSeedAndOnNothingElse) {
+  const Shipped m("finding_treat");
+  auto spec = spec_for({EvalMode::Crc}, {0.2}, 60, 2);
+  const auto a = evaluate(m.config.world, m.config.link, m.nets, spec, [](const EvalProgress&) {});
+  const auto again = evaluate(m.config.world, m.config.link, m.nets, spec, [](const EvalProgress&) {});
+  spec.seed = 2;
+  const auto other = evaluate(m.config.world, m.config.link, m.nets, spec, [](const EvalProgress&) {});
+  EXPECT_EQ(a[0].episode_steps, again[0].episode_steps);
+  EXPECT_NE(a[0].episode_steps, other[0].episode_steps);
+}
+
+// The shipped models meet their Norm bounds (issue: FindingTreat <= 3.70, Spread <= 2.30
+// over 1,000 episodes at p = 0), with no episode at the cap.
+TEST(ShippedModel, FindingTreatMeetsItsNormBound) {
+  const Shipped m("finding_treat");
+  const auto rows = evaluate(m.config.world, m.config.link, m.nets, spec_for({EvalMode::Norm}, {0}, 1000, 2),
+                             [](const EvalProgress&) {});
+  EXPECT_LE(rows[0].mean_steps, 3.70);
+  EXPECT_EQ(rows[0].capped, 0);
+}
+
+TEST(ShippedModel, SpreadMeetsItsNormBound) {
+  const Shipped m("spread");
+  const auto rows = evaluate(m.config.world, m.config.link, m.nets, spec_for({EvalMode::Norm}, {0}, 1000, 2),
+                             [](const EvalProgress&) {});
+  EXPECT_LE(rows[0].mean_steps, 2.30);
+  EXPECT_EQ(rows[0].capped, 0);
+}
+
+TEST(Evaluation, RandomActionsAreFarWorseThanTheModel) {
+  const Shipped m("finding_treat");
+  const auto rows = evaluate(m.config.world, m.config.link, m.nets,
+                             spec_for({EvalMode::Norm, EvalMode::Random}, {0}, 200, 2), [](const EvalProgress&) {});
+  EXPECT_GT(rows[1].mean_steps, 5 * rows[0].mean_steps);
+}
+
+TEST(MeanCi95, MatchesAHandComputedInterval) {
+  double mean = 0, half = 0;
+  mean_ci95({2, 4, 4, 4, 5, 5, 7, 9}, mean, half);
+  EXPECT_DOUBLE_EQ(mean, 5.0);
+  // sd = sqrt(32 / 7) = 2.138; t(0.975, 7) = 2.365; half = 2.365 * 2.138 / sqrt(8) = 1.788
+  EXPECT_NEAR(half, 1.788, 0.01);
+}
+
+// gs-eval's JSON carries, for every row, the fields the issue names.
+TEST(GsEval, WritesJsonRowsWithEveryField) {
+  const std::string json = ::testing::TempDir() + "/gs_eval_rows.json";
+  const std::string command = std::string(GS_BIN_DIR) + "/gs-eval --config " + kModels +
+                              "finding_treat/config.yaml --mode norm,crc --p 0,0.2 --episodes 20 --json " + json +
+                              " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream in(json);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  ASSERT_NE(s.find("\"rows\": ["), std::string::npos);
+  size_t rows = 0;
+  for (size_t at = s.find("{\"scenario\""); at != std::string::npos; at = s.find("{\"scenario\"", at + 1)) {
+    ++rows;
+    const std::string row = s.substr(at, s.find('}', at) - at);
+    for (const char* field : {"\"scenario\": \"finding_treat\"", "\"mode\": ", "\"p\": ", "\"episodes\": 20",
+                              "\"mean_steps\": ", "\"ci95\": ", "\"capped\": "})
+      EXPECT_NE(row.find(field), std::string::npos) << field << " missing in " << row;
+  }
+  EXPECT_EQ(rows, 3U);  // norm once (p = 0 stands for every p), crc at 0 and 0.2
+}
+
+}  // namespace
+}  // namespace gs
