@@ -88,7 +88,8 @@ int run(int argc, char** argv) {
     if (got < scouts)
       node::log("episode %u step %u: %d of %d copy-adjust signals after %lld ms; sending", pending->episode,
                 pending->step, got, scouts, static_cast<long long>(adjust_timeout.count()));
-    if (last_sent) adjust_count.erase(*last_sent);
+    // Signals for this frame or earlier (late ones after a timeout) are done with.
+    if (last_sent) adjust_count.erase(adjust_count.begin(), adjust_count.upper_bound(*last_sent));
     send(*pending);
     pending.reset();
   };
