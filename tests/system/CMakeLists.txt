@@ -33,3 +33,8 @@ set_tests_properties(System.NoiseChangesAtRuntime PROPERTIES LABELS integration 
 add_test(NAME System.ProcessDeathStopsTheRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/process_death_test.py ${gs_bin} 76)
 set_tests_properties(System.ProcessDeathStopsTheRun PROPERTIES LABELS integration TIMEOUT 60)
+
+# The libFuzzer targets (frame decoder, vote/recover, config loader), 20 s each,
+# under ASan and UBSan: no crash, no sanitizer report.
+add_test(NAME Fuzz.FrameDecoderVoteRecoverConfigLoader COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz 20)
+set_tests_properties(Fuzz.FrameDecoderVoteRecoverConfigLoader PROPERTIES LABELS fuzz TIMEOUT 600)

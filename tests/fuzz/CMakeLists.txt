@@ -1,0 +1,25 @@
+# libFuzzer targets with ASan and UBSan, built by clang on their own (scripts/fuzz):
+# the frame decoder and the wire frame unpacker, the vote/check/recover path, the
+# YAML config loader. They compile the core's sources directly.
+cmake_minimum_required(VERSION 3.22)
+project(guidescout_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+file(GLOB core_sources ${root}/core/base/src/*.cpp ${root}/core/link/src/*.cpp ${root}/core/scout/src/*.cpp
+     ${root}/core/config/src/*.cpp ${root}/core/agent/src/*.cpp)
+add_library(fuzz_core STATIC ${core_sources} ${root}/node/link_wire.cpp)
+target_include_directories(fuzz_core PUBLIC ${root}/core/base/include ${root}/core/link/include
+                           ${root}/core/scout/include ${root}/core/config/include ${root}/core/agent/include
+                           ${root}/transport/include ${root}/node)
+target_link_libraries(fuzz_core PUBLIC yaml-cpp Eigen3::Eigen)
+set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+target_compile_options(fuzz_core PUBLIC ${sanitizers} -fsanitize=fuzzer-no-link)
+target_link_options(fuzz_core PUBLIC -fsanitize=address,undefined)
+foreach(target frame_decoder vote_recover config_loader)
+  add_executable(fuzz_${target} ${target}_fuzz.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE fuzz_core)
+  target_compile_options(fuzz_${target} PRIVATE ${sanitizers} -fsanitize=fuzzer)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+endforeach()

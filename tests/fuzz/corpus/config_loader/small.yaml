@@ -1,0 +1,2 @@
+scenario: spread
+link: {copies: 3}
