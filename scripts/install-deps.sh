@@ -10,6 +10,7 @@ packages=(
   libtorch-dev libopenblas0-serial
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev
+  clang libclang-rt-14-dev
   python3 python3-yaml python3-torch python3-numpy
 )
 
