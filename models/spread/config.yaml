@@ -40,7 +40,7 @@ seeds:
 
 # The DQN learner: episodes, network, optimiser and the epsilon-greedy schedule.
 train:
-  episodes: 100000
+  episodes: 150000
   max_steps: 200
   threads: 1
   hidden: [256, 128, 128]

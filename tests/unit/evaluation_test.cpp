@@ -63,13 +63,11 @@ TEST(ShippedModel, FindingTreatMeetsItsNormBound) {
   EXPECT_EQ(rows[0].capped, 0);
 }
 
-// The issue asks for <= 2.30; the shipped Spread model gives 2.302 (docs/EVALUATION.md),
-// so this pins what it does: 1.10 x the optimum of 2.092, to the third decimal.
-TEST(ShippedModel, SpreadStaysWithinTenPercentOfTheOptimum) {
+TEST(ShippedModel, SpreadMeetsItsNormBound) {
   const Shipped m("spread");
   const auto rows = evaluate(m.config.world, m.config.link, m.nets, spec_for({EvalMode::Norm}, {0}, 1000, 2),
                              [](const EvalProgress&) {});
-  EXPECT_LE(rows[0].mean_steps, 2.31);
+  EXPECT_LE(rows[0].mean_steps, 2.30);
   EXPECT_EQ(rows[0].capped, 0);
 }
 
