@@ -8,6 +8,7 @@
 
 #include "cli/main_guard.h"
 #include "gs/link/channel.h"
+#include "drop_log.h"
 #include "link_wire.h"
 #include "node.h"
 
@@ -67,13 +68,11 @@ int run(int argc, char** argv) {
   bool have_command = false;
   bool channel_changed = false;
   uint32_t last_episode = 0, last_step = 0;
+  node::DropLog drops;
   inbox.dispatch([&](node::Event& event) {
     if (auto* f = std::get_if<wire::LinkFrame>(&event)) {
-      const std::string bad = unpack_copies(*f, frame_bits, copies);
-      if (!bad.empty()) {
-        node::log("dropped a frame on %s: %s", topics::kLinkTx.c_str(), bad.c_str());
-        return;
-      }
+      if (const std::string bad = unpack_copies(*f, frame_bits, copies); !bad.empty())
+        return drops.drop(topics::kLinkTx, bad);
       if (channel_changed) {
         node::log("channel %s in force from episode %u step %u", channel->describe().c_str(), f->episode, f->step);
         channel_changed = false;
@@ -100,11 +99,9 @@ int run(int argc, char** argv) {
       if (have_command && cc->sequence == last_sequence) return;  // the same command again
       have_command = true;
       last_sequence = cc->sequence;
-      if (cc->model != "bsc" || !(cc->p >= 0 && cc->p <= 0.5)) {
-        node::log("refused channel control %u: model '%s' p %g (only bsc with p in [0, 0.5])", cc->sequence,
-                  cc->model.c_str(), cc->p);
-        return;
-      }
+      if (cc->model != "bsc") return drops.drop(topics::kChannelControl, "model: '" + cc->model + "', only bsc");
+      if (!(cc->p >= 0 && cc->p <= 0.5))
+        return drops.drop(topics::kChannelControl, "p: " + std::to_string(cc->p) + ", not in [0, 0.5]");
       channel = std::make_unique<BinarySymmetricChannel>(cc->p);
       noise_seed = cc->seed;
       channel_changed = true;
@@ -120,6 +117,7 @@ int run(int argc, char** argv) {
       stats.write({static_cast<uint16_t>(id), n.frames, n.bits, n.flipped, channel->describe()});
     }
   });
+  node::log("dropped: %s", drops.summary().c_str());
   for (int id = 1; id <= scouts; ++id) {
     const PerScout& n = counts[static_cast<size_t>(id - 1)];
     node::log("scout %d: %llu frames, %llu of %llu bits flipped", id, static_cast<unsigned long long>(n.frames),

@@ -10,6 +10,7 @@
 #include "gs/base/atomic_file.h"
 #include "gs/base/rng.h"
 #include "gs/world/world.h"
+#include "drop_log.h"
 #include "node.h"
 
 namespace {
@@ -189,13 +190,14 @@ int run(int argc, char** argv) {
     publish_state();
   };
 
+  node::DropLog drops;
   inbox.dispatch([&](node::Event& event) {
     const auto* a = std::get_if<wire::ScoutAction>(&event);
     if (!a || a->episode != ep || a->step != static_cast<uint32_t>(t)) return;  // stale, or not an action
-    if (a->scout < 1 || a->scout > scouts || a->action >= kActionCount) {
-      node::log("dropped %s: scout %u action %u out of range", topics::kScoutAction.c_str(), a->scout, a->action);
-      return;
-    }
+    if (a->scout < 1 || a->scout > scouts)
+      return drops.drop(topics::kScoutAction, "scout: " + std::to_string(a->scout) + ", not 1 to " + std::to_string(scouts));
+    if (a->action >= kActionCount)
+      return drops.drop(topics::kScoutAction, "action: " + std::to_string(a->action) + ", not 0 to 4");
     const auto i = static_cast<size_t>(a->scout - 1);
     if (have[i]) return;
     have[i] = 1;

@@ -2,12 +2,13 @@
 // V copies on the link's transmit topic, its only output. Before each frame it
 // collects every scout's copy-adjust signal for the frame before, so V changes at
 // the same step as in one process.
-#include <map>
+#include <set>
 #include <optional>
 
 #include "cli/main_guard.h"
 #include "gs/guide/guide.h"
 #include "gs/link/vote.h"
+#include "drop_log.h"
 #include "link_wire.h"
 #include "node.h"
 
@@ -54,7 +55,8 @@ int run(int argc, char** argv) {
   node::log("ready");
 
   std::optional<Step> last_sent;           // the frame whose adjust signals we await
-  std::map<Step, int> adjust_count;        // signals received per frame
+  std::set<uint16_t> adjusted;             // the scouts whose signal for it has come
+  node::DropLog drops;
   std::optional<wire::WorldState> pending;  // a state waiting for those signals
   Clock::time_point pending_since;
   std::vector<BitFrame> copies(kMaxCopies);
@@ -62,13 +64,35 @@ int run(int argc, char** argv) {
   Fields fields;
   long frames_sent = 0;
 
+  // A state must be the one after the last frame sent (the env server's lockstep),
+  // with a coordinate on the grid in every field.
+  auto check_state = [&](const wire::WorldState& s) -> std::string {
+    if (static_cast<int>(s.fields.size()) != link.scout.layout.fields)
+      return "fields: " + std::to_string(s.fields.size()) + " values, expected " +
+             std::to_string(link.scout.layout.fields);
+    for (size_t i = 0; i < s.fields.size(); ++i)
+      if (s.fields[i] >= o.config.world.grid)
+        return "fields: [" + std::to_string(i) + "] = " + std::to_string(s.fields[i]) + ", off the grid";
+    const bool next = last_sent ? (s.episode == last_sent->episode && s.step == last_sent->step + 1) ||
+                                      (s.episode == last_sent->episode + 1 && s.step == 0)
+                                : s.step == 0;
+    if (!next)
+      return "episode/step: " + std::to_string(s.episode) + "/" + std::to_string(s.step) + " does not follow " +
+             (last_sent ? std::to_string(last_sent->episode) + "/" + std::to_string(last_sent->step)
+                        : std::string("the start"));
+    return "";
+  };
+  auto check_adjust = [&](const wire::CopyAdjust& a) -> std::string {
+    if (a.scout < 1 || a.scout > scouts) return "scout: " + std::to_string(a.scout) + ", not 1 to " + std::to_string(scouts);
+    if (a.copies > kMaxCopies) return "copies: " + std::to_string(a.copies) + ", at most " + std::to_string(kMaxCopies);
+    if (!last_sent || !(Step{a.episode, a.step} == *last_sent))
+      return "episode/step: " + std::to_string(a.episode) + "/" + std::to_string(a.step) + " is not the frame awaiting signals";
+    if (adjusted.count(a.scout)) return "scout: " + std::to_string(a.scout) + " signalled this frame already";
+    return "";
+  };
+
   auto send = [&](const wire::WorldState& s) {
     fields.assign(s.fields.begin(), s.fields.end());
-    if (static_cast<int>(fields.size()) != link.scout.layout.fields) {
-      node::log("dropped %s: field count %zu, expected %d", topics::kWorldState.c_str(), fields.size(),
-                link.scout.layout.fields);
-      return;
-    }
     const BitFrame& f = guide.frame(fields, s.reward);
     const int v = guide.copies();
     for (int c = 0; c < v; ++c) copies[static_cast<size_t>(c)] = f;
@@ -79,28 +103,29 @@ int run(int argc, char** argv) {
     frame.receiver = 0;
     tx.write(frame);
     last_sent = Step{s.episode, s.step};
+    adjusted.clear();
     ++frames_sent;
   };
   auto try_send = [&](bool timed_out) {
     if (!pending) return;
-    const int got = last_sent ? adjust_count[*last_sent] : scouts;
+    const int got = last_sent ? static_cast<int>(adjusted.size()) : scouts;
     if (got < scouts && !timed_out) return;
     if (got < scouts)
       node::log("episode %u step %u: %d of %d copy-adjust signals after %lld ms; sending", pending->episode,
                 pending->step, got, scouts, static_cast<long long>(adjust_timeout.count()));
-    // Signals for this frame or earlier (late ones after a timeout) are done with.
-    if (last_sent) adjust_count.erase(adjust_count.begin(), adjust_count.upper_bound(*last_sent));
     send(*pending);
     pending.reset();
   };
 
   inbox.dispatch([&](node::Event& event) {
     if (auto* s = std::get_if<wire::WorldState>(&event)) {
+      if (const std::string bad = check_state(*s); !bad.empty()) return drops.drop(topics::kWorldState, bad);
       pending = *s;
       pending_since = Clock::now();
     } else if (auto* a = std::get_if<wire::CopyAdjust>(&event)) {
+      if (const std::string bad = check_adjust(*a); !bad.empty()) return drops.drop(topics::kCopyAdjust, bad);
       if (a->copies > 0) guide.on_adjust(a->copies);
-      ++adjust_count[Step{a->episode, a->step}];
+      adjusted.insert(a->scout);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
       if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) inbox.close();
     }
@@ -109,7 +134,7 @@ int run(int argc, char** argv) {
   inbox.wait_closed(std::chrono::milliseconds(5), [&] {
     if (pending && Clock::now() - pending_since >= adjust_timeout) try_send(true);
   });
-  node::log("stopped after %ld frames", frames_sent);
+  node::log("stopped after %ld frames; dropped: %s", frames_sent, drops.summary().c_str());
   return 0;
 }
 

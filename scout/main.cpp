@@ -6,6 +6,7 @@
 
 #include "cli/main_guard.h"
 #include "gs/scout/scout.h"
+#include "drop_log.h"
 #include "link_wire.h"
 #include "node.h"
 
@@ -59,14 +60,11 @@ int run(int argc, char** argv) {
   std::optional<uint32_t> episode;  // the episode in progress
   std::deque<wire::LinkFrame> early;  // frames that came before their episode's START
   std::vector<BitFrame> copies;
-  long dropped = 0;
+  node::DropLog drops;
+  const std::string rx_topic = topics::link_rx(id);
   auto act_on = [&](const wire::LinkFrame& f) {
-    const std::string bad = unpack_copies(f, link.scout.layout.frame_bits(), copies);
-    if (!bad.empty()) {
-      ++dropped;
-      node::log("dropped a frame on %s: %s", topics::link_rx(id).c_str(), bad.c_str());
-      return;
-    }
+    if (const std::string bad = unpack_copies(f, link.scout.layout.frame_bits(), copies); !bad.empty())
+      return drops.drop(rx_topic, bad);
     // Another scout's broadcast shows as a new V in the frame: adopt it.
     if (f.copies != scout.copies()) scout.on_adjust(f.copies);
     const Action a = scout.act(copies.data(), f.copies);
@@ -85,11 +83,13 @@ int run(int argc, char** argv) {
         // A frame may overtake its episode's START (they come by different paths):
         // keep it for then. One of a finished episode is stale.
         if ((!episode || f->episode > *episode) && early.size() < 64) early.push_back(*f);
-        else ++dropped;
+        else drops.drop(rx_topic, "episode: " + std::to_string(f->episode) + " is not running");
         return;
       }
       act_on(*f);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
+      if (c->kind > static_cast<uint8_t>(wire::ControlKind::Shutdown))
+        return drops.drop(topics::kEpisodeControl, "kind: " + std::to_string(c->kind) + ", not 0 to 3");
       const auto kind = static_cast<wire::ControlKind>(c->kind);
       if (kind == wire::ControlKind::Start) {
         if (c->seed != o.seed)
@@ -109,8 +109,8 @@ int run(int argc, char** argv) {
     }
   });
   inbox.wait_closed(stats_every, publish_stats);
-  node::log("stopped: %ld frames voted, %ld failed the check, %ld dropped", scout.counters().frames,
-            scout.counters().failures, dropped);
+  node::log("stopped: %ld frames voted, %ld failed the check; dropped: %s", scout.counters().frames,
+            scout.counters().failures, drops.summary().c_str());
   return 0;
 }
 

@@ -48,6 +48,9 @@ TEST(LinkWire, UnpackNamesTheFieldThatIsWrong) {
   wire::LinkFrame many = f;
   many.copies = 200;
   EXPECT_EQ(unpack_copies(many, 96, out), "copies 200, expected 1 to 63");
+  wire::LinkFrame huge = f;
+  huge.bit_length = 11777;  // found by the fuzzer: past what a BitFrame holds
+  EXPECT_EQ(unpack_copies(huge, 11777, out), "bit_length 11777, at most 1024");
   wire::LinkFrame short_bits = f;
   short_bits.bits.pop_back();
   EXPECT_EQ(unpack_copies(short_bits, 96, out), "bits holds 35 bytes, 3 copies of 96 bits need 36");

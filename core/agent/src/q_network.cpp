@@ -72,8 +72,10 @@ TensorFile QNetwork::to_tensors() const {
 
 // GCC 12 flags Eigen's AVX-512 kernels on the scratch arrays as maybe-uninitialised;
 // every element read was written by the layer before.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 void mlp_forward(const LayerView* layers, int count, const float* x, float* q) {
   float a[QNetwork::kMaxWidth];
   float b[QNetwork::kMaxWidth];
@@ -91,7 +93,9 @@ void mlp_forward(const LayerView* layers, int count, const float* x, float* q) {
     in = out;
   }
 }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 int argmax(const float* q, int n) {
   int best = 0;
