@@ -193,11 +193,14 @@ int run(int argc, char** argv) {
   node::DropLog drops;
   inbox.dispatch([&](node::Event& event) {
     const auto* a = std::get_if<wire::ScoutAction>(&event);
-    if (!a || a->episode != ep || a->step != static_cast<uint32_t>(t)) return;  // stale, or not an action
+    if (!a) return;
     if (a->scout < 1 || a->scout > scouts)
       return drops.drop(topics::kScoutAction, "scout: " + std::to_string(a->scout) + ", not 1 to " + std::to_string(scouts));
     if (a->action >= kActionCount)
       return drops.drop(topics::kScoutAction, "action: " + std::to_string(a->action) + ", not 0 to 4");
+    if (a->episode != ep || a->step != static_cast<uint32_t>(t))  // late (after a timeout), or never asked for
+      return drops.drop(topics::kScoutAction, "episode/step: " + std::to_string(a->episode) + "/" +
+                                                  std::to_string(a->step) + " is not the step in progress");
     const auto i = static_cast<size_t>(a->scout - 1);
     if (have[i]) return;
     have[i] = 1;

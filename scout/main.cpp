@@ -57,7 +57,8 @@ int run(int argc, char** argv) {
   control.write(node::ready(static_cast<uint16_t>(id)));
   node::log("ready");
 
-  std::optional<uint32_t> episode;  // the episode in progress
+  std::optional<uint32_t> episode;       // the episode in progress
+  std::optional<uint32_t> last_started;  // the last episode started
   std::deque<wire::LinkFrame> early;  // frames that came before their episode's START
   std::vector<BitFrame> copies;
   node::DropLog drops;
@@ -81,9 +82,13 @@ int run(int argc, char** argv) {
     if (auto* f = std::get_if<wire::LinkFrame>(&event)) {
       if (!episode || f->episode != *episode) {
         // A frame may overtake its episode's START (they come by different paths):
-        // keep it for then. One of a finished episode is stale.
-        if ((!episode || f->episode > *episode) && early.size() < 64) early.push_back(*f);
-        else drops.drop(rx_topic, "episode: " + std::to_string(f->episode) + " is not running");
+        // keep it, if well formed and of the next episode, until then.
+        if (const std::string bad = unpack_copies(*f, link.scout.layout.frame_bits(), copies); !bad.empty())
+          return drops.drop(rx_topic, bad);
+        const bool next = last_started ? f->episode == *last_started + 1 : true;
+        if (!next || early.size() >= 64)
+          return drops.drop(rx_topic, "episode: " + std::to_string(f->episode) + " is not running nor next");
+        early.push_back(*f);
         return;
       }
       act_on(*f);
@@ -96,6 +101,7 @@ int run(int argc, char** argv) {
           node::log("warning: the env server runs seed %llu, this scout %llu: runs will differ from gs-eval",
                     static_cast<unsigned long long>(c->seed), static_cast<unsigned long long>(o.seed));
         episode = c->episode;
+        last_started = c->episode;
         scout.begin_episode(c->episode);
         std::deque<wire::LinkFrame> waiting;
         waiting.swap(early);

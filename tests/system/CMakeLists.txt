@@ -38,3 +38,10 @@ set_tests_properties(System.ProcessDeathStopsTheRun PROPERTIES LABELS integratio
 # under ASan and UBSan: no crash, no sanitizer report.
 add_test(NAME Fuzz.FrameDecoderVoteRecoverConfigLoader COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz 20)
 set_tests_properties(Fuzz.FrameDecoderVoteRecoverConfigLoader PROPERTIES LABELS fuzz TIMEOUT 600)
+
+# A rogue participant floods every topic with malformed samples during a run.
+add_executable(rogue_publisher rogue_publisher.cpp)
+target_link_libraries(rogue_publisher PRIVATE gs_transport gs_cli gs_warnings)
+add_test(NAME System.RogueInputIsDroppedAndCounted
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rogue_input_test.py ${gs_bin} 77)
+set_tests_properties(System.RogueInputIsDroppedAndCounted PROPERTIES LABELS integration TIMEOUT 180)

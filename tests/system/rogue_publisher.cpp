@@ -1,0 +1,73 @@
+// A rogue participant for the system tests: for --seconds it floods every topic of
+// the system with malformed samples (wrong lengths, bit lengths past the payload,
+// absurd episode numbers, out-of-range actions, ids and copies, unknown kinds and
+// channel models). Every process must drop and count them, and no result may change.
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "cli/cli.h"
+#include "cli/main_guard.h"
+#include "gs/transport/participant.h"
+#include "gs/transport/topics.h"
+
+namespace {
+
+using namespace gs;
+
+int run(int argc, char** argv) {
+  const cli::Args args(argc, argv, 1, {"dds", "domain", "seconds", "scouts"}, {});
+  auto dds = transport::open_participant(transport::choose_vendor(args.value("dds")),
+                                         static_cast<int>(args.integer("domain", 0, 0, 232)));
+  const auto seconds = std::chrono::milliseconds(static_cast<long>(1000 * args.real("seconds", 3, 0, 600)));
+  const int scouts = static_cast<int>(args.integer("scouts", 2, 1, 64));
+  auto tx = dds->writer<wire::LinkFrame>(topics::kLinkTx, topics::data_qos());
+  std::vector<transport::Writer<wire::LinkFrame>> rx;
+  for (int id = 1; id <= scouts; ++id) rx.push_back(dds->writer<wire::LinkFrame>(topics::link_rx(id), topics::data_qos()));
+  auto state = dds->writer<wire::WorldState>(topics::kWorldState, topics::data_qos());
+  auto action = dds->writer<wire::ScoutAction>(topics::kScoutAction, topics::data_qos());
+  auto adjust = dds->writer<wire::CopyAdjust>(topics::kCopyAdjust, topics::data_qos());
+  auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
+  auto channel = dds->writer<wire::ChannelControl>(topics::kChannelControl, topics::channel_control_qos());
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
+
+  const auto end = std::chrono::steady_clock::now() + seconds;
+  long sent = 0;
+  for (uint32_t i = 1; std::chrono::steady_clock::now() < end; ++i) {
+    wire::LinkFrame f;
+    f.episode = 4000000000U;
+    f.copies = 0;  // no copies
+    f.bit_length = 96;
+    tx.write(f);
+    f.copies = 3;
+    f.bit_length = 5000;  // past the payload and any frame
+    f.bits.assign(10, 0xAA);
+    tx.write(f);
+    f.bit_length = 96;  // the right layout, too few bytes
+    for (auto& w : rx) w.write(f);
+    f.copies = 200;  // more copies than anyone votes
+    f.bits.assign(8000, 0x55);
+    for (auto& w : rx) w.write(f);
+    state.write({0, i, 0, {1, 2, 3}});                              // wrong field count
+    state.write({0, i, 0, {0, 0, 200, 1, 2, 2, 3, 3, 4, 4}});      // off the grid
+    state.write({4000000000U, 7, 0, {0, 0, 1, 1, 2, 2, 3, 3, 4, 4}});  // an episode that is not running
+    action.write({0, 0, 99, 1});                                   // no such scout
+    action.write({0, 0, 1, 9});                                    // no such action
+    adjust.write({0, 0, 0, true, 5});                              // no such scout
+    adjust.write({0, 0, 1, true, 200});                            // absurd copies
+    adjust.write({4000000000U, 3, 1, true, 0});                    // a frame never sent
+    wire::EpisodeControl c;
+    c.kind = 77;  // no such kind
+    control.write(c);
+    channel.write({i, "zzz", 0.1, 1});                             // no such channel model
+    channel.write({i + 1000000U, "bsc", 3.0, 1});                  // p outside [0, 0.5]
+    sent += 16 + 2 * scouts;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  std::printf("rogue: sent %ld malformed samples\n", sent);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return gs::cli::main_guard("rogue_publisher", argc, argv, run); }
