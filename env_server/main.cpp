@@ -11,6 +11,7 @@
 #include "gs/base/rng.h"
 #include "gs/world/world.h"
 #include "drop_log.h"
+#include "journal.h"
 #include "node.h"
 
 namespace {
@@ -18,16 +19,11 @@ namespace {
 using namespace gs;
 using Clock = std::chrono::steady_clock;
 
-struct EpisodeRecord {
-  uint32_t episode = 0;
-  int steps = 0;
-  bool capped = false;
-  long team_return = 0;
-  int missed = 0;
-};
 
+// steps_this_run / seconds is the rate of this process (a resumed run's earlier
+// episodes came from the journal).
 std::string results_json(const node::Options& o, const std::string& vendor, const std::vector<EpisodeRecord>& runs,
-                         double seconds) {
+                         long steps_this_run, double seconds) {
   std::vector<int> steps;
   long total = 0;
   int capped = 0, missed = 0;
@@ -44,7 +40,8 @@ std::string results_json(const node::Options& o, const std::string& vendor, cons
     << "\",\n  \"p\": " << o.p << ",\n  \"dds\": \"" << vendor << "\",\n  \"seed\": " << o.seed
     << ",\n  \"episodes\": " << runs.size() << ",\n  \"mean_steps\": " << mean << ",\n  \"ci95\": " << ci
     << ",\n  \"capped\": " << capped << ",\n  \"missed_actions\": " << missed << ",\n  \"steps\": " << total
-    << ",\n  \"seconds\": " << seconds << ",\n  \"steps_per_second\": " << (seconds > 0 ? static_cast<double>(total) / seconds : 0)
+    << ",\n  \"seconds\": " << seconds << ",\n  \"steps_per_second\": "
+    << (seconds > 0 ? static_cast<double>(steps_this_run) / seconds : 0)
     << ",\n  \"episode_steps\": [";
   for (size_t i = 0; i < steps.size(); ++i) j << (i ? "," : "") << steps[i];
   j << "]\n}\n";
@@ -52,12 +49,13 @@ std::string results_json(const node::Options& o, const std::string& vendor, cons
 }
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, node::option_names({"episodes", "max-steps", "step-timeout-ms", "results"}), {});
+  const cli::Args args(argc, argv, 1, node::option_names({"episodes", "max-steps", "step-timeout-ms", "results", "journal"}), {});
   const node::Options o = node::parse_options(args);
   const long episodes = args.integer("episodes", 100, 1, 100000000);
   const int max_steps = static_cast<int>(args.integer("max-steps", 5000, 1, 100000000));
   const auto step_timeout = std::chrono::milliseconds(args.integer("step-timeout-ms", 2000, 1, 600000));
   const auto results_path = args.value("results");
+  const auto journal_path = args.value("journal");
   node::init_log("gs-env-server");
   node::Inbox inbox;
   node::handle_termination([&] { inbox.close(); });
@@ -113,14 +111,28 @@ int run(int argc, char** argv) {
 
   // The run as a state machine, driven by the scouts' actions (on DDS threads) and
   // by the step timeout (on the main thread's tick).
+  // A journal from an earlier, interrupted run of the same settings: go on after it.
+  Journal journal;
   std::vector<EpisodeRecord> runs;
+  if (journal_path) {
+    char run_line[512];
+    std::snprintf(run_line, sizeof run_line,
+                  "{\"journal\": 1, \"config\": \"%s\", \"mode\": \"%s\", \"p\": %g, \"seed\": %llu, \"episodes\": %ld, "
+                  "\"max_steps\": %d}",
+                  o.config.source.c_str(), mode_name(o.mode), o.p, static_cast<unsigned long long>(o.seed), episodes,
+                  max_steps);
+    runs = journal.open(*journal_path, run_line);
+    if (!runs.empty()) node::log("journal %s: %zu episodes done; going on from episode %zu", journal_path->c_str(),
+                                 runs.size(), runs.size());
+  }
   std::vector<Action> chosen(static_cast<size_t>(scouts));
   std::vector<uint8_t> have(static_cast<size_t>(scouts));
   Fields fields;
   const auto start = Clock::now();
   auto last_progress = start;
   long total_steps = 0;
-  uint32_t ep = 0;
+  const long resumed_from = static_cast<long>(runs.size());
+  auto ep = static_cast<uint32_t>(resumed_from);
   int t = 0, got = 0, reward = 0;
   EpisodeRecord rec;
   Clock::time_point deadline;
@@ -158,12 +170,13 @@ int run(int argc, char** argv) {
     end.missed_actions = static_cast<uint32_t>(rec.missed);
     control.write(end);
     runs.push_back(rec);
+    journal.append(rec);
     const long done = static_cast<long>(runs.size());
     if (Clock::now() - last_progress > std::chrono::seconds(2) || done == episodes) {
       last_progress = Clock::now();
       const double s = std::chrono::duration<double>(last_progress - start).count();
       node::log("episode %ld/%ld, %.0f steps/s, ETA %.0f s", done, episodes, static_cast<double>(total_steps) / s,
-                s / static_cast<double>(done) * static_cast<double>(episodes - done));
+                s / static_cast<double>(done - resumed_from) * static_cast<double>(episodes - done));
     }
     if (done == episodes) {
       inbox.close();  // the run is over
@@ -207,7 +220,8 @@ int run(int argc, char** argv) {
     chosen[i] = action_from_index(a->action);
     if (++got == scouts) advance();
   });
-  inbox.locked(start_episode);
+  if (static_cast<long>(runs.size()) < episodes) inbox.locked(start_episode);
+  else inbox.close();  // the journal holds the whole run
   inbox.wait_closed(std::chrono::milliseconds(5), [&] {
     if (got < scouts && Clock::now() >= deadline) advance();
   });
@@ -217,7 +231,7 @@ int run(int argc, char** argv) {
   bye.kind = static_cast<uint8_t>(wire::ControlKind::Shutdown);
   bye.sender = node::kRoleEnvServer;
   control.write(bye);
-  const std::string json = results_json(o, dds->vendor(), runs, seconds);
+  const std::string json = results_json(o, dds->vendor(), runs, total_steps, seconds);
   if (results_path) write_file_atomic(*results_path, json);
   std::vector<int> steps;
   for (const auto& r : runs) steps.push_back(r.steps);

@@ -5,9 +5,10 @@ target_link_libraries(gs_node PUBLIC gs_sim gs_config gs_cli gs_transport Thread
 
 # One thin executable per process.
 function(gs_process name folder)
-  add_executable(${name} ${PROJECT_SOURCE_DIR}/${folder}/main.cpp)
+  add_executable(${name} ${PROJECT_SOURCE_DIR}/${folder}/main.cpp ${GS_PROCESS_${name}_SOURCES})
   target_link_libraries(${name} PRIVATE gs_node ${ARGN} gs_warnings)
 endfunction()
+set(GS_PROCESS_gs-env-server_SOURCES ${PROJECT_SOURCE_DIR}/env_server/journal.cpp)
 gs_process(gs-env-server env_server gs_world)
 gs_process(gs-guide guide gs_guide)
 gs_process(gs-scout scout gs_scout gs_agent)
