@@ -5,6 +5,8 @@ episodes: 10
 p: 0.1             # the channel proxy's bit-flip probability at start (gsctl noise changes it)
 dds: cyclonedds    # fastdds | cyclonedds | mixed (vendors alternate across processes)
 domain: 0
-# Per-process vendors, overriding `dds` (names: env_server, guide, channel_proxy, scout1, scout2, ...):
+# Per process (names: env_server, guide, channel_proxy, scout1, scout2, ...): a vendor overriding
+# `dds`, or a map with `dds` and `netns` (run it in that network namespace: another "host"):
 # processes:
 #   guide: fastdds
+#   scout1: {dds: cyclonedds, netns: host3}

@@ -51,3 +51,9 @@ set_tests_properties(System.RogueInputIsDroppedAndCounted PROPERTIES LABELS inte
 add_test(NAME System.EnvServerRestartResumesFromItsJournal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/env_server_restart_test.py ${gs_bin} 78)
 set_tests_properties(System.EnvServerRestartResumesFromItsJournal PROPERTIES LABELS integration TIMEOUT 240)
+
+# Three network namespaces as three hosts; skipped (exit 77) where namespaces are not allowed.
+add_test(NAME System.SeveralHostsGiveTheSameEpisodes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/several_hosts_test.py ${gs_bin} 79)
+set_tests_properties(System.SeveralHostsGiveTheSameEpisodes PROPERTIES LABELS integration TIMEOUT 200
+                     SKIP_RETURN_CODE 77)
