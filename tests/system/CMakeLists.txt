@@ -12,7 +12,7 @@ foreach(dds_domain cyclonedds:71 fastdds:72 mixed:73)
   add_test(NAME System.SameEpisodesAsOneProcess.${dds}
            COMMAND ${gs_launch} --scenario finding_treat --mode crc --episodes 30 --p 0.2 --dds ${dds}
                    --domain ${domain} --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_${dds}
-                   --timeout 90 --compare)
+                   --timeout 90 --compare --fresh)
   set_tests_properties(System.SameEpisodesAsOneProcess.${dds} PROPERTIES LABELS integration TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "same episodes as gs-eval in one process: yes")
 endforeach()
@@ -20,7 +20,7 @@ endforeach()
 # A short evaluation of the shipped Spread model through launch/run, noise-free.
 add_test(NAME System.ShortSpreadEvaluation
          COMMAND ${gs_launch} --scenario spread --mode norm --episodes 20 --dds cyclonedds --domain 74
-                 --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_spread --timeout 90 --compare)
+                 --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_spread --timeout 90 --compare --fresh)
 set_tests_properties(System.ShortSpreadEvaluation PROPERTIES LABELS integration TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "missed actions          0")
 
@@ -57,3 +57,11 @@ add_test(NAME System.SeveralHostsGiveTheSameEpisodes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/several_hosts_test.py ${gs_bin} 79)
 set_tests_properties(System.SeveralHostsGiveTheSameEpisodes PROPERTIES LABELS integration TIMEOUT 200
                      SKIP_RETURN_CODE 77)
+
+# Load: 8 scouts on FindingTreat 10x10 (random actions) hold lockstep, no action missed.
+add_test(NAME System.EightScoutsHoldLockstep
+         COMMAND ${gs_launch} --config ${PROJECT_SOURCE_DIR}/configs/finding_treat_10x10_8.yaml --mode random
+                 --episodes 10 --p 0.1 --dds cyclonedds --domain 70 --bin-dir ${gs_bin}
+                 --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_load --timeout 120 --compare --fresh)
+set_tests_properties(System.EightScoutsHoldLockstep PROPERTIES LABELS integration TIMEOUT 180
+                     PASS_REGULAR_EXPRESSION "missed actions          0\n.*same episodes as gs-eval in one process: yes")

@@ -1,0 +1,37 @@
+# A bigger FindingTreat for load: 10x10, 8 scouts, 8 treats (no trained model: run it in random mode).
+scenario: finding_treat  # finding_treat | spread; picks the defaults of grid, scouts and items
+
+grid: 10   # K: the grid is K x K cells
+scouts: 8  # M: scouts steered by the guide's messages
+items: 8   # T: treats on the grid
+
+rewards:
+  step: -1         # every step
+  treat: 10        # per treat eaten this step
+  remaining: -2    # per treat still on the grid
+  collision: -2    # Spread only: per blocked scout move this step
+  distance: -10.0  # Spread only: times the summed distance to the nearest goal, truncated
+  done: 100        # Spread only: when every goal is held
+
+link:
+  check: crc8       # crc8 | checksum | none: the 8-bit check appended to each frame
+  copies: adaptive  # "adaptive" (grow V from adaptive.start) or a fixed V in [1, 63]
+  adaptive:
+    start: 5         # V at the start of a run, in [1, 63]
+    step: 2          # V grows by this much when frames fail too often (>= 1)
+    cap: 10          # V never grows past this, in [start, 63]
+    min_frames: 3    # voted frames counted before failures are judged (>= 1)
+    threshold: 0.3   # V grows once failures / frames reaches this, in (0, 1]
+  recoverer:
+    enabled: true    # repair a message whose check failed before acting on it
+    history: 20      # H: steps remembered for recall (>= 1)
+    valid_weight: 3  # C: anchor weight of a message whose check passed (>= 1)
+
+channel:
+  model: bsc  # bsc: binary symmetric channel, every bit flips independently
+  p: 0.1      # bit-flip probability, in [0, 0.5]
+
+seeds:
+  train: 1  # training episodes' worlds (unsigned 64-bit)
+  eval: 1   # evaluation episodes' worlds, a stream apart from training's
+  noise: 1  # the channel's bit flips
