@@ -185,14 +185,30 @@ int run(int argc, char** argv) {
     ++ep;
     start_episode();
   };
-  // Every action is in, or the step timed out: step the world.
+  // A scout that misses a step is marked absent: later steps do not wait for it (its
+  // action is STAY) until it acts again. With every scout absent (the guide or the
+  // proxy is down) each step still waits out the timeout, for the link to come back.
+  std::vector<uint8_t> absent(static_cast<size_t>(scouts), 0);
+  auto present_all_in = [&] {
+    int present = 0;
+    for (int i = 0; i < scouts; ++i) {
+      if (absent[static_cast<size_t>(i)]) continue;
+      ++present;
+      if (!have[static_cast<size_t>(i)]) return false;
+    }
+    return present > 0;
+  };
+  // Every present scout's action is in, or the step timed out: step the world.
   auto advance = [&] {
-    if (got < scouts) {
-      for (int i = 0; i < scouts; ++i)
-        if (!have[static_cast<size_t>(i)])
-          node::log("episode %u step %d: no action from scout %d in %lld ms; it stays", ep, t, i + 1,
-                    static_cast<long long>(step_timeout.count()));
-      rec.missed += scouts - got;
+    for (int i = 0; i < scouts; ++i) {
+      const auto k = static_cast<size_t>(i);
+      if (have[k]) continue;
+      ++rec.missed;
+      if (!absent[k]) {
+        absent[k] = 1;
+        node::log("scout %d missing at episode %u step %d (no action in %lld ms): it stays until it acts again", i + 1,
+                  ep, t, static_cast<long long>(step_timeout.count()));
+      }
     }
     const StepOutcome out = world.step(chosen);
     reward = out.reward;
@@ -211,14 +227,19 @@ int run(int argc, char** argv) {
       return drops.drop(topics::kScoutAction, "scout: " + std::to_string(a->scout) + ", not 1 to " + std::to_string(scouts));
     if (a->action >= kActionCount)
       return drops.drop(topics::kScoutAction, "action: " + std::to_string(a->action) + ", not 0 to 4");
+    const auto i = static_cast<size_t>(a->scout - 1);
+    if (absent[i] && a->episode == ep) {  // even a late action says it is alive again
+      absent[i] = 0;
+      node::log("scout %u back at episode %u step %d", a->scout, ep, t);
+    }
     if (a->episode != ep || a->step != static_cast<uint32_t>(t))  // late (after a timeout), or never asked for
       return drops.drop(topics::kScoutAction, "episode/step: " + std::to_string(a->episode) + "/" +
                                                   std::to_string(a->step) + " is not the step in progress");
-    const auto i = static_cast<size_t>(a->scout - 1);
     if (have[i]) return;
     have[i] = 1;
     chosen[i] = action_from_index(a->action);
-    if (++got == scouts) advance();
+    ++got;
+    if (present_all_in()) advance();
   });
   if (static_cast<long>(runs.size()) < episodes) inbox.locked(start_episode);
   else inbox.close();  // the journal holds the whole run

@@ -73,13 +73,12 @@ int run(int argc, char** argv) {
     for (size_t i = 0; i < s.fields.size(); ++i)
       if (s.fields[i] >= o.config.world.grid)
         return "fields: [" + std::to_string(i) + "] = " + std::to_string(s.fields[i]) + ", off the grid";
-    const bool next = last_sent ? (s.episode == last_sent->episode && s.step == last_sent->step + 1) ||
-                                      (s.episode == last_sent->episode + 1 && s.step == 0)
-                                : s.step == 0;
+    // With nothing sent yet (a fresh start, or a restart mid-run) any state will do.
+    const bool next = !last_sent || (s.episode == last_sent->episode && s.step == last_sent->step + 1) ||
+                      (s.episode == last_sent->episode + 1 && s.step == 0);
     if (!next)
       return "episode/step: " + std::to_string(s.episode) + "/" + std::to_string(s.step) + " does not follow " +
-             (last_sent ? std::to_string(last_sent->episode) + "/" + std::to_string(last_sent->step)
-                        : std::string("the start"));
+             std::to_string(last_sent->episode) + "/" + std::to_string(last_sent->step);
     return "";
   };
   auto check_adjust = [&](const wire::CopyAdjust& a) -> std::string {

@@ -65,3 +65,8 @@ add_test(NAME System.EightScoutsHoldLockstep
                  --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_load --timeout 120 --compare --fresh)
 set_tests_properties(System.EightScoutsHoldLockstep PROPERTIES LABELS integration TIMEOUT 180
                      PASS_REGULAR_EXPRESSION "missed actions          0\n.*same episodes as gs-eval in one process: yes")
+
+# A scout, the channel proxy and the guide killed and restarted mid-run: the run goes on.
+add_test(NAME System.KilledProcessesComeBackAndTheRunGoesOn
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.py ${gs_bin} 69)
+set_tests_properties(System.KilledProcessesComeBackAndTheRunGoesOn PROPERTIES LABELS integration TIMEOUT 240)

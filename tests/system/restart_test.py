@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""System test: scout 2, then the channel proxy, then the guide are killed (SIGKILL)
+mid-run under `launch/run --restart`. Each time the env server says which scouts are
+missing and from which step, their actions become STAY (and are counted) through the
+step timeout, the process comes back, the link resumes, and the run finishes every
+episode.
+
+usage: restart_test.py BIN_DIR DOMAIN
+"""
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
+bin_dir, domain = sys.argv[1], sys.argv[2]
+run_dir = tempfile.mkdtemp(prefix="gs-restart-")
+episodes = 30000
+run = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", str(episodes), "--p", "0.1", "--mode",
+                        "crc", "--dds", "cyclonedds", "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir,
+                        "--restart", "--timeout", "150"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+lines = []
+pids = {}
+
+
+def read_until(pattern, timeout=30):
+    end = time.time() + timeout
+    while time.time() < end:
+        line = run.stdout.readline()
+        if not line:
+            break
+        lines.append(line)
+        parts = line.split()
+        if len(parts) >= 4 and parts[-2] == "pid":
+            pids[parts[0]] = int(parts[-1])
+        if re.search(pattern, line):
+            return
+    raise AssertionError(f"no '{pattern}' in launch/run's output:\n" + "".join(lines))
+
+
+def env_log():
+    return open(os.path.join(run_dir, "env_server.log")).read()
+
+
+def wait_log(pattern, count, timeout=30):
+    end = time.time() + timeout
+    while time.time() < end:
+        if len(re.findall(pattern, env_log())) >= count:
+            return
+        time.sleep(0.1)
+    raise AssertionError(f"env server log lacks {count} x '{pattern}':\n" + env_log()[-3000:])
+
+
+read_until("ready; running")
+time.sleep(1)
+os.kill(pids["scout2"], signal.SIGKILL)
+read_until("scout2 +restarted")
+wait_log(r"scout 2 missing at episode \d+ step \d+", 1)
+wait_log(r"scout 2 back at episode", 1)
+os.kill(pids["channel_proxy"], signal.SIGKILL)
+read_until("channel_proxy +restarted")
+wait_log(r"scout 1 missing at episode", 1)
+wait_log(r"scout 1 back at episode", 1)
+os.kill(pids["guide"], signal.SIGKILL)
+read_until("guide +restarted")
+wait_log(r"scout 1 missing at episode", 2)
+wait_log(r"scout 1 back at episode", 2)
+out, _ = run.communicate(timeout=120)
+lines.append(out)
+print("".join(lines)[-1500:])
+assert run.returncode == 0, "the run did not finish"
+results = json.load(open(os.path.join(run_dir, "results.json")))
+assert results["episodes"] == episodes
+assert results["missed_actions"] > 0, "the outages cost no action?"
+print("restarts: OK,", results["missed_actions"], "actions became STAY during the outages")
