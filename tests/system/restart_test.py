@@ -2,8 +2,9 @@
 """System test: scout 2, then the channel proxy, then the guide are killed (SIGKILL)
 mid-run under `launch/run --restart`. Each time the env server says which scouts are
 missing and from which step, their actions become STAY (and are counted) through the
-step timeout, the process comes back, the link resumes, and the run finishes every
-episode.
+step timeout, the process comes back (launch/run restarts it after 3 s, longer than
+the 2 s step timeout, so the outage is sure to cost steps), the link resumes, and the
+run finishes every episode.
 
 usage: restart_test.py BIN_DIR DOMAIN
 """
@@ -22,7 +23,7 @@ run_dir = tempfile.mkdtemp(prefix="gs-restart-")
 episodes = 30000
 run = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", str(episodes), "--p", "0.1", "--mode",
                         "crc", "--dds", "cyclonedds", "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir,
-                        "--restart", "--timeout", "150"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                        "--restart", "--restart-delay", "3", "--timeout", "150"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 lines = []
 pids = {}
 
