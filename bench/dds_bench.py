@@ -15,6 +15,9 @@ import os
 import subprocess
 import sys
 
+
+from results_file import write_results
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build", "bin")
 EPISODES = sys.argv[2] if len(sys.argv) > 2 else "3000"
@@ -54,11 +57,4 @@ for k, (dds, ping, pong) in enumerate([("cyclonedds", "cyclonedds", "cyclonedds"
     print(f"{dds:11s} RTT {rtt['median_us']:6.1f} us (p99 {rtt['p99_us']:6.1f})  allowed {allowed:7.0f} steps/s  "
           f"achieved {r['steps_per_second']:7.0f}  ratio {r['steps_per_second'] / allowed:.2f}")
 
-cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "unknown")
-result = {"suite": "distributed loop over DDS (FindingTreat, 2 scouts, norm mode, loopback)",
-          "machine": {"cpu": cpu, "hardware_threads": os.cpu_count()}, "rows": rows}
-path = os.path.join(ROOT, "bench", "results", "dds.json")
-with open(path + ".tmp", "w") as f:
-    json.dump(result, f, indent=2)
-os.replace(path + ".tmp", path)
-print("wrote", path)
+write_results("dds", "distributed loop over DDS (FindingTreat, 2 scouts, norm mode, loopback)", rows)

@@ -13,6 +13,9 @@ import subprocess
 import sys
 import tempfile
 
+
+from results_file import write_results
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build", "bin")
 EPISODES = sys.argv[2] if len(sys.argv) > 2 else "20"
@@ -37,11 +40,4 @@ for k, scouts in enumerate([1, 2, 4, 8]):
                  "same_as_one_process": same})
     print(f"{scouts} scouts: {r['steps_per_second']:7.0f} steps/s over {r['steps']} steps, "
           f"{r['missed_actions']} missed actions, same episodes as gs-eval: {'yes' if same else 'NO'}")
-cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "unknown")
-result = {"suite": "load: FindingTreat 10x10, M scouts and M treats, random actions, crc link p=0.1, Cyclone DDS",
-          "machine": {"cpu": cpu, "hardware_threads": os.cpu_count()}, "rows": rows}
-path = os.path.join(ROOT, "bench", "results", "load.json")
-with open(path + ".tmp", "w") as f:
-    json.dump(result, f, indent=2)
-os.replace(path + ".tmp", path)
-print("wrote", path)
+write_results("load", "load: FindingTreat 10x10, M scouts and M treats, random actions, crc link p=0.1, Cyclone DDS", rows)
