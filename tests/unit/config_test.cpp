@@ -238,7 +238,7 @@ TEST(ConfigErrors, RejectsUnknownKeyNamingFileLineAndKey) {
 TEST(ConfigErrors, RejectsUnknownNestedKeyWithDottedPath) {
   EXPECT_EQ(error_of("scenario: spread\nlink:\n  adaptive:\n    cpa: 3\n"),
             "cfg.yaml:4:5: link.adaptive.cpa: unknown key 'cpa' (expected one of: start, step, cap, min_frames, "
-            "threshold)");
+            "threshold, lower_at, window, floor)");
 }
 
 TEST(ConfigErrors, RejectsUnknownRewardKey) {
@@ -433,3 +433,18 @@ TEST(ConfigErrors, RejectsUnknownChannelModelListingNames) {
 }
 
 }  // namespace
+
+namespace gs {
+namespace {
+
+TEST(ConfigErrors, RejectsLowerAtNotBelowThreshold) {
+  try {
+    parse_config("scenario: spread\nlink:\n  adaptive: {threshold: 0.3, lower_at: 0.4}\n", "cfg.yaml");
+    FAIL() << "no exception";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "cfg.yaml:3:40: link.adaptive.lower_at: must be in [0, threshold), got 0.4");
+  }
+}
+
+}  // namespace
+}  // namespace gs

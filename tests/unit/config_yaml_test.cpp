@@ -35,6 +35,9 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.link.adaptive_params.cap, b.link.adaptive_params.cap);
   EXPECT_EQ(a.link.adaptive_params.min_frames, b.link.adaptive_params.min_frames);
   EXPECT_EQ(a.link.adaptive_params.threshold, b.link.adaptive_params.threshold);
+  EXPECT_EQ(a.link.adaptive_params.lower_at, b.link.adaptive_params.lower_at);
+  EXPECT_EQ(a.link.adaptive_params.window, b.link.adaptive_params.window);
+  EXPECT_EQ(a.link.adaptive_params.floor, b.link.adaptive_params.floor);
   EXPECT_EQ(a.link.recoverer.enabled, b.link.recoverer.enabled);
   EXPECT_EQ(a.link.recoverer.history, b.link.recoverer.history);
   EXPECT_EQ(a.link.recoverer.valid_weight, b.link.recoverer.valid_weight);
@@ -90,7 +93,7 @@ Config everything_changed() {
   c.link.check = gs::Check::SumComplement;
   c.link.adaptive = false;
   c.link.fixed_copies = 7;
-  c.link.adaptive_params = {3, 4, 21, 9, 2.0 / 3.0};
+  c.link.adaptive_params = {3, 4, 21, 9, 2.0 / 3.0, 0.1, 40, 2};
   c.link.recoverer = {false, 11, 5};
   c.channel.p = 0.1 + 0.2;  // 0.30000000000000004
   c.seeds = {std::numeric_limits<uint64_t>::max(), 9007199254740993ULL, 42};

@@ -60,6 +60,34 @@ TEST(AdaptiveCopies, RejectsInconsistentParameters) {
   EXPECT_THROW(AdaptiveCopies({5, 0, 10, 3, 0.3}), std::invalid_argument);
   EXPECT_THROW(AdaptiveCopies({5, 2, 10, 3, 0.0}), std::invalid_argument);
   EXPECT_THROW(FixedCopies(0), std::invalid_argument);
+  EXPECT_THROW(AdaptiveCopies({5, 2, 10, 3, 0.3, 0.3, 50, 1}), std::invalid_argument);  // lower_at >= threshold
+  EXPECT_THROW(AdaptiveCopies({5, 2, 10, 3, 0.3, 0.05, 50, 6}), std::invalid_argument);  // floor above start
+}
+
+TEST(AdaptiveCopies, ShrinksAfterACalmWindowWhenAskedTo) {
+  AdaptiveCopiesParams params;
+  params.lower_at = 0.05;
+  params.window = 20;
+  params.floor = 1;
+  AdaptiveCopies p(params);
+  EXPECT_EQ(p.on_voted(false), 0);
+  EXPECT_EQ(p.on_voted(false), 0);
+  EXPECT_EQ(p.on_voted(false), 7);  // grows as the seed's rule does
+  std::vector<int> changes;
+  for (int i = 0; i < 100; ++i)
+    if (int v = p.on_voted(true)) changes.push_back(v);
+  EXPECT_EQ(changes, (std::vector<int>{5, 3, 1}));  // one step per calm window of 20, down to the floor
+  EXPECT_EQ(p.copies(), 1);
+}
+
+TEST(AdaptiveCopies, AWindowWithFailuresAboveLowerAtKeepsV) {
+  AdaptiveCopiesParams params;
+  params.lower_at = 0.05;
+  params.window = 20;
+  AdaptiveCopies p(params);
+  // 2 failures in each 20 (10%): below the 30% that grows V, above the 5% that shrinks it.
+  for (int i = 0; i < 200; ++i) EXPECT_EQ(p.on_voted(i % 10 != 9), 0) << i;
+  EXPECT_EQ(p.copies(), 5);
 }
 
 TEST(FixedCopies, NeverChanges) {

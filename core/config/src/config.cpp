@@ -79,7 +79,14 @@ void read_adaptive(MapReader adaptive, AdaptiveCopiesParams& out) {
   adaptive.get("min_frames", out.min_frames, 1);
   if (adaptive.get("threshold", out.threshold) && !(out.threshold > 0.0 && out.threshold <= 1.0))
     adaptive.fail("threshold", "must be in (0, 1], got " + adaptive.value("threshold")->Scalar());
+  if (adaptive.get("lower_at", out.lower_at) && !(out.lower_at >= 0.0 && out.lower_at < out.threshold))
+    adaptive.fail("lower_at", "must be in [0, threshold), got " + adaptive.value("lower_at")->Scalar());
+  adaptive.get("window", out.window, 1);
+  adaptive.get("floor", out.floor, 1, kMaxCopies);
   adaptive.finish();
+  if (out.floor > out.start)
+    adaptive.fail("floor", "floor (" + std::to_string(out.floor) + ") must not exceed start (" +
+                               std::to_string(out.start) + ")");
   if (out.start > out.cap)
     adaptive.fail(adaptive.has("cap") ? "cap" : "start",
                   "start (" + std::to_string(out.start) + ") must not exceed cap (" + std::to_string(out.cap) + ")");

@@ -27,17 +27,32 @@ AdaptiveCopies::AdaptiveCopies(const AdaptiveCopiesParams& params) : params_(par
   if (params.step < 1) throw std::invalid_argument("step must be at least 1");
   if (params.min_frames < 1) throw std::invalid_argument("min_frames must be at least 1");
   if (!(params.threshold > 0.0 && params.threshold <= 1.0)) throw std::invalid_argument("threshold must be in (0, 1]");
+  if (!(params.lower_at >= 0.0 && params.lower_at < params.threshold))
+    throw std::invalid_argument("lower_at must be in [0, threshold)");
+  if (params.window < 1) throw std::invalid_argument("window must be at least 1");
+  check_copies(params.floor, "floor");
+  if (params.floor > params.start) throw std::invalid_argument("floor must not exceed start");
 }
 
 int AdaptiveCopies::on_voted(bool check_passed) {
   ++frames_;
   if (!check_passed) ++failures_;
-  if (frames_ < params_.min_frames || failures_ < params_.threshold * frames_) return 0;
-  frames_ = failures_ = 0;
-  const int grown = std::min(copies_ + params_.step, params_.cap);
-  if (grown == copies_) return 0;
-  copies_ = grown;
-  return copies_;
+  if (frames_ >= params_.min_frames && failures_ >= params_.threshold * frames_) {
+    frames_ = failures_ = 0;
+    const int grown = std::min(copies_ + params_.step, params_.cap);
+    if (grown == copies_) return 0;
+    copies_ = grown;
+    return copies_;
+  }
+  if (params_.lower_at > 0 && frames_ >= params_.window) {
+    const bool calm = failures_ <= params_.lower_at * frames_;
+    frames_ = failures_ = 0;
+    const int shrunk = std::max(copies_ - params_.step, params_.floor);
+    if (!calm || shrunk == copies_) return 0;
+    copies_ = shrunk;
+    return copies_;
+  }
+  return 0;
 }
 
 void AdaptiveCopies::on_adjust(int copies) {

@@ -32,13 +32,19 @@ class FixedCopies final : public CopyPolicy {
 
 // The seed's rule: start at 5; after each voted frame count it (and its failure);
 // once at least min_frames are counted and failures/frames >= threshold, V grows
-// by `step` up to `cap` and the counts restart. V never shrinks.
+// by `step` up to `cap` and the counts restart. With lower_at = 0 (the seed's) V
+// never shrinks; with lower_at > 0, a window of `window` frames with
+// failures/frames <= lower_at shrinks V by `step` down to `floor`, so a channel
+// that clears stops paying for its worst moment.
 struct AdaptiveCopiesParams {
   int start = 5;
   int step = 2;
   int cap = 10;
   int min_frames = 3;
   double threshold = 0.3;
+  double lower_at = 0;  // 0: never shrink
+  int window = 50;      // frames judged together before V may shrink
+  int floor = 1;        // V never shrinks below this
 };
 
 class AdaptiveCopies final : public CopyPolicy {
