@@ -70,3 +70,10 @@ set_tests_properties(System.EightScoutsHoldLockstep PROPERTIES LABELS integratio
 add_test(NAME System.KilledProcessesComeBackAndTheRunGoesOn
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.py ${gs_bin} 69)
 set_tests_properties(System.KilledProcessesComeBackAndTheRunGoesOn PROPERTIES LABELS integration TIMEOUT 240)
+
+# DDS Security (Cyclone): unauthenticated and foreign-CA participants get nothing in,
+# payloads are encrypted on the wire; without --secure both fail, as they should.
+add_test(NAME System.SecureModeKeepsIntrudersOutAndEncrypts
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.py ${gs_bin} 68)
+set_tests_properties(System.SecureModeKeepsIntrudersOutAndEncrypts PROPERTIES LABELS integration TIMEOUT 240
+                     SKIP_RETURN_CODE 77)

@@ -16,11 +16,30 @@ namespace {
 using namespace gs;
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, {"dds", "domain", "seconds", "scouts"}, {});
+  const cli::Args args(argc, argv, 1, {"dds", "domain", "seconds", "scouts"}, {"forge-shutdown"});
   auto dds = transport::open_participant(transport::choose_vendor(args.value("dds")),
                                          static_cast<int>(args.integer("domain", 0, 0, 232)));
   const auto seconds = std::chrono::milliseconds(static_cast<long>(1000 * args.real("seconds", 3, 0, 600)));
   const int scouts = static_cast<int>(args.integer("scouts", 2, 1, 64));
+  if (args.flag("forge-shutdown")) {
+    auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
+    // A well-formed lie: a SHUTDOWN as the env server sends it. Only authentication
+    // (DDS Security) can keep it out.
+    wire::EpisodeControl bye;
+    bye.kind = static_cast<uint8_t>(wire::ControlKind::Shutdown);
+    bye.sender = 901;
+    const auto end = std::chrono::steady_clock::now() + seconds;
+    long sent = 0;
+    while (std::chrono::steady_clock::now() < end) {
+      control.write(bye);
+      ++sent;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    std::printf("rogue: sent %ld forged SHUTDOWNs (matched readers: %d)\n", sent, control.matched());
+    return 0;
+  }
+
   auto tx = dds->writer<wire::LinkFrame>(topics::kLinkTx, topics::data_qos());
   std::vector<transport::Writer<wire::LinkFrame>> rx;
   for (int id = 1; id <= scouts; ++id) rx.push_back(dds->writer<wire::LinkFrame>(topics::link_rx(id), topics::data_qos()));
@@ -30,7 +49,6 @@ int run(int argc, char** argv) {
   auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
   auto channel = dds->writer<wire::ChannelControl>(topics::kChannelControl, topics::channel_control_qos());
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
-
   const auto end = std::chrono::steady_clock::now() + seconds;
   long sent = 0;
   for (uint32_t i = 1; std::chrono::steady_clock::now() < end; ++i) {
