@@ -12,19 +12,25 @@ namespace gs {
 namespace {
 
 std::string line_of(const EpisodeRecord& r) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "{\"episode\": %u, \"steps\": %d, \"capped\": %s, \"team_return\": %ld, \"missed\": %d}",
-                r.episode, r.steps, r.capped ? "true" : "false", r.team_return, r.missed);
+  char buf[192];
+  std::snprintf(buf, sizeof buf,
+                "{\"episode\": %u, \"steps\": %d, \"capped\": %s, \"team_return\": %ld, \"missed\": %d, "
+                "\"aborted\": %s}",
+                r.episode, r.steps, r.capped ? "true" : "false", r.team_return, r.missed, r.aborted ? "true" : "false");
   return buf;
 }
 
 bool parse(const std::string& line, EpisodeRecord& r) {
-  char capped[8] = {};
+  char capped[8] = {}, aborted[8] = {};
   const int n = std::sscanf(line.c_str(),
-                            "{\"episode\": %u, \"steps\": %d, \"capped\": %5[a-z], \"team_return\": %ld, \"missed\": %d}",
-                            &r.episode, &r.steps, capped, &r.team_return, &r.missed);
-  r.capped = std::strcmp(capped, "true") == 0;
-  return n == 5 && line.back() == '}' && (r.capped || std::strcmp(capped, "false") == 0);
+                            "{\"episode\": %u, \"steps\": %d, \"capped\": %5[a-z], \"team_return\": %ld, "
+                            "\"missed\": %d, \"aborted\": %5[a-z]}",
+                            &r.episode, &r.steps, capped, &r.team_return, &r.missed, aborted);
+  auto boolean = [](const char* text, bool& out) {
+    out = std::strcmp(text, "true") == 0;
+    return out || std::strcmp(text, "false") == 0;
+  };
+  return n == 6 && line.back() == '}' && boolean(capped, r.capped) && boolean(aborted, r.aborted);
 }
 
 }  // namespace

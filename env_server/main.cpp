@@ -26,12 +26,13 @@ std::string results_json(const node::Options& o, const std::string& vendor, cons
                          long steps_this_run, double seconds) {
   std::vector<int> steps;
   long total = 0;
-  int capped = 0, missed = 0;
+  int capped = 0, missed = 0, aborted = 0;
   for (const auto& r : runs) {
     steps.push_back(r.steps);
     total += r.steps;
     capped += r.capped;
     missed += r.missed;
+    aborted += r.aborted;
   }
   double mean = 0, ci = 0;
   mean_ci95(steps, mean, ci);
@@ -39,7 +40,7 @@ std::string results_json(const node::Options& o, const std::string& vendor, cons
   j << "{\n  \"scenario\": \"" << scenario_name(o.config.world.scenario) << "\",\n  \"mode\": \"" << mode_name(o.mode)
     << "\",\n  \"p\": " << o.p << ",\n  \"dds\": \"" << vendor << "\",\n  \"seed\": " << o.seed
     << ",\n  \"episodes\": " << runs.size() << ",\n  \"mean_steps\": " << mean << ",\n  \"ci95\": " << ci
-    << ",\n  \"capped\": " << capped << ",\n  \"missed_actions\": " << missed << ",\n  \"steps\": " << total
+    << ",\n  \"capped\": " << capped << ",\n  \"aborted\": " << aborted << ",\n  \"missed_actions\": " << missed << ",\n  \"steps\": " << total
     << ",\n  \"seconds\": " << seconds << ",\n  \"steps_per_second\": "
     << (seconds > 0 ? static_cast<double>(steps_this_run) / seconds : 0)
     << ",\n  \"episode_steps\": [";
@@ -49,13 +50,17 @@ std::string results_json(const node::Options& o, const std::string& vendor, cons
 }
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, node::option_names({"episodes", "max-steps", "step-timeout-ms", "results", "journal"}), {});
+  const cli::Args args(argc, argv, 1, node::option_names({"episodes", "max-steps", "step-timeout-ms", "results", "journal", "on-missing"}), {});
   const node::Options o = node::parse_options(args);
   const long episodes = args.integer("episodes", 100, 1, 100000000);
   const int max_steps = static_cast<int>(args.integer("max-steps", 5000, 1, 100000000));
   const auto step_timeout = std::chrono::milliseconds(args.integer("step-timeout-ms", 2000, 1, 600000));
   const auto results_path = args.value("results");
   const auto journal_path = args.value("journal");
+  // What a step with a missing scout does: its action becomes STAY, or the episode ends, marked aborted.
+  const std::string on_missing = args.value_or("on-missing", "stay");
+  if (on_missing != "stay" && on_missing != "abort")
+    throw cli::UsageError("--on-missing: '" + on_missing + "' is not stay or abort");
   node::init_log("gs-env-server");
   node::Inbox inbox;
   node::handle_termination([&] { inbox.close(); });
@@ -160,7 +165,7 @@ int run(int argc, char** argv) {
     publish_state();
   };
   auto end_episode = [&] {
-    rec.capped = !world.done();
+    rec.capped = !world.done() && !rec.aborted;
     total_steps += rec.steps;
     wire::EpisodeControl end = begin;
     end.kind = static_cast<uint8_t>(wire::ControlKind::End);
@@ -200,15 +205,22 @@ int run(int argc, char** argv) {
   };
   // Every present scout's action is in, or the step timed out: step the world.
   auto advance = [&] {
+    bool newly_missing = false;
     for (int i = 0; i < scouts; ++i) {
       const auto k = static_cast<size_t>(i);
       if (have[k]) continue;
       ++rec.missed;
       if (!absent[k]) {
         absent[k] = 1;
-        node::log("scout %d missing at episode %u step %d (no action in %lld ms): it stays until it acts again", i + 1,
-                  ep, t, static_cast<long long>(step_timeout.count()));
+        newly_missing = true;
+        node::log("scout %d missing at episode %u step %d (no action in %lld ms): %s", i + 1, ep, t,
+                  static_cast<long long>(step_timeout.count()),
+                  on_missing == "abort" ? "the episode is aborted" : "it stays until it acts again");
       }
+    }
+    if (newly_missing && on_missing == "abort") {
+      rec.aborted = true;
+      return end_episode();
     }
     const StepOutcome out = world.step(chosen);
     reward = out.reward;

@@ -77,3 +77,8 @@ add_test(NAME System.SecureModeKeepsIntrudersOutAndEncrypts
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.py ${gs_bin} 68)
 set_tests_properties(System.SecureModeKeepsIntrudersOutAndEncrypts PROPERTIES LABELS integration TIMEOUT 240
                      SKIP_RETURN_CODE 77)
+
+# --on-missing abort: a killed scout ends the episode in progress, marked aborted.
+add_test(NAME System.AbortPolicyEndsTheEpisodeOfAMissingScout
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abort_policy_test.py ${gs_bin} 67)
+set_tests_properties(System.AbortPolicyEndsTheEpisodeOfAMissingScout PROPERTIES LABELS integration TIMEOUT 200)

@@ -1,0 +1,39 @@
+#!/usr/bin/python3
+"""System test: with `--on-missing abort`, a scout killed mid-run makes the env server
+end the episode in progress, marked aborted (in the journal and the results), and the
+run goes on with the next episodes once `--restart` has brought the scout back.
+
+usage: abort_policy_test.py BIN_DIR DOMAIN
+"""
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
+bin_dir, domain = sys.argv[1], sys.argv[2]
+run_dir = tempfile.mkdtemp(prefix="gs-abort-")
+episodes = 15000
+run = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", str(episodes), "--mode", "norm", "--dds",
+                        "cyclonedds", "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir, "--restart",
+                        "--restart-delay", "3", "--on-missing", "abort", "--timeout", "120"],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+pid = None
+while pid is None:
+    parts = run.stdout.readline().split()
+    if len(parts) == 4 and parts[0] == "scout2":
+        pid = int(parts[3])
+time.sleep(2)
+os.kill(pid, signal.SIGKILL)
+out, _ = run.communicate(timeout=150)
+print(out[-1200:])
+assert run.returncode == 0, "the run did not finish"
+results = json.load(open(os.path.join(run_dir, "results.json")))
+assert results["episodes"] == episodes and results["aborted"] >= 1, results["aborted"]
+journal = [json.loads(line) for line in open(os.path.join(run_dir, "journal.jsonl")).readlines()[1:]]
+assert sum(r["aborted"] for r in journal) == results["aborted"]
+assert "the episode is aborted" in open(os.path.join(run_dir, "env_server.log")).read()
+print("abort policy: OK,", results["aborted"], "episode(s) aborted")
