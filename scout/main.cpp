@@ -23,12 +23,16 @@ std::unique_ptr<Policy> make_policy(const node::Options& o, int index, const std
 }
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, node::option_names({"id", "stats-ms"}), {});
+  const cli::Args args(argc, argv, 1, node::option_names({"id", "stats-ms", "erasure-ms"}), {});
   const node::Options o = node::parse_options(args);
   const int scouts = o.config.world.scouts;
   const int id = static_cast<int>(args.integer("id", 0, 1, scouts));
   if (!args.value("id")) throw cli::UsageError("--id is required (1 to " + std::to_string(scouts) + ")");
   const auto stats_every = std::chrono::milliseconds(args.integer("stats-ms", 500, 10, 600000));
+  // A frame this late is taken as lost (the link is down): act on the recoverer. Less
+  // than the env server's step timeout (2 s), more than the guide's wait for a dead
+  // scout's signal (1 s), so a healthy link never gets here.
+  const auto erasure_after = std::chrono::milliseconds(args.integer("erasure-ms", 1500, 1, 600000));
   const int index = id - 1;
   node::init_log("gs-scout-" + std::to_string(id));
   node::Inbox inbox;
@@ -63,15 +67,33 @@ int run(int argc, char** argv) {
   std::vector<BitFrame> copies;
   node::DropLog drops;
   const std::string rx_topic = topics::link_rx(id);
+  std::optional<uint32_t> next_step;    // the step whose frame is due in the running episode
+  std::optional<uint32_t> last_framed;  // the last step acted on with its frame
+  auto due_since = std::chrono::steady_clock::now();
+  bool erasing = false;
+  auto send = [&](uint32_t ep, uint32_t step, Action a) {
+    adjusts.write({ep, step, static_cast<uint16_t>(id), scout.last_message().verdict != Verdict::Failed,
+                   static_cast<uint8_t>(scout.pending_adjust())});
+    actions.write({ep, step, static_cast<uint16_t>(id), static_cast<uint8_t>(action_index(a))});
+    next_step = step + 1;
+    due_since = std::chrono::steady_clock::now();
+  };
   auto act_on = [&](const wire::LinkFrame& f) {
     if (const std::string bad = unpack_copies(f, link.scout.layout.frame_bits(), copies); !bad.empty())
       return drops.drop(rx_topic, bad);
+    // A frame for a step already acted on with its frame is stale. One for a step
+    // acted on as lost is not: the env server may not have moved on (it was waiting
+    // for another scout), so act on it, and the lockstep is whole again.
+    if (last_framed && f.step <= *last_framed)
+      return drops.drop(rx_topic, "step: " + std::to_string(f.step) + " was acted on already");
+    last_framed = f.step;
+    if (erasing) {
+      node::log("frames again from episode %u step %u", f.episode, f.step);
+      erasing = false;
+    }
     // Another scout's broadcast shows as a new V in the frame: adopt it.
     if (f.copies != scout.copies()) scout.on_adjust(f.copies);
-    const Action a = scout.act(copies.data(), f.copies);
-    adjusts.write({f.episode, f.step, static_cast<uint16_t>(id), scout.last_message().verdict != Verdict::Failed,
-                   static_cast<uint8_t>(scout.pending_adjust())});
-    actions.write({f.episode, f.step, static_cast<uint16_t>(id), static_cast<uint8_t>(action_index(a))});
+    send(f.episode, f.step, scout.act(copies.data(), f.copies));
   };
   auto publish_stats = [&] {
     const ScoutCounters& n = scout.counters();
@@ -103,20 +125,38 @@ int run(int argc, char** argv) {
         episode = c->episode;
         last_started = c->episode;
         scout.begin_episode(c->episode);
+        next_step = 0;
+        last_framed.reset();
+        due_since = std::chrono::steady_clock::now();
         std::deque<wire::LinkFrame> waiting;
         waiting.swap(early);
         for (const auto& held : waiting)
           if (held.episode == *episode) act_on(held);
       } else if (kind == wire::ControlKind::End) {
         episode.reset();
+        next_step.reset();
       } else if (kind == wire::ControlKind::Shutdown) {
         inbox.close();
       }
     }
   });
-  inbox.wait_closed(stats_every, publish_stats);
-  node::log("stopped: %ld frames voted, %ld failed the check; dropped: %s", scout.counters().frames,
-            scout.counters().failures, drops.summary().c_str());
+  auto last_stats = std::chrono::steady_clock::now();
+  inbox.wait_closed(std::chrono::milliseconds(10), [&] {
+    const auto now = std::chrono::steady_clock::now();
+    if (episode && next_step && now - due_since >= erasure_after) {
+      if (!erasing)
+        node::log("no frame for episode %u step %u in %lld ms: acting on erasures", *episode, *next_step,
+                  static_cast<long long>(erasure_after.count()));
+      erasing = true;
+      send(*episode, *next_step, scout.act_on_erasure());
+    }
+    if (now - last_stats >= stats_every) {
+      last_stats = now;
+      publish_stats();
+    }
+  });
+  node::log("stopped: %ld frames voted, %ld failed the check, %ld steps acted on erasures; dropped: %s",
+            scout.counters().frames, scout.counters().failures, scout.counters().erasures, drops.summary().c_str());
   return 0;
 }
 

@@ -5,6 +5,7 @@ run goes on with the next episodes once `--restart` has brought the scout back.
 
 usage: abort_policy_test.py BIN_DIR DOMAIN
 """
+import atexit
 import json
 import os
 import signal
@@ -21,6 +22,7 @@ run = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", str(e
                         "cyclonedds", "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir, "--restart",
                         "--restart-delay", "3", "--on-missing", "abort", "--timeout", "120"],
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+atexit.register(lambda: run.poll() is None and (run.terminate(), run.wait(30)))  # SIGTERM: launch/run stops its processes
 pid = None
 while pid is None:
     parts = run.stdout.readline().split()

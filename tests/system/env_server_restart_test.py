@@ -6,6 +6,7 @@ results are exactly gs-eval's (norm mode, so no link state carries across episod
 
 usage: env_server_restart_test.py BIN_DIR DOMAIN
 """
+import atexit
 import json
 import os
 import signal
@@ -21,6 +22,7 @@ episodes = 4000
 cmd = [os.path.join(ROOT, "launch", "run"), "--mode", "norm", "--episodes", str(episodes), "--dds", "cyclonedds",
        "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir, "--timeout", "120"]
 first = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+atexit.register(lambda: first.poll() is None and (first.terminate(), first.wait(30)))  # SIGTERM: launch/run stops its processes
 pid = None
 while pid is None:
     parts = first.stdout.readline().split()

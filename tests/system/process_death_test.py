@@ -4,6 +4,7 @@ shows the tail of the dead one's log and exits non-zero, leaving no process behi
 
 usage: process_death_test.py BIN_DIR DOMAIN
 """
+import atexit
 import os
 import signal
 import subprocess
@@ -17,6 +18,7 @@ run_dir = tempfile.mkdtemp(prefix="gs-death-")
 system = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", "1000000", "--p", "0.1",
                            "--dds", "cyclonedds", "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir],
                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+atexit.register(lambda: system.poll() is None and (system.terminate(), system.wait(30)))  # SIGTERM: launch/run stops its processes
 pids = {}
 deadline = time.time() + 20
 while time.time() < deadline and len(pids) < 5:  # launch/run prints "  name vendor pid N" per process

@@ -1,13 +1,15 @@
 #!/usr/bin/python3
 """System test: scout 2, then the channel proxy, then the guide are killed (SIGKILL)
-mid-run under `launch/run --restart`. Each time the env server says which scouts are
-missing and from which step, their actions become STAY (and are counted) through the
-step timeout, the process comes back (launch/run restarts it after 3 s, longer than
-the 2 s step timeout, so the outage is sure to cost steps), the link resumes, and the
-run finishes every episode.
+mid-run under `launch/run --restart`, which brings each back after 3 s. While scout 2
+is gone the env server says it is missing and from which step, and its actions are
+STAY (and counted) until it is back. While the proxy or the guide is gone no frame
+comes: the scouts take the frames as lost after 1.5 s and act on their recoverer,
+so the lockstep goes on, and when frames come again they act on them. The run
+finishes every episode.
 
 usage: restart_test.py BIN_DIR DOMAIN
 """
+import atexit
 import json
 import os
 import re
@@ -24,6 +26,7 @@ episodes = 30000
 run = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", str(episodes), "--p", "0.1", "--mode",
                         "crc", "--dds", "cyclonedds", "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir,
                         "--restart", "--restart-delay", "3", "--timeout", "150"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+atexit.register(lambda: run.poll() is None and (run.terminate(), run.wait(30)))  # SIGTERM: launch/run stops its processes
 lines = []
 pids = {}
 
@@ -47,13 +50,15 @@ def env_log():
     return open(os.path.join(run_dir, "env_server.log")).read()
 
 
-def wait_log(pattern, count, timeout=30):
+def wait_log(pattern, count, timeout=30, log="env_server"):
     end = time.time() + timeout
+    text = ""
     while time.time() < end:
-        if len(re.findall(pattern, env_log())) >= count:
+        text = open(os.path.join(run_dir, f"{log}.log")).read()
+        if len(re.findall(pattern, text)) >= count:
             return
         time.sleep(0.1)
-    raise AssertionError(f"env server log lacks {count} x '{pattern}':\n" + env_log()[-3000:])
+    raise AssertionError(f"{log} log lacks {count} x '{pattern}':\n" + text[-3000:])
 
 
 read_until("ready; running")
@@ -64,12 +69,12 @@ wait_log(r"scout 2 missing at episode \d+ step \d+", 1)
 wait_log(r"scout 2 back at episode", 1)
 os.kill(pids["channel_proxy"], signal.SIGKILL)
 read_until("channel_proxy +restarted")
-wait_log(r"scout 1 missing at episode", 1)
-wait_log(r"scout 1 back at episode", 1)
+wait_log(r"no frame for episode \d+ step \d+ in 1500 ms: acting on erasures", 1, log="scout1")
+wait_log(r"frames again from episode", 1, log="scout1")
 os.kill(pids["guide"], signal.SIGKILL)
 read_until("guide +restarted")
-wait_log(r"scout 1 missing at episode", 2)
-wait_log(r"scout 1 back at episode", 2)
+wait_log(r"acting on erasures", 2, log="scout1")
+wait_log(r"frames again from episode", 2, log="scout1")
 out, _ = run.communicate(timeout=120)
 lines.append(out)
 print("".join(lines)[-1500:])

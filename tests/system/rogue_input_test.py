@@ -5,6 +5,7 @@ nothing crashes or stalls, and the episodes are still exactly gs-eval's.
 
 usage: rogue_input_test.py BIN_DIR DOMAIN
 """
+import atexit
 import os
 import subprocess
 import sys
@@ -19,6 +20,7 @@ run_dir = tempfile.mkdtemp(prefix="gs-rogue-")
 system = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", "3000", "--p", "0.1", "--mode", "crc",
                            "--dds", "cyclonedds", "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir,
                            "--timeout", "120", "--compare"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+atexit.register(lambda: system.poll() is None and (system.terminate(), system.wait(30)))  # SIGTERM: launch/run stops its processes
 time.sleep(1)
 rogue = subprocess.run([os.path.join(bin_dir, "rogue_publisher"), "--dds", "cyclonedds", "--domain", domain,
                         "--seconds", "4"], env=env, capture_output=True, text=True, timeout=60)

@@ -14,6 +14,7 @@ Scout::Scout(const WorldSpec& shape, int index, const ScoutLink& link, std::uniq
 
 void Scout::begin_episode(uint64_t episode) {
   recoverer_.reset();
+  message_.fields.clear();
   policy_->begin_episode(episode);
   pending_adjust_ = 0;
 }
@@ -25,6 +26,18 @@ Action Scout::act(const BitFrame* copies, int count) {
   ++counters_.frames;
   counters_.failures += passed ? 0 : 1;
   pending_adjust_ = copies_->on_voted(passed);
+  return decide(passed);
+}
+
+Action Scout::act_on_erasure() {
+  ++counters_.erasures;
+  pending_adjust_ = 0;
+  if (message_.fields.empty()) message_.fields.assign(static_cast<size_t>(link_.layout.fields), 0);
+  message_.verdict = Verdict::Failed;
+  return decide(false);
+}
+
+Action Scout::decide(bool passed) {
   if (!link_.recover) return policy_->act(message_.fields);
   const Fields used = recoverer_.recover(message_);
   const Action action = policy_->act(used);

@@ -22,6 +22,7 @@ struct ScoutLink {
 struct ScoutCounters {
   long frames = 0;    // voted frames
   long failures = 0;  // of those, failed the check
+  long erasures = 0;  // steps acted on without a frame
 };
 
 class Scout {
@@ -36,6 +37,10 @@ class Scout {
   // action and sets pending_adjust() when this scout wants V changed.
   Action act(const BitFrame* copies, int count);
 
+  // One step whose frame never came (the link is down): act on what the recoverer
+  // makes of the last message, as on a frame that failed its check.
+  Action act_on_erasure();
+
   // The V this scout broadcasts after its last act(), or 0.
   int pending_adjust() const { return pending_adjust_; }
   void on_adjust(int copies) { copies_->on_adjust(copies); }
@@ -45,6 +50,8 @@ class Scout {
   const ScoutCounters& counters() const { return counters_; }
 
  private:
+  Action decide(bool passed);  // recover (if on), then ask the policy
+
   int index_;
   ScoutLink link_;
   std::unique_ptr<CopyPolicy> copies_;
