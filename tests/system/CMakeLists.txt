@@ -71,12 +71,17 @@ add_test(NAME System.KilledProcessesComeBackAndTheRunGoesOn
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.py ${gs_bin} 69)
 set_tests_properties(System.KilledProcessesComeBackAndTheRunGoesOn PROPERTIES LABELS integration TIMEOUT 240)
 
-# DDS Security (Cyclone): unauthenticated and foreign-CA participants get nothing in,
+# DDS Security, each vendor: unauthenticated and foreign-CA participants get nothing in,
 # payloads are encrypted on the wire; without --secure both fail, as they should.
-add_test(NAME System.SecureModeKeepsIntrudersOutAndEncrypts
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.py ${gs_bin} 68)
-set_tests_properties(System.SecureModeKeepsIntrudersOutAndEncrypts PROPERTIES LABELS integration TIMEOUT 240
-                     SKIP_RETURN_CODE 77)
+foreach(dds_domain cyclonedds:68 fastdds:66)
+  string(REPLACE ":" ";" parts ${dds_domain})
+  list(GET parts 0 dds)
+  list(GET parts 1 domain)
+  add_test(NAME System.SecureModeKeepsIntrudersOutAndEncrypts.${dds}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.py ${gs_bin} ${domain} ${dds})
+  set_tests_properties(System.SecureModeKeepsIntrudersOutAndEncrypts.${dds} PROPERTIES LABELS integration
+                       TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()
 
 # --on-missing abort: a killed scout ends the episode in progress, marked aborted.
 add_test(NAME System.AbortPolicyEndsTheEpisodeOfAMissingScout

@@ -1,12 +1,12 @@
 #!/usr/bin/python3
-"""System test: DDS Security (Cyclone DDS). Without it, a forged SHUTDOWN from any
+"""System test: DDS Security, on one vendor (cyclonedds or fastdds). Without it, a forged SHUTDOWN from any
 participant stops the scouts, and the channel statistics cross loopback in clear
 text. With `launch/run --secure` (a CA, one identity and permissions file per
 process): neither a participant without an identity nor one signed by another CA
 gets a sample accepted (the forged SHUTDOWNs change nothing and every episode is
 gs-eval's), and no clear text of a payload is seen on the wire.
 
-usage: secure_test.py BIN_DIR DOMAIN
+usage: secure_test.py BIN_DIR DOMAIN VENDOR
 """
 import os
 import socket
@@ -17,13 +17,14 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
 sys.path.insert(0, os.path.join(ROOT, "launch", "security"))
-from cyclone_fragment import write_fragment  # noqa: E402
+from security_config import fastdds_profile, write_fragment  # noqa: E402
 
-bin_dir, domain = sys.argv[1], sys.argv[2]
+bin_dir, domain, vendor = sys.argv[1], sys.argv[2], sys.argv[3]
 if os.geteuid() != 0:
     print("SKIPPED: reading packets off loopback (to look for clear text) needs root")
     sys.exit(77)
-lo_xml = "file://" + os.path.join(ROOT, "launch", "dds", "cyclone_lo.xml")
+cyclone_lo = "file://" + os.path.join(ROOT, "launch", "dds", "cyclone_lo.xml")
+fast_lo = os.path.join(ROOT, "launch", "dds", "fastdds_lo.xml")
 SEED = 0x1234ABCD5678EF90  # every START and END carries it: 8 bytes to look for on the wire
 MARKER = SEED.to_bytes(8, "little")
 
@@ -43,16 +44,22 @@ def sniff(seconds):
 
 
 def start(run_dir, episodes, secure):
-    cmd = [os.path.join(ROOT, "launch", "run"), "--episodes", str(episodes), "--p", "0.1", "--dds", "cyclonedds",
+    cmd = [os.path.join(ROOT, "launch", "run"), "--episodes", str(episodes), "--p", "0.1", "--dds", vendor,
            "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir, "--timeout", "120", "--seed", str(SEED)]
     return subprocess.Popen(cmd + (["--secure", "--compare"] if secure else []), stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True)
 
 
-def rogue(env_uri):
-    r = subprocess.run([os.path.join(bin_dir, "rogue_publisher"), "--dds", "cyclonedds", "--domain", domain,
-                        "--seconds", "3", "--forge-shutdown"], env=dict(os.environ, CYCLONEDDS_URI=env_uri),
-                       capture_output=True, text=True, timeout=60)
+def rogue(identity=None):
+    """A forged SHUTDOWN from a participant with no identity, or with the identity
+    `identity` = (pki folder, name)."""
+    env = dict(os.environ, CYCLONEDDS_URI=cyclone_lo, FASTRTPS_DEFAULT_PROFILES_FILE=fast_lo)
+    if identity and vendor == "cyclonedds":
+        env["CYCLONEDDS_URI"] += ",file://" + write_fragment(*identity)
+    elif identity:
+        env["FASTRTPS_DEFAULT_PROFILES_FILE"] = fastdds_profile(*identity, fast_lo)
+    r = subprocess.run([os.path.join(bin_dir, "rogue_publisher"), "--dds", vendor, "--domain", domain,
+                        "--seconds", "3", "--forge-shutdown"], env=env, capture_output=True, text=True, timeout=60)
     assert r.returncode == 0 and "forged SHUTDOWNs" in r.stdout, f"the rogue did not run: {r.stdout} {r.stderr}"
     return r
 
@@ -63,7 +70,7 @@ plain = start(plain_dir, 1000000, secure=False)
 time.sleep(3)
 wire = sniff(1.5)
 assert MARKER in wire, "the check itself is broken: no clear text seen without security"
-print(rogue(lo_xml).stdout.strip())
+print(rogue().stdout.strip())
 time.sleep(1)
 scout_log = open(os.path.join(plain_dir, "scout1.log")).read()
 plain.terminate()
@@ -73,20 +80,21 @@ print("plain: clear text on the wire, forged SHUTDOWN obeyed (as expected withou
 
 # With security.
 secure_dir = tempfile.mkdtemp(prefix="gs-secure-")
-run = start(secure_dir, 12000, secure=True)
+episodes = 12000 if vendor == "cyclonedds" else 4000  # long enough to outlast both rogues (secure Fast: ~800 steps/s)
+run = start(secure_dir, episodes, secure=True)
 time.sleep(4)
 wire = sniff(1.5)
 assert MARKER not in wire, "a payload crossed the wire in clear text under --secure"
-print(rogue(lo_xml).stdout.strip())  # no identity at all
+print(rogue().stdout.strip())  # no identity at all
 other_ca = tempfile.mkdtemp(prefix="gs-other-ca-")
 subprocess.run([os.path.join(ROOT, "launch", "security", "make-pki"), other_ca, "1", "rogue-ca"], check=True,
                stdout=subprocess.DEVNULL)
-print(rogue(lo_xml + ",file://" + write_fragment(other_ca, "env_server")).stdout.strip())  # another CA's identity
+print(rogue((other_ca, "env_server")).stdout.strip())  # another CA's identity
 out, _ = run.communicate(timeout=150)
 print(out[-700:])
 assert run.returncode == 0, "the secure run failed"
 assert "same episodes as gs-eval in one process: yes" in out, "the secure run's episodes changed"
 scout_log = open(os.path.join(secure_dir, "scout1.log")).read()
-assert scout_log.count("stopped:") == 1 and "episode 12000/12000" in open(
+assert scout_log.count("stopped:") == 1 and f"episode {episodes}/{episodes}" in open(
     os.path.join(secure_dir, "env_server.log")).read(), "a forged SHUTDOWN got in"
 print("secure: no clear text, no sample from an unauthenticated or foreign-CA participant accepted")
