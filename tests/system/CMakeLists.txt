@@ -52,11 +52,17 @@ add_test(NAME System.EnvServerRestartResumesFromItsJournal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/env_server_restart_test.py ${gs_bin} 78)
 set_tests_properties(System.EnvServerRestartResumesFromItsJournal PROPERTIES LABELS integration TIMEOUT 240)
 
-# Three network namespaces as three hosts; skipped (exit 77) where namespaces are not allowed.
-add_test(NAME System.SeveralHostsGiveTheSameEpisodes
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/several_hosts_test.py ${gs_bin} 79)
-set_tests_properties(System.SeveralHostsGiveTheSameEpisodes PROPERTIES LABELS integration TIMEOUT 200
-                     SKIP_RETURN_CODE 77)
+# Three network namespaces as three hosts, for each vendor and mixed; skipped (exit 77)
+# where namespaces are not allowed. Each uses its own subnet (10.77.<domain>.0/24).
+foreach(dds_domain cyclonedds:79 fastdds:64 mixed:63)
+  string(REPLACE ":" ";" parts ${dds_domain})
+  list(GET parts 0 dds)
+  list(GET parts 1 domain)
+  add_test(NAME System.SeveralHostsGiveTheSameEpisodes.${dds}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/several_hosts_test.py ${gs_bin} ${domain} ${dds})
+  set_tests_properties(System.SeveralHostsGiveTheSameEpisodes.${dds} PROPERTIES LABELS integration TIMEOUT 200
+                       SKIP_RETURN_CODE 77)
+endforeach()
 
 # Load: 8 scouts on FindingTreat 10x10 (random actions) hold lockstep, no action missed.
 add_test(NAME System.EightScoutsHoldLockstep

@@ -6,7 +6,7 @@ across them by unicast peers (no loopback, no multicast), and the episodes are
 exactly gs-eval's in one process. Where the sandbox forbids namespaces the test is
 skipped (exit 77) with the reason, never passed.
 
-usage: several_hosts_test.py BIN_DIR DOMAIN
+usage: several_hosts_test.py BIN_DIR DOMAIN [VENDOR]
 """
 import os
 import subprocess
@@ -15,6 +15,7 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
 bin_dir, domain = sys.argv[1], sys.argv[2]
+vendor = sys.argv[3] if len(sys.argv) > 3 else "cyclonedds"
 net = int(domain) % 200  # 10.77.<net>.0/24, distinct per domain
 tag = f"gs{os.getpid() % 10000}"
 hosts = {"a": 1, "b": 2, "c": 3}
@@ -58,13 +59,24 @@ try:
                 '</General><Discovery><ParticipantIndex>auto</ParticipantIndex>'
                 f'<MaxAutoParticipantIndex>32</MaxAutoParticipantIndex><Peers>{peers}</Peers></Discovery>'
                 '</Domain></CycloneDDS>\n')
+    fast_xml = os.path.join(work, "fastdds_hosts.xml")
+    locators = "".join(f"<locator><udpv4><address>10.77.{net}.{n}</address></udpv4></locator>" for n in hosts.values())
+    with open(fast_xml, "w") as f:
+        f.write('<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"><profiles>'
+                '<transport_descriptors><transport_descriptor><transport_id>udp</transport_id><type>UDPv4</type>'
+                '</transport_descriptor></transport_descriptors>'
+                '<participant profile_name="hosts" is_default_profile="true"><rtps>'
+                '<useBuiltinTransports>false</useBuiltinTransports>'
+                '<userTransports><transport_id>udp</transport_id></userTransports>'
+                f'<builtin><initialPeersList>{locators}</initialPeersList></builtin>'
+                '</rtps></participant></profiles></dds>\n')
     launch = os.path.join(work, "hosts.yaml")
     with open(launch, "w") as f:
         f.write(f"config: {ROOT}/models/finding_treat/config.yaml\nmode: crc\nepisodes: 40\np: 0.1\n"
-                f"dds: cyclonedds\ndomain: {domain}\nprocesses:\n"
+                f"dds: {vendor}\ndomain: {domain}\nprocesses:\n"
                 f"  env_server: {{netns: {tag}a}}\n  guide: {{netns: {tag}a}}\n"
                 f"  channel_proxy: {{netns: {tag}b}}\n  scout1: {{netns: {tag}c}}\n  scout2: {{netns: {tag}c}}\n")
-    env = dict(os.environ, CYCLONEDDS_URI="file://" + xml)
+    env = dict(os.environ, CYCLONEDDS_URI="file://" + xml, FASTRTPS_DEFAULT_PROFILES_FILE=fast_xml)
     run = subprocess.run([os.path.join(ROOT, "launch", "run"), "--launch", launch, "--bin-dir", bin_dir,
                           "--run-dir", os.path.join(work, "run"), "--timeout", "90", "--compare"],
                          env=env, capture_output=True, text=True, timeout=150)
