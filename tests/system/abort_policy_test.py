@@ -5,29 +5,22 @@ run goes on with the next episodes once `--restart` has brought the scout back.
 
 usage: abort_policy_test.py BIN_DIR DOMAIN
 """
-import atexit
 import json
 import os
 import signal
-import subprocess
 import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
+from harness import read_pids, start_run
+
 bin_dir, domain = sys.argv[1], sys.argv[2]
 run_dir = tempfile.mkdtemp(prefix="gs-abort-")
 episodes = 15000
-run = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", str(episodes), "--mode", "norm", "--dds",
-                        "cyclonedds", "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir, "--restart",
-                        "--restart-delay", "3", "--on-missing", "abort", "--timeout", "120"],
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-atexit.register(lambda: run.poll() is None and (run.terminate(), run.wait(30)))  # SIGTERM: launch/run stops its processes
-pid = None
-while pid is None:
-    parts = run.stdout.readline().split()
-    if len(parts) == 4 and parts[0] == "scout2":
-        pid = int(parts[3])
+run = start_run(["--episodes", episodes, "--mode", "norm", "--dds", "cyclonedds", "--domain", domain, "--run-dir",
+                 run_dir, "--bin-dir", bin_dir, "--restart", "--restart-delay", "3", "--on-missing", "abort",
+                 "--timeout", "120"])
+pid = read_pids(run, ["scout2"])["scout2"]
 time.sleep(2)
 os.kill(pid, signal.SIGKILL)
 out, _ = run.communicate(timeout=150)

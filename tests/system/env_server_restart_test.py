@@ -6,7 +6,6 @@ results are exactly gs-eval's (norm mode, so no link state carries across episod
 
 usage: env_server_restart_test.py BIN_DIR DOMAIN
 """
-import atexit
 import json
 import os
 import signal
@@ -15,19 +14,15 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
+from harness import LAUNCH, read_pids, start_run
+
 bin_dir, domain = sys.argv[1], sys.argv[2]
 run_dir = tempfile.mkdtemp(prefix="gs-restart-")
 episodes = 4000
-cmd = [os.path.join(ROOT, "launch", "run"), "--mode", "norm", "--episodes", str(episodes), "--dds", "cyclonedds",
-       "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir, "--timeout", "120"]
-first = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-atexit.register(lambda: first.poll() is None and (first.terminate(), first.wait(30)))  # SIGTERM: launch/run stops its processes
-pid = None
-while pid is None:
-    parts = first.stdout.readline().split()
-    if len(parts) == 4 and parts[0] == "env_server":
-        pid = int(parts[3])
+args = ["--mode", "norm", "--episodes", episodes, "--dds", "cyclonedds", "--domain", domain, "--run-dir", run_dir,
+        "--bin-dir", bin_dir, "--timeout", "120"]
+first = start_run(args, stderr=subprocess.PIPE)
+pid = read_pids(first, ["env_server"])["env_server"]
 journal = os.path.join(run_dir, "journal.jsonl")
 deadline = time.time() + 30
 while time.time() < deadline:  # wait until some episodes are journaled
@@ -41,7 +36,7 @@ done = sum(1 for _ in open(journal)) - 1
 assert 0 < done < episodes, f"{done} episodes journaled before the kill"
 print(f"env server killed after {done} journaled episodes")
 
-second = subprocess.run(cmd + ["--compare"], capture_output=True, text=True, timeout=150)
+second = subprocess.run([LAUNCH] + [str(a) for a in args] + ["--compare"], capture_output=True, text=True, timeout=150)
 print(second.stdout[-800:], second.stderr[-800:])
 assert second.returncode == 0
 assert f"holds a journal of {done} finished episodes" in second.stdout

@@ -15,7 +15,7 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
+from harness import ROOT  # noqa: E402
 bin_dir, domain, vendor = sys.argv[1], sys.argv[2], sys.argv[3]
 gsctl = os.path.join(bin_dir, "gsctl")
 env = dict(os.environ)

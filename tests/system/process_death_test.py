@@ -4,7 +4,6 @@ shows the tail of the dead one's log and exits non-zero, leaving no process behi
 
 usage: process_death_test.py BIN_DIR DOMAIN
 """
-import atexit
 import os
 import signal
 import subprocess
@@ -12,21 +11,13 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
+from harness import read_pids, start_run
+
 bin_dir, domain = sys.argv[1], sys.argv[2]
 run_dir = tempfile.mkdtemp(prefix="gs-death-")
-system = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", "1000000", "--p", "0.1",
-                           "--dds", "cyclonedds", "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir],
-                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-atexit.register(lambda: system.poll() is None and (system.terminate(), system.wait(30)))  # SIGTERM: launch/run stops its processes
-pids = {}
-deadline = time.time() + 20
-while time.time() < deadline and len(pids) < 5:  # launch/run prints "  name vendor pid N" per process
-    line = system.stdout.readline()
-    parts = line.split()
-    if len(parts) == 4 and parts[2] == "pid":
-        pids[parts[0]] = int(parts[3])
-assert len(pids) == 5, f"launch/run started {pids}"
+system = start_run(["--episodes", "1000000", "--p", "0.1", "--dds", "cyclonedds", "--domain", domain, "--run-dir",
+                    run_dir, "--bin-dir", bin_dir], stderr=subprocess.PIPE)
+pids = read_pids(system, ["env_server", "guide", "channel_proxy", "scout1", "scout2"])
 time.sleep(3)  # episodes are running
 os.kill(pids["scout1"], signal.SIGKILL)
 out, err = system.communicate(timeout=30)

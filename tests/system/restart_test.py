@@ -9,24 +9,21 @@ finishes every episode.
 
 usage: restart_test.py BIN_DIR DOMAIN
 """
-import atexit
 import json
 import os
 import re
 import signal
-import subprocess
 import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
+from harness import start_run
+
 bin_dir, domain = sys.argv[1], sys.argv[2]
 run_dir = tempfile.mkdtemp(prefix="gs-restart-")
 episodes = 30000
-run = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", str(episodes), "--p", "0.1", "--mode",
-                        "crc", "--dds", "cyclonedds", "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir,
-                        "--restart", "--restart-delay", "3", "--timeout", "150"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-atexit.register(lambda: run.poll() is None and (run.terminate(), run.wait(30)))  # SIGTERM: launch/run stops its processes
+run = start_run(["--episodes", episodes, "--p", "0.1", "--mode", "crc", "--dds", "cyclonedds", "--domain", domain,
+                 "--run-dir", run_dir, "--bin-dir", bin_dir, "--restart", "--restart-delay", "3", "--timeout", "150"])
 lines = []
 pids = {}
 

@@ -5,22 +5,20 @@ nothing crashes or stalls, and the episodes are still exactly gs-eval's.
 
 usage: rogue_input_test.py BIN_DIR DOMAIN
 """
-import atexit
 import os
 import subprocess
 import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
+from harness import ROOT, start_run
+
 bin_dir, domain = sys.argv[1], sys.argv[2]
 env = dict(os.environ)
 env["CYCLONEDDS_URI"] = "file://" + os.path.join(ROOT, "launch", "dds", "cyclone_lo.xml")
 run_dir = tempfile.mkdtemp(prefix="gs-rogue-")
-system = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", "3000", "--p", "0.1", "--mode", "crc",
-                           "--dds", "cyclonedds", "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir,
-                           "--timeout", "120", "--compare"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-atexit.register(lambda: system.poll() is None and (system.terminate(), system.wait(30)))  # SIGTERM: launch/run stops its processes
+system = start_run(["--episodes", "3000", "--p", "0.1", "--mode", "crc", "--dds", "cyclonedds", "--domain", domain,
+                    "--run-dir", run_dir, "--bin-dir", bin_dir, "--timeout", "120", "--compare"])
 time.sleep(1)
 rogue = subprocess.run([os.path.join(bin_dir, "rogue_publisher"), "--dds", "cyclonedds", "--domain", domain,
                         "--seconds", "4"], env=env, capture_output=True, text=True, timeout=60)

@@ -15,7 +15,7 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
+from harness import ROOT  # noqa: E402
 sys.path.insert(0, os.path.join(ROOT, "launch", "security"))
 from security_config import fastdds_profile, write_fragment  # noqa: E402
 

@@ -13,7 +13,7 @@ import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
+from harness import ROOT  # noqa: E402
 bin_dir, domain = sys.argv[1], sys.argv[2]
 vendor = sys.argv[3] if len(sys.argv) > 3 else "cyclonedds"
 net = int(domain) % 200  # 10.77.<net>.0/24, distinct per domain

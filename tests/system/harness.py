@@ -1,0 +1,32 @@
+"""What the system tests share: where the repository is, and a launch/run started in
+the background that is stopped (SIGTERM: it stops its processes) however the test
+ends, with the pids it reports."""
+import atexit
+import os
+import subprocess
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/system/..
+LAUNCH = os.path.join(ROOT, "launch", "run")
+
+
+def start_run(args, stderr=subprocess.STDOUT):
+    """launch/run ARGS in the background, its output readable line by line."""
+    run = subprocess.Popen([LAUNCH] + [str(a) for a in args], stdout=subprocess.PIPE, stderr=stderr, text=True)
+    atexit.register(lambda: run.poll() is None and (run.terminate(), run.wait(30)))
+    return run
+
+
+def read_pids(run, names, lines=None):
+    """Reads launch/run's output until it has printed the pid of every one of names
+    ("  NAME  VENDOR  pid N"); returns {name: pid}. Lines read go to `lines`."""
+    pids = {}
+    while not set(names) <= set(pids):
+        line = run.stdout.readline()
+        if not line:
+            raise AssertionError(f"launch/run ended before it started {sorted(set(names) - set(pids))}")
+        if lines is not None:
+            lines.append(line)
+        parts = line.split()
+        if len(parts) >= 4 and parts[-2] == "pid":
+            pids[parts[0]] = int(parts[-1])
+    return pids
