@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev
   clang libclang-rt-14-dev
+  iproute2 openssl
   python3 python3-yaml python3-torch python3-numpy
 )
 

@@ -9,6 +9,7 @@ skipped (exit 77) with the reason, never passed.
 usage: several_hosts_test.py BIN_DIR DOMAIN [VENDOR]
 """
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -33,6 +34,9 @@ def cleanup():
     sh("ip", "link", "del", bridge, check=False)
 
 
+if shutil.which("ip") is None:
+    print("SKIPPED: no `ip` command (iproute2) to make network namespaces with")
+    sys.exit(77)
 probe = sh("ip", "netns", "add", f"{tag}probe", check=False)
 if probe.returncode != 0:
     print(f"SKIPPED: network namespaces are not allowed here: {probe.stderr.strip()}")
