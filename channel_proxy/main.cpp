@@ -62,7 +62,7 @@ int run(int argc, char** argv) {
 
   const int frame_bits = link.scout.layout.frame_bits();
   std::vector<PerScout> counts(static_cast<size_t>(scouts));
-  std::vector<BitFrame> copies;
+  std::vector<BitFrame> copies, noisy;
   wire::LinkFrame out;
   uint32_t last_sequence = 0;
   bool have_command = false;
@@ -80,7 +80,7 @@ int run(int argc, char** argv) {
       last_episode = f->episode;
       last_step = f->step;
       for (int id = 1; id <= scouts; ++id) {
-        std::vector<BitFrame> noisy(copies.begin(), copies.begin() + f->copies);
+        noisy.assign(copies.begin(), copies.begin() + f->copies);  // reuses its storage frame after frame
         PerScout& n = counts[static_cast<size_t>(id - 1)];
         for (int c = 0; c < f->copies; ++c)
           n.flipped += static_cast<uint64_t>(channel->apply(

@@ -39,9 +39,9 @@ Action Scout::act_on_erasure() {
 
 Action Scout::decide(bool passed) {
   if (!link_.recover) return policy_->act(message_.fields);
-  const Fields used = recoverer_.recover(message_);
-  const Action action = policy_->act(used);
-  recoverer_.remember(used, passed, action);
+  recoverer_.recover(message_, used_);  // into a member: no allocation per step
+  const Action action = policy_->act(used_);
+  recoverer_.remember(used_, passed, action);
   return action;
 }
 

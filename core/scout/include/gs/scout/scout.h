@@ -59,6 +59,7 @@ class Scout {
   MessageRecoverer recoverer_;
   BitFrame voted_;
   Message message_;
+  Fields used_;  // the fields acted on: the message, recovered
   int pending_adjust_ = 0;
   ScoutCounters counters_;
 };
