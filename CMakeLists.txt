@@ -30,6 +30,12 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
+# libfec (Phil Karn's FEC library, Debian's libfec-dev) ships a static library and a
+# header but no CMake or pkg-config file.
+find_library(FEC_LIBRARY NAMES libfec.a fec REQUIRED)
+find_path(FEC_INCLUDE_DIR fec.h REQUIRED)
+add_library(fec::fec STATIC IMPORTED)
+set_target_properties(fec::fec PROPERTIES IMPORTED_LOCATION ${FEC_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${FEC_INCLUDE_DIR})
 
 # Warnings for our own targets only (generated and third-party code is exempt).
 add_library(gs_warnings INTERFACE)

@@ -13,9 +13,10 @@ function(gs_core_library name)
 endfunction()
 
 gs_core_library(base SOURCES base/src/geometry.cpp base/src/spec.cpp base/src/atomic_file.cpp)
-gs_core_library(link DEPS gs_base SOURCES
+gs_core_library(link DEPS gs_base fec::fec SOURCES
   link/src/bits.cpp link/src/crc.cpp link/src/checksum.cpp link/src/codec.cpp
-  link/src/vote.cpp link/src/copy_policy.cpp link/src/channel.cpp)
+  link/src/vote.cpp link/src/copy_policy.cpp link/src/channel.cpp
+  link/src/compact.cpp link/src/convolutional.cpp link/src/spreader.cpp)
 gs_core_library(world DEPS gs_base SOURCES world/src/world.cpp)
 gs_core_library(scout DEPS gs_link SOURCES scout/src/recoverer.cpp scout/src/scout.cpp)
 gs_core_library(agent DEPS gs_scout Eigen3::Eigen SOURCES agent/src/tensor_file.cpp agent/src/q_network.cpp)

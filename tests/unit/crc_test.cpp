@@ -64,5 +64,32 @@ TEST(Crc8, DetectsEverySingleAndDoubleBitErrorInAFindingTreatPayload) {
   }
 }
 
+TEST(Crc16, CheckValueOf123456789Is29B1) {
+  const char* text = "123456789";
+  EXPECT_EQ(crc16(reinterpret_cast<const uint8_t*>(text), std::strlen(text)), 0x29B1);
+}
+
+TEST(Crc16, OverBitsAgreesWithBytesAndStartsAnywhere) {
+  const char* text = "123456789";
+  BitFrame frame;
+  frame.append(0b101, 3);  // a 3-bit prefix the CRC must skip
+  for (const char* c = text; *c; ++c) frame.append(static_cast<uint8_t>(*c), 8);
+  EXPECT_EQ(crc16_bits(frame, 3, 72), 0x29B1);
+  EXPECT_EQ(crc16_bits(frame, 0, 0), 0xFFFF);  // the initial value, nothing shifted in
+}
+
+TEST(Crc16, DetectsEveryBurstOfUpTo16Bits) {
+  BitFrame frame;
+  for (int i = 0; i < 5; ++i) frame.append(0x3A5C, 16);
+  const uint16_t clean = crc16_bits(frame, 0, frame.size());
+  for (int length = 1; length <= 16; ++length)
+    for (int start = 0; start + length <= frame.size(); ++start) {
+      BitFrame hit = frame;
+      hit.flip(start);  // a burst starts and ends with an error
+      if (length > 1) hit.flip(start + length - 1);
+      EXPECT_NE(crc16_bits(hit, 0, hit.size()), clean) << "burst of " << length << " at " << start;
+    }
+}
+
 }  // namespace
 }  // namespace gs

@@ -51,4 +51,29 @@ uint8_t crc8(const uint8_t* data, size_t size) {
   return crc;
 }
 
+namespace {
+
+constexpr uint16_t kPoly16 = 0x1021;
+
+uint16_t crc16_step(uint16_t crc, unsigned bit) {
+  const unsigned top = (crc >> 15) ^ bit;
+  crc = static_cast<uint16_t>(crc << 1);
+  return top ? static_cast<uint16_t>(crc ^ kPoly16) : crc;
+}
+
+}  // namespace
+
+uint16_t crc16_bits(const BitFrame& frame, int begin, int nbits) {
+  uint16_t crc = 0xFFFF;
+  for (int i = begin; i < begin + nbits; ++i) crc = crc16_step(crc, frame.bit(i) ? 1U : 0U);
+  return crc;
+}
+
+uint16_t crc16(const uint8_t* data, size_t size) {
+  uint16_t crc = 0xFFFF;
+  for (size_t i = 0; i < size; ++i)
+    for (int b = 7; b >= 0; --b) crc = crc16_step(crc, (data[i] >> b) & 1U);
+  return crc;
+}
+
 }  // namespace gs

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "gs/link/bits.h"
+
 namespace gs {
 
 // Remainder of (message · x^degree) divided by `divisor`, where divisor holds the
@@ -14,5 +16,11 @@ namespace gs {
 uint64_t crc_remainder(std::string_view message_bits, uint64_t divisor, int degree);
 
 uint8_t crc8(const uint8_t* data, size_t size);
+
+// CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no reflection, xorout 0; check
+// value 0x29B1) over `nbits` bits of `frame` from bit `begin`: the compact frames are
+// not whole bytes. crc16() is the same over bytes.
+uint16_t crc16_bits(const BitFrame& frame, int begin, int nbits);
+uint16_t crc16(const uint8_t* data, size_t size);
 
 }  // namespace gs
