@@ -16,9 +16,9 @@ gs_core_library(base SOURCES base/src/geometry.cpp base/src/spec.cpp base/src/at
 gs_core_library(link DEPS gs_base fec::fec SOURCES
   link/src/bits.cpp link/src/crc.cpp link/src/checksum.cpp link/src/codec.cpp
   link/src/vote.cpp link/src/copy_policy.cpp link/src/channel.cpp
-  link/src/compact.cpp link/src/convolutional.cpp link/src/spreader.cpp)
+  link/src/compact.cpp link/src/convolutional.cpp link/src/spreader.cpp link/src/coded_link.cpp)
 gs_core_library(world DEPS gs_base SOURCES world/src/world.cpp)
-gs_core_library(scout DEPS gs_link SOURCES scout/src/recoverer.cpp scout/src/scout.cpp)
+gs_core_library(scout DEPS gs_link SOURCES scout/src/recoverer.cpp scout/src/voting_receiver.cpp scout/src/scout.cpp)
 gs_core_library(agent DEPS gs_scout Eigen3::Eigen SOURCES agent/src/tensor_file.cpp agent/src/q_network.cpp)
 gs_core_library(guide DEPS gs_link SOURCES guide/src/guide.cpp)
 gs_core_library(config DEPS gs_link gs_scout gs_agent yaml-cpp SOURCES config/src/map_reader.cpp config/src/config.cpp config/src/config_yaml.cpp)

@@ -147,7 +147,8 @@ int run(int argc, char** argv) {
 
   auto publish_state = [&] {
     world.observe(fields);
-    state.write({ep, static_cast<uint32_t>(t), reward, std::vector<uint8_t>(fields.begin(), fields.end())});
+    state.write({ep, static_cast<uint32_t>(t), reward, static_cast<uint8_t>(world.items_in_play()),
+                 std::vector<uint8_t>(fields.begin(), fields.end())});
     std::fill(have.begin(), have.end(), 0);
     std::fill(chosen.begin(), chosen.end(), Action::Stay);
     got = 0;

@@ -92,7 +92,7 @@ int run(int argc, char** argv) {
 
   auto send = [&](const wire::WorldState& s) {
     fields.assign(s.fields.begin(), s.fields.end());
-    const BitFrame& f = guide.frame(fields, s.reward);
+    const BitFrame& f = guide.frame({fields, s.reward, s.items_in_play});
     const int v = guide.copies();
     for (int c = 0; c < v; ++c) copies[static_cast<size_t>(c)] = f;
     pack_copies(copies.data(), v, frame);

@@ -72,8 +72,8 @@ int run(int argc, char** argv) {
   auto due_since = std::chrono::steady_clock::now();
   bool erasing = false;
   auto send = [&](uint32_t ep, uint32_t step, Action a) {
-    adjusts.write({ep, step, static_cast<uint16_t>(id), scout.last_message().verdict != Verdict::Failed,
-                   static_cast<uint8_t>(scout.pending_adjust())});
+    adjusts.write({ep, step, static_cast<uint16_t>(id), scout.last_passed(),
+                   static_cast<uint8_t>(scout.feedback().copies)});
     actions.write({ep, step, static_cast<uint16_t>(id), static_cast<uint8_t>(action_index(a))});
     next_step = step + 1;
     due_since = std::chrono::steady_clock::now();

@@ -83,7 +83,7 @@ template <class T> class Inbox {
 auto fields_of(const wire::LinkFrame& s) {
   return std::tie(s.episode, s.step, s.sender, s.receiver, s.copies, s.bit_length, s.bits);
 }
-auto fields_of(const wire::WorldState& s) { return std::tie(s.episode, s.step, s.reward, s.fields); }
+auto fields_of(const wire::WorldState& s) { return std::tie(s.episode, s.step, s.reward, s.items_in_play, s.fields); }
 auto fields_of(const wire::ScoutAction& s) { return std::tie(s.episode, s.step, s.scout, s.action); }
 auto fields_of(const wire::CopyAdjust& s) { return std::tie(s.episode, s.step, s.scout, s.check_passed, s.copies); }
 auto fields_of(const wire::EpisodeControl& s) {
@@ -161,7 +161,7 @@ TEST_P(PairTest, EveryTypeArrivesExactly) {
   open(0);
   wire::LinkFrame frame{0xA1B2C3D4u, 0x0BADF00Du, 0, 0, 5, 3200, pattern(2000, 7)};
   wire::LinkFrame full{7, 8, 2, 3, 10, 6553, pattern(wire::kMaxFrameBytes, 99)};
-  wire::WorldState state{41, 42, -123456, pattern(wire::kMaxFields, 3)};
+  wire::WorldState state{41, 42, -123456, 2, pattern(wire::kMaxFields, 3)};
   wire::ScoutAction action{43, 44, 65535, 4};
   wire::CopyAdjust adjust{45, 46, 2, true, 9};
   wire::EpisodeControl control{2, 513, 47, 0xFEDCBA9876543210ull, 250, true, -9876543210ll, 17};
@@ -210,11 +210,11 @@ TEST_P(PairTest, ReliableStreamKeepsAllFiftyInOrder) {
   Link<wire::WorldState> world(*writer_side, *reader_side, topics::kWorldState, topics::data_qos());
   ASSERT_TRUE(eventually([&] { return world.matched(); }, kMatchTimeout));
   // Until one sample has arrived, the head of a volatile stream may be lost.
-  ASSERT_FALSE(world.send_until_received(wire::WorldState{0, 0, 0, {}}).empty());
+  ASSERT_FALSE(world.send_until_received(wire::WorldState{0, 0, 0, 0, {}}).empty());
 
   constexpr uint32_t kCount = 50;
   auto sample = [](uint32_t i) {
-    return wire::WorldState{1, i, -static_cast<int32_t>(i), pattern(1 + i % wire::kMaxFields, static_cast<uint8_t>(i))};
+    return wire::WorldState{1, i, -static_cast<int32_t>(i), static_cast<uint8_t>(i % 3), pattern(1 + i % wire::kMaxFields, static_cast<uint8_t>(i))};
   };
   for (uint32_t i = 0; i < kCount; ++i) world.writer().write(sample(i));
   auto streamed = [](const std::vector<wire::WorldState>& all) {

@@ -66,9 +66,9 @@ int run(int argc, char** argv) {
     f.copies = 200;  // more copies than anyone votes
     f.bits.assign(8000, 0x55);
     for (auto& w : rx) w.write(f);
-    state.write({0, i, 0, {1, 2, 3}});                              // wrong field count
-    state.write({0, i, 0, {0, 0, 200, 1, 2, 2, 3, 3, 4, 4}});      // off the grid
-    state.write({4000000000U, 7, 0, {0, 0, 1, 1, 2, 2, 3, 3, 4, 4}});  // an episode that is not running
+    state.write({0, i, 0, 2, {1, 2, 3}});                           // wrong field count
+    state.write({0, i, 0, 2, {0, 0, 200, 1, 2, 2, 3, 3, 4, 4}});      // off the grid
+    state.write({4000000000U, 7, 0, 2, {0, 0, 1, 1, 2, 2, 3, 3, 4, 4}});  // an episode that is not running
     action.write({0, 0, 99, 1});                                   // no such scout
     action.write({0, 0, 1, 9});                                    // no such action
     adjust.write({0, 0, 0, true, 5});                              // no such scout

@@ -76,6 +76,7 @@ template <class W, class F> void fields(W& w, idl::WorldState& v, F&& f) {
   f("episode", w.episode, v.episode());
   f("step", w.step, v.step());
   f("reward", w.reward, v.reward());
+  f("items_in_play", w.items_in_play, v.items_in_play());
   f("fields", w.fields, v.fields(), wire::kMaxFields);
 }
 template <class W, class F> void fields(W& w, idl::ScoutAction& v, F&& f) {

@@ -1,47 +1,49 @@
 #include "gs/scout/scout.h"
 
-#include "gs/link/vote.h"
-
 namespace gs {
 
 Scout::Scout(const WorldSpec& shape, int index, const ScoutLink& link, std::unique_ptr<CopyPolicy> copies,
              std::unique_ptr<Policy> policy)
-    : index_(index),
-      link_(link),
-      copies_(std::move(copies)),
-      policy_(std::move(policy)),
-      recoverer_(shape, index, link.recoverer) {}
+    : Scout(index, std::make_unique<VotingReceiver>(shape, index, link), std::move(copies), std::move(policy)) {}
+
+Scout::Scout(int index, std::unique_ptr<Receiver> receiver, std::unique_ptr<CopyPolicy> copies,
+             std::unique_ptr<Policy> policy)
+    : index_(index), receiver_(std::move(receiver)), copies_(std::move(copies)), policy_(std::move(policy)) {}
 
 void Scout::begin_episode(uint64_t episode) {
-  recoverer_.reset();
-  message_.fields.clear();
+  receiver_->begin_episode();
   policy_->begin_episode(episode);
-  pending_adjust_ = 0;
+  feedback_ = {};
 }
 
-Action Scout::act(const BitFrame* copies, int count) {
-  majority_vote(copies, count, voted_);
-  decode_frame(link_.layout, voted_, message_);
-  const bool passed = message_.verdict != Verdict::Failed;
+void Scout::receive(const BitFrame* copies, int count) {
+  last_passed_ = receiver_->receive(copies, count);
   ++counters_.frames;
-  counters_.failures += passed ? 0 : 1;
-  pending_adjust_ = copies_->on_voted(passed);
-  return decide(passed);
+  counters_.failures += last_passed_ ? 0 : 1;
+  feedback_ = {copies_->on_voted(last_passed_), receiver_->locked_now(), receiver_->lost_now()};
 }
 
-Action Scout::act_on_erasure() {
+void Scout::receive_erasure() {
   ++counters_.erasures;
-  pending_adjust_ = 0;
-  if (message_.fields.empty()) message_.fields.assign(static_cast<size_t>(link_.layout.fields), 0);
-  message_.verdict = Verdict::Failed;
-  return decide(false);
+  receiver_->receive_erasure();
+  last_passed_ = false;
+  feedback_ = {0, receiver_->locked_now(), receiver_->lost_now()};
 }
 
-Action Scout::decide(bool passed) {
-  if (!link_.recover) return policy_->act(message_.fields);
-  recoverer_.recover(message_, used_);  // into a member: no allocation per step
-  const Action action = policy_->act(used_);
-  recoverer_.remember(used_, passed, action);
+void Scout::on_peer_feedback(int scout, const Feedback& f) {
+  if (f.copies != 0) copies_->on_adjust(f.copies);
+  if (f.locked || f.lost) receiver_->on_peer_lock(scout, f.locked);
+}
+
+Action Scout::decide() {
+  const Fields* observation = receiver_->observation();
+  if (!observation) {
+    ++counters_.holds;
+    receiver_->acted(Action::Stay);
+    return Action::Stay;
+  }
+  const Action action = policy_->act(*observation);
+  receiver_->acted(action);
   return action;
 }
 

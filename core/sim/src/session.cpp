@@ -28,7 +28,7 @@ EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
   int reward = 0;
   for (int t = 0; t < max_steps; ++t) {
     world_.observe(observation_);
-    const BitFrame& frame = guide_->frame(observation_, reward);
+    const BitFrame& frame = guide_->frame({observation_, reward, world_.items_in_play()});
     const int v = guide_->copies();
     result.copies_sent += v;
     for (size_t i = 0; i < scouts_.size(); ++i) {
@@ -40,17 +40,23 @@ EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
             copies_[static_cast<size_t>(c)]);
       }
       const ScoutCounters before = scouts_[i].counters();
-      actions_[i] = scouts_[i].act(copies_.data(), v);
+      scouts_[i].receive(copies_.data(), v);
       result.frames += scouts_[i].counters().frames - before.frames;
       result.check_failures += scouts_[i].counters().failures - before.failures;
     }
-    // Broadcast copy adjustments; they take effect from the next step.
+    // Broadcast feedback: a new V takes effect from the next frame; a lock, from
+    // this step's decisions (every scout decides after every broadcast).
     for (size_t i = 0; i < scouts_.size(); ++i) {
-      const int adjust = scouts_[i].pending_adjust();
-      if (adjust == 0) continue;
-      guide_->on_adjust(adjust);
+      const Feedback& f = scouts_[i].feedback();
+      if (!f.any()) continue;
+      if (f.copies != 0) guide_->on_adjust(f.copies);
       for (size_t j = 0; j < scouts_.size(); ++j)
-        if (j != i) scouts_[j].on_adjust(adjust);
+        if (j != i) scouts_[j].on_peer_feedback(static_cast<int>(i), f);
+    }
+    for (size_t i = 0; i < scouts_.size(); ++i) {
+      const long held = scouts_[i].counters().holds;
+      actions_[i] = scouts_[i].decide();
+      result.holds += scouts_[i].counters().holds - held;
     }
     const StepOutcome out = world_.step(actions_);
     reward = out.reward;

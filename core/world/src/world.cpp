@@ -44,9 +44,11 @@ void World::reset(uint64_t seed) {
 }
 
 void World::place(Cell guide, const std::vector<Cell>& scouts, const std::vector<Cell>& items) {
-  if (static_cast<int>(scouts.size()) != spec_.scouts || static_cast<int>(items.size()) != spec_.items)
+  const bool eaten_allowed = spec_.scenario == Scenario::FindingTreat;
+  const int n = static_cast<int>(items.size());
+  if (static_cast<int>(scouts.size()) != spec_.scouts || n > spec_.items || (n < spec_.items && !eaten_allowed))
     throw std::invalid_argument("place: expected " + std::to_string(spec_.scouts) + " scouts and " +
-                                std::to_string(spec_.items) + " items");
+                                (eaten_allowed ? "at most " : "") + std::to_string(spec_.items) + " items");
   std::vector<Cell> agents{guide};
   agents.insert(agents.end(), scouts.begin(), scouts.end());
   auto check_apart = [&](const std::vector<Cell>& cells, const char* what) {
@@ -69,8 +71,13 @@ void World::place(Cell guide, const std::vector<Cell>& scouts, const std::vector
         throw std::invalid_argument("place: agent " + std::to_string(a) + " stands on an item");
   guide_ = guide;
   scouts_ = scouts;
-  items_ = items;
+  std::copy(items.begin(), items.end(), items_.begin());
   rebuild_index();
+  for (size_t i = items.size(); i < items_.size(); ++i) {
+    items_[i] = Cell{};
+    alive_[i] = 0;
+  }
+  remaining_ = n;
 }
 
 void World::rebuild_index() {

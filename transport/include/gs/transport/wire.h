@@ -22,6 +22,7 @@ struct WorldState {
   uint32_t episode = 0;
   uint32_t step = 0;
   int32_t reward = 0;
+  uint8_t items_in_play = 0;
   std::vector<uint8_t> fields;  // at most 64
 };
 

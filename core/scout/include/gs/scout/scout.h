@@ -1,66 +1,76 @@
 #pragma once
 // A scout, by construction blind: its only inputs are the copies of the guide's
-// frame that crossed the link, broadcast copy adjustments, and episode start.
+// frame that crossed the link, its peers' broadcasts, and episode start.
 // It cannot reach the world: this library does not link gs_world.
 #include <memory>
 
 #include "gs/base/spec.h"
 #include "gs/link/bits.h"
-#include "gs/link/codec.h"
 #include "gs/link/copy_policy.h"
 #include "gs/scout/policy.h"
-#include "gs/scout/recoverer.h"
+#include "gs/scout/receiver.h"
+#include "gs/scout/voting_receiver.h"
 
 namespace gs {
 
-struct ScoutLink {
-  FrameLayout layout;
-  bool recover = true;  // run the Message Recoverer on frames that fail the check
-  RecovererParams recoverer;
-};
-
 struct ScoutCounters {
-  long frames = 0;    // voted frames
+  long frames = 0;    // frames received
   long failures = 0;  // of those, failed the check
   long erasures = 0;  // steps acted on without a frame
+  long holds = 0;     // steps held still, waiting for every scout's lock
+};
+
+// What a scout broadcasts after a frame (the paper's noise-free feedback): a new V
+// for the guide and its peers, and changes of its lock on the episode's state.
+struct Feedback {
+  int copies = 0;       // the new V, or 0 to keep V
+  bool locked = false;  // it now knows the episode's state
+  bool lost = false;    // it lost that knowledge
+  bool any() const { return copies != 0 || locked || lost; }
 };
 
 class Scout {
  public:
+  // The paper's scout: majority vote, check, Message Recoverer.
   Scout(const WorldSpec& shape, int index, const ScoutLink& link, std::unique_ptr<CopyPolicy> copies,
+        std::unique_ptr<Policy> policy);
+  Scout(int index, std::unique_ptr<Receiver> receiver, std::unique_ptr<CopyPolicy> copies,
         std::unique_ptr<Policy> policy);
 
   int index() const { return index_; }
+  int frame_bits() const { return receiver_->frame_bits(); }
   void begin_episode(uint64_t episode);
 
-  // One step: vote over the copies received, check, recover, act. Returns the
-  // action and sets pending_adjust() when this scout wants V changed.
-  Action act(const BitFrame* copies, int count);
+  // A step in two halves, so that feedback can cross between them: take the
+  // frame (or its absence), then decide.
+  void receive(const BitFrame* copies, int count);
+  void receive_erasure();
+  const Feedback& feedback() const { return feedback_; }
+  void on_peer_feedback(int scout, const Feedback& f);
+  Action decide();
 
-  // One step whose frame never came (the link is down): act on what the recoverer
-  // makes of the last message, as on a frame that failed its check.
-  Action act_on_erasure();
+  // Both halves at once, where peers' feedback arrives between steps (processes).
+  Action act(const BitFrame* copies, int count) {
+    receive(copies, count);
+    return decide();
+  }
+  Action act_on_erasure() {
+    receive_erasure();
+    return decide();
+  }
 
-  // The V this scout broadcasts after its last act(), or 0.
-  int pending_adjust() const { return pending_adjust_; }
+  bool last_passed() const { return last_passed_; }  // this step's frame passed its check
   void on_adjust(int copies) { copies_->on_adjust(copies); }
   int copies() const { return copies_->copies(); }  // V as this scout's policy has it
-
-  const Message& last_message() const { return message_; }
   const ScoutCounters& counters() const { return counters_; }
 
  private:
-  Action decide(bool passed);  // recover (if on), then ask the policy
-
   int index_;
-  ScoutLink link_;
+  std::unique_ptr<Receiver> receiver_;
   std::unique_ptr<CopyPolicy> copies_;
   std::unique_ptr<Policy> policy_;
-  MessageRecoverer recoverer_;
-  BitFrame voted_;
-  Message message_;
-  Fields used_;  // the fields acted on: the message, recovered
-  int pending_adjust_ = 0;
+  Feedback feedback_;
+  bool last_passed_ = false;
   ScoutCounters counters_;
 };
 

@@ -26,7 +26,9 @@ class World {
   // A new episode: items first, then the guide, then the scouts, each on a
   // uniformly random free cell.
   void reset(uint64_t seed);
-  // A hand-built episode (tests, replays). Throws if cells clash or leave the grid.
+  // A hand-built state (tests, replays, a scout's hypotheses). FindingTreat may be
+  // given fewer items than the spec's: the rest are eaten. Throws if cells clash or
+  // leave the grid.
   void place(Cell guide, const std::vector<Cell>& scouts, const std::vector<Cell>& items);
 
   // Scouts move one after another in id order; scout i+1 may enter the cell
@@ -42,6 +44,7 @@ class World {
   const std::vector<Cell>& scouts() const { return scouts_; }
   // Items still in play, in their original order.
   std::vector<Cell> items() const;
+  int items_in_play() const { return remaining_; }
   int steps() const { return steps_; }
   bool done() const { return done_; }
 

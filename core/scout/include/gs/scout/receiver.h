@@ -1,0 +1,36 @@
+#pragma once
+// How a scout turns what crossed the link into the observation it acts on: the
+// paper's majority vote and Message Recoverer (VotingReceiver), or a belief over
+// the world's state (gs/belief). Like the scout, a receiver sees only bits, the
+// broadcasts of its peers and its own actions.
+#include "gs/base/geometry.h"
+#include "gs/base/spec.h"
+#include "gs/link/bits.h"
+
+namespace gs {
+
+class Receiver {
+ public:
+  virtual ~Receiver() = default;
+  virtual void begin_episode() = 0;
+  virtual int frame_bits() const = 0;  // bits per copy this receiver reads
+
+  // This step's copies. Returns whether the frame passed its check (true when
+  // nothing is checked).
+  virtual bool receive(const BitFrame* copies, int count) = 0;
+  // This step's frame never came (the link is down).
+  virtual void receive_erasure() = 0;
+
+  // Lock: the receiver knows the episode's state and says so once, on the
+  // noise-free broadcast the paper's copy adjustments use. A receiver that never
+  // locks (the paper's) is always ready.
+  virtual bool locked_now() const { return false; }  // locked on this step's frame: broadcast it
+  virtual bool lost_now() const { return false; }    // lost its lock on this step's frame: broadcast it
+  virtual void on_peer_lock(int /*scout*/, bool /*locked*/) {}
+
+  // The observation to act on, or nullptr to hold still (STAY) this step.
+  virtual const Fields* observation() = 0;
+  virtual void acted(Action taken) = 0;
+};
+
+}  // namespace gs
