@@ -2,6 +2,8 @@
 #   base <- link <- scout <- agent   (a scout never links gs_world: it cannot see the state;
 #                                     agent = the Eigen Q-network a deployed scout acts with)
 #   base <- world
+#   world, agent <- belief   (a belief-tracking scout runs a World of its own as a model,
+#                             built only from decoded bits and its own actions)
 #   link <- guide
 #   all  <- sim                (the in-process wiring: training and fast evaluation)
 # None of it knows DDS; none of its headers include LibTorch.
@@ -20,10 +22,12 @@ gs_core_library(link DEPS gs_base fec::fec SOURCES
 gs_core_library(world DEPS gs_base SOURCES world/src/world.cpp)
 gs_core_library(scout DEPS gs_link SOURCES scout/src/recoverer.cpp scout/src/voting_receiver.cpp scout/src/scout.cpp)
 gs_core_library(agent DEPS gs_scout Eigen3::Eigen SOURCES agent/src/tensor_file.cpp agent/src/q_network.cpp)
+# belief: a scout's model of the world (it runs a World of its own, built from bits).
+gs_core_library(belief DEPS gs_world gs_scout gs_agent SOURCES belief/src/belief_receiver.cpp)
 gs_core_library(guide DEPS gs_link SOURCES guide/src/guide.cpp)
 gs_core_library(config DEPS gs_link gs_scout gs_agent yaml-cpp SOURCES config/src/map_reader.cpp config/src/config.cpp config/src/config_yaml.cpp)
-gs_core_library(sim DEPS gs_world gs_guide gs_scout gs_agent gs_config Threads::Threads SOURCES sim/src/session.cpp sim/src/evaluation.cpp)
+gs_core_library(sim DEPS gs_world gs_guide gs_scout gs_agent gs_belief gs_config Threads::Threads SOURCES sim/src/session.cpp sim/src/evaluation.cpp)
 
 # Everything, for tools and tests.
 add_library(gs_core INTERFACE)
-target_link_libraries(gs_core INTERFACE gs_base gs_link gs_world gs_guide gs_scout gs_agent gs_sim gs_config)
+target_link_libraries(gs_core INTERFACE gs_base gs_link gs_world gs_guide gs_scout gs_agent gs_belief gs_sim gs_config)

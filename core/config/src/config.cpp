@@ -99,6 +99,15 @@ void read_recoverer(MapReader recoverer, RecovererSpec& out) {
   recoverer.finish();
 }
 
+void read_coded(MapReader coded, CodedSpec& out) {
+  coded.get("channel_bits", out.channel_bits, 0, BitFrame::kMaxBits);
+  coded.get("interleave", out.interleave);
+  coded.get("beam", out.beam, 1, 4096);
+  if (coded.get("deviation", out.deviation) && !(out.deviation > 0.0 && out.deviation < 1.0))
+    coded.fail("deviation", "must be in (0, 1), got " + coded.value("deviation")->Scalar());
+  coded.finish();
+}
+
 LinkSpec read_link(MapReader link) {
   LinkSpec spec;
   std::string check;
@@ -117,6 +126,7 @@ LinkSpec read_link(MapReader link) {
   }
   read_adaptive(link.section("adaptive"), spec.adaptive_params);
   read_recoverer(link.section("recoverer"), spec.recoverer);
+  read_coded(link.section("coded"), spec.coded);
   link.finish();
   return spec;
 }
@@ -284,6 +294,11 @@ Config load_config(const std::string& path) {
     throw ConfigError(path, 0, 0, "", std::string("cannot read: ") + std::strerror(errno));
   }
   return parse_config(text, path);
+}
+
+int paper_budget_bits(const WorldSpec& world) {
+  constexpr int kPaperCap = 10;  // the report's bandwidth cap
+  return kPaperCap * FrameLayout{world.field_count(), Check::Crc8}.frame_bits();
 }
 
 std::unique_ptr<CopyPolicy> make_copy_policy(const LinkSpec& link) {

@@ -59,7 +59,12 @@ void write_link(std::ostream& out, const LinkSpec& link) {
       << "  recoverer:\n"
       << "    enabled: " << (link.recoverer.enabled ? "true" : "false") << "\n"
       << "    history: " << link.recoverer.history << "\n"
-      << "    valid_weight: " << link.recoverer.valid_weight << "\n";
+      << "    valid_weight: " << link.recoverer.valid_weight << "\n"
+      << "  coded:  # modes coded and belief; channel_bits 0 = the paper's budget\n"
+      << "    channel_bits: " << link.coded.channel_bits << "\n"
+      << "    interleave: " << (link.coded.interleave ? "true" : "false") << "\n"
+      << "    beam: " << link.coded.beam << "\n"
+      << "    deviation: " << number(link.coded.deviation) << "\n";
 }
 
 // Only bsc exists; a new channel model writes its own keys here.

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "gs/belief/belief_receiver.h"
 #include "gs/sim/session.h"
 
 namespace gs {
@@ -18,12 +19,13 @@ const char* mode_name(EvalMode m) {
     case EvalMode::Crc: return "crc";
     case EvalMode::Checksum: return "checksum";
     case EvalMode::Random: return "random";
+    case EvalMode::Belief: return "belief";
   }
   return "?";
 }
 
 bool parse_mode(const std::string& name, EvalMode& out) {
-  for (EvalMode m : {EvalMode::Norm, EvalMode::Noised, EvalMode::Crc, EvalMode::Checksum, EvalMode::Random})
+  for (EvalMode m : {EvalMode::Norm, EvalMode::Noised, EvalMode::Crc, EvalMode::Checksum, EvalMode::Random, EvalMode::Belief})
     if (name == mode_name(m)) {
       out = m;
       return true;
@@ -32,6 +34,8 @@ bool parse_mode(const std::string& name, EvalMode& out) {
 }
 
 bool mode_needs_model(EvalMode m) { return m != EvalMode::Random; }
+
+bool mode_is_coded(EvalMode m) { return m == EvalMode::Belief; }
 
 ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& link, double p) {
   ModeLink out;
@@ -50,9 +54,29 @@ ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& li
     case EvalMode::Crc: handled(Check::Crc8); break;
     case EvalMode::Checksum: handled(Check::SumComplement); break;
     case EvalMode::Random: handled(link.check); break;
+    case EvalMode::Belief:
+      unhandled();  // one copy of a coded frame
+      out.coded = std::make_unique<CodedLink>(CompactLayout::of(world),
+                                              link.coded.channel_bits ? link.coded.channel_bits : paper_budget_bits(world),
+                                              link.coded.interleave);
+      break;
   }
   out.p = p;
   return out;
+}
+
+std::unique_ptr<FrameEncoder> make_encoder(const ModeLink& link) {
+  if (link.coded) return std::make_unique<CodedEncoder>(*link.coded);
+  return std::make_unique<PaperEncoder>(link.scout.layout);
+}
+
+std::unique_ptr<Receiver> make_receiver(EvalMode mode, const ModeLink& link, const WorldSpec& world,
+                                        const LinkSpec& spec, int index,
+                                        const std::vector<std::shared_ptr<const QNetwork>>& nets) {
+  if (mode == EvalMode::Belief)
+    return std::make_unique<BeliefReceiver>(world, index, *link.coded, nets,
+                                            BeliefParams{spec.coded.beam, spec.coded.deviation});
+  return std::make_unique<VotingReceiver>(world, index, link.scout);
 }
 
 void mean_ci95(const std::vector<int>& values, double& mean, double& half_width) {
@@ -90,15 +114,15 @@ EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
       policy = std::make_unique<RandomPolicy>(spec.seed, i);
     else
       policy = std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(i)), spec.escape_loops, spec.seed, i);
-    scouts.emplace_back(world, i, ml.scout, ml.copies->clone(), std::move(policy));
+    scouts.emplace_back(i, make_receiver(job.mode, ml, world, link, i, nets), ml.copies->clone(), std::move(policy));
   }
-  Session session(world, std::make_unique<Guide>(ml.scout.layout, ml.copies->clone()), std::move(scouts),
+  Session session(world, std::make_unique<Guide>(make_encoder(ml), ml.copies->clone()), std::move(scouts),
                   std::make_unique<BinarySymmetricChannel>(ml.p), SessionSeeds{spec.seed, SeedStream::Eval, spec.noise_seed});
   EvalRow row;
   row.mode = job.mode;
   row.p = ml.p;
-  row.frame_bits = ml.scout.layout.frame_bits();
-  long frames = 0, failures = 0, flipped = 0, copies = 0;
+  row.frame_bits = ml.frame_bits();
+  long frames = 0, failures = 0, flipped = 0, copies = 0, holds = 0;
   for (int e = 0; e < spec.episodes; ++e) {
     const EpisodeResult r = session.run_episode(static_cast<uint64_t>(e), spec.max_steps);
     row.episode_steps.push_back(r.steps);
@@ -108,6 +132,7 @@ EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
     failures += r.check_failures;
     flipped += r.bits_flipped;
     copies += r.copies_sent;
+    holds += r.holds;
     episodes_done.fetch_add(1);
     steps_done.fetch_add(r.steps);
   }
@@ -117,6 +142,8 @@ EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
   const double bits_sent = static_cast<double>(copies) * row.frame_bits * world.scouts;
   row.bit_error_rate = bits_sent > 0 ? static_cast<double>(flipped) / bits_sent : 0;
   row.mean_copies = row.steps ? static_cast<double>(copies) / static_cast<double>(row.steps) : 0;
+  row.bits_per_step = row.mean_copies * row.frame_bits;
+  row.holds_per_episode = static_cast<double>(holds) / (static_cast<double>(spec.episodes) * world.scouts);
   row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return row;
 }

@@ -24,12 +24,25 @@ struct RecovererSpec {
   int valid_weight = 3;  // C: anchor weight of a message whose check passed (>= 1)
 };
 
+// The coded link and the belief-tracking scout (modes `coded` and `belief`).
+struct CodedSpec {
+  int channel_bits = 0;     // channel bits per step per scout; 0: the paper's budget (paper_budget_bits)
+  bool interleave = true;   // interleave the repeated codeword over the channel frame
+  int beam = 32;            // belief: hypotheses kept
+  double deviation = 0.05;  // belief: prior probability that a peer leaves its predicted action
+};
+
+// What the paper's method spends per step and scout at most: its bandwidth cap (10
+// copies) of its frame (96 bits for FindingTreat). Our coded modes stay within it.
+int paper_budget_bits(const WorldSpec& world);
+
 struct LinkSpec {
   Check check = Check::Crc8;
   bool adaptive = true;   // copies follow adaptive_params; otherwise always fixed_copies
   int fixed_copies = 1;   // in [1, kMaxCopies]
   AdaptiveCopiesParams adaptive_params;
   RecovererSpec recoverer;
+  CodedSpec coded;
 };
 
 struct ChannelSpec {

@@ -12,6 +12,8 @@
 
 #include "gs/agent/q_network.h"
 #include "gs/config/config.h"
+#include "gs/guide/guide.h"
+#include "gs/link/coded_link.h"
 #include "gs/scout/scout.h"
 
 namespace gs {
@@ -22,18 +24,29 @@ enum class EvalMode : uint8_t {
   Crc,       // the paper's handling: adaptive copies, CRC-8, the Message Recoverer
   Checksum,  // the same with the sum-complement checksum
   Random,    // uniform random actions: a baseline
+  Belief,    // compact frames, convolutional code, interleaving, the belief-tracking scout
 };
 const char* mode_name(EvalMode m);  // "norm", "noised", "crc", "checksum", "random"
 bool parse_mode(const std::string& name, EvalMode& out);
 bool mode_needs_model(EvalMode m);
 
+bool mode_is_coded(EvalMode m);  // sends coded frames (coded_link.h), not the paper's
+
 // The link a mode runs: its frame layout, copy policy and recovery.
 struct ModeLink {
-  ScoutLink scout;
+  ScoutLink scout;                     // the paper's modes
+  std::unique_ptr<CodedLink> coded;    // coded modes
   std::unique_ptr<CopyPolicy> copies;  // a prototype; clone it per party
-  double p = 0;                       // the channel the mode runs over
+  double p = 0;                        // the channel the mode runs over
+  int frame_bits() const { return coded ? coded->channel_bits() : scout.layout.frame_bits(); }
 };
 ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& link, double p);
+
+// The two ends of a mode's link: what the guide sends, what scout `index` makes of it.
+std::unique_ptr<FrameEncoder> make_encoder(const ModeLink& link);
+std::unique_ptr<Receiver> make_receiver(EvalMode mode, const ModeLink& link, const WorldSpec& world,
+                                        const LinkSpec& spec, int index,
+                                        const std::vector<std::shared_ptr<const QNetwork>>& nets);
 
 struct EvalSpec {
   std::vector<EvalMode> modes;
@@ -57,6 +70,8 @@ struct EvalRow {
   double bit_error_rate = 0;      // flipped bits / bits sent
   double mean_copies = 0;         // the guide's V, averaged over steps
   int frame_bits = 0;
+  double bits_per_step = 0;  // channel bits per step per scout: mean copies times frame bits
+  double holds_per_episode = 0;  // steps a scout held still waiting for the team's lock
   long steps = 0;
   double seconds = 0;
   std::vector<int> episode_steps;

@@ -1,0 +1,90 @@
+#pragma once
+// A belief-tracking scout's receiver: a Bayesian filter over the world's state
+// that uses only what crossed the link, its own actions, its peers' lock
+// broadcasts and the world's rules (it runs its own World as a model; it is
+// never handed the true one).
+//
+// Sync: every scout holds still until every scout has locked, so the state does
+// not change and each frame is one more noisy copy of the same codeword; the
+// votes add up across frames until the Viterbi decoder's answer passes the
+// CRC-16 and describes a possible world. Then the scout locks and broadcasts it.
+// Track: with every scout locked, the belief is a beam of hypotheses. After each
+// action every hypothesis branches on the peers' actions (the action a peer's
+// own network picks there, or, with a small prior, another), the world's rules
+// give each child, and each frame weighs them by its likelihood under the
+// channel. A frame that the best hypothesis cannot explain, twice running, means
+// the track is lost: the scout says so and the team syncs again.
+#include <memory>
+#include <vector>
+
+#include "gs/agent/q_network.h"
+#include "gs/link/coded_link.h"
+#include "gs/link/convolutional.h"
+#include "gs/scout/receiver.h"
+#include "gs/world/world.h"
+
+namespace gs {
+
+struct BeliefParams {
+  int beam = 32;            // hypotheses kept while tracking
+  double deviation = 0.05;  // prior probability that a peer does not take its network's action
+  double lost_sigmas = 4;   // a frame is unexplained when the best hypothesis mismatches more than this many
+                            // standard deviations above the channel's estimated flip rate
+};
+
+struct Hypothesis {
+  World world;
+  double log_weight = 0;
+};
+
+class BeliefReceiver final : public Receiver {
+ public:
+  // nets: every scout's Q-network (a peer's predicted action comes from its own).
+  BeliefReceiver(const WorldSpec& world, int index, const CodedLink& link,
+                 std::vector<std::shared_ptr<const QNetwork>> nets, const BeliefParams& params);
+
+  void begin_episode() override;
+  int frame_bits() const override { return link_.channel_bits(); }
+  bool receive(const BitFrame* copies, int count) override;
+  void receive_erasure() override;
+  bool locked_now() const override { return locked_now_; }
+  bool lost_now() const override { return lost_now_; }
+  void on_peer_lock(int scout, bool locked) override;
+  const Fields* observation() override;
+  void acted(Action taken) override;
+
+  bool tracking() const { return tracking_; }
+  bool team_locked() const;
+  // The beam, most likely first (tests: does the belief hold the true state?).
+  const std::vector<Hypothesis>& hypotheses() const { return beam_; }
+  double flip_rate() const { return flip_rate_; }  // the channel's p as estimated so far
+  int frames_to_lock() const { return frames_summed_; }
+
+ private:
+  bool try_lock();
+  void weigh(const std::vector<int>& soft, int votes);
+  void branch(Action own);
+  int correlation(const World& w, const std::vector<int>& soft);
+
+  WorldSpec spec_;
+  int index_;
+  CodedLink link_;
+  ViterbiDecoder decoder_;
+  std::vector<std::shared_ptr<const QNetwork>> nets_;
+  BeliefParams params_;
+
+  bool tracking_ = false;
+  bool locked_now_ = false, lost_now_ = false;
+  std::vector<bool> peer_locked_;
+  std::vector<int> frame_soft_, sum_soft_;
+  int frames_summed_ = 0;
+  int unexplained_ = 0;  // consecutive frames the best hypothesis could not explain
+  double flip_rate_ = 0.1;
+  std::vector<Hypothesis> beam_, children_;
+  BitFrame message_, coded_;
+  CompactState decoded_;
+  Fields fields_;
+  std::vector<Action> actions_;
+};
+
+}  // namespace gs

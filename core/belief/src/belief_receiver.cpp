@@ -1,0 +1,207 @@
+#include "gs/belief/belief_receiver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace gs {
+
+namespace {
+
+std::vector<Cell> cells_of(const Fields& f, int first, int count) {
+  std::vector<Cell> out;
+  for (int i = first; i < first + count; ++i)
+    out.push_back(Cell{f[static_cast<size_t>(2 * i)], f[static_cast<size_t>(2 * i + 1)]});
+  return out;
+}
+
+uint64_t state_key(const World& w, Fields& scratch) {
+  w.observe(scratch);
+  uint64_t key = static_cast<uint64_t>(w.items_in_play());
+  for (uint8_t v : scratch) key = hash_combine(key, v);
+  return key;
+}
+
+double log_sum_exp(double a, double b) {
+  const double hi = std::max(a, b);
+  return hi + std::log(std::exp(a - hi) + std::exp(b - hi));
+}
+
+}  // namespace
+
+BeliefReceiver::BeliefReceiver(const WorldSpec& world, int index, const CodedLink& link,
+                               std::vector<std::shared_ptr<const QNetwork>> nets, const BeliefParams& params)
+    : spec_(world),
+      index_(index),
+      link_(link),
+      decoder_(link.layout().frame_bits()),
+      nets_(std::move(nets)),
+      params_(params),
+      peer_locked_(static_cast<size_t>(world.scouts), false),
+      frame_soft_(static_cast<size_t>(link.coded_bits()), 0),
+      sum_soft_(static_cast<size_t>(link.coded_bits()), 0),
+      actions_(static_cast<size_t>(world.scouts), Action::Stay) {
+  if (static_cast<int>(nets_.size()) != world.scouts)
+    throw std::invalid_argument("belief receiver: " + std::to_string(nets_.size()) + " networks for " +
+                                std::to_string(world.scouts) + " scouts (a peer's action is predicted by its own)");
+  if (params.beam < 1) throw std::invalid_argument("belief receiver: beam must be at least 1");
+  if (!(params.deviation > 0 && params.deviation < 1))
+    throw std::invalid_argument("belief receiver: deviation must be in (0, 1)");
+}
+
+void BeliefReceiver::begin_episode() {
+  tracking_ = false;
+  locked_now_ = lost_now_ = false;
+  std::fill(peer_locked_.begin(), peer_locked_.end(), false);
+  std::fill(sum_soft_.begin(), sum_soft_.end(), 0);
+  frames_summed_ = 0;
+  unexplained_ = 0;
+  beam_.clear();
+}
+
+bool BeliefReceiver::team_locked() const {
+  return std::all_of(peer_locked_.begin(), peer_locked_.end(), [](bool b) { return b; });
+}
+
+void BeliefReceiver::on_peer_lock(int scout, bool locked) {
+  if (scout >= 0 && scout < spec_.scouts && scout != index_) peer_locked_[static_cast<size_t>(scout)] = locked;
+}
+
+int BeliefReceiver::correlation(const World& w, const std::vector<int>& soft) {
+  w.observe(fields_);
+  link_.codeword(fields_, w.items_in_play(), coded_);
+  int corr = 0;
+  for (int j = 0; j < coded_.size(); ++j) corr += coded_.bit(j) ? soft[static_cast<size_t>(j)] : -soft[static_cast<size_t>(j)];
+  return corr;
+}
+
+bool BeliefReceiver::try_lock() {
+  decoder_.decode(sum_soft_.data(), message_);
+  if (!decode_compact(link_.layout(), message_, decoded_)) return false;
+  const int agents = 1 + spec_.scouts;
+  World w(spec_);
+  try {  // the CRC passed; the state must also be one the world allows
+    w.place(Cell{decoded_.fields[0], decoded_.fields[1]}, cells_of(decoded_.fields, 1, spec_.scouts),
+            cells_of(decoded_.fields, agents, decoded_.items_in_play));
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  // The flip rate the summed frames show against the decoded codeword.
+  const int votes = frames_summed_ * link_.channel_bits();
+  const int corr = correlation(w, sum_soft_);
+  flip_rate_ = std::clamp(0.5 * (votes - corr) / votes, 0.002, 0.45);
+  beam_.clear();
+  beam_.push_back({std::move(w), 0.0});
+  return true;
+}
+
+void BeliefReceiver::weigh(const std::vector<int>& soft, int votes) {
+  // log P(frame | h) = const + (lambda / 2) * correlation, lambda = ln((1 - p) / p).
+  const double half_lambda = 0.5 * std::log((1 - flip_rate_) / flip_rate_);
+  int best_corr = -votes - 1;
+  for (auto& h : beam_) {
+    const int corr = correlation(h.world, soft);
+    h.log_weight += half_lambda * corr;
+    best_corr = std::max(best_corr, corr);
+  }
+  std::sort(beam_.begin(), beam_.end(), [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
+  const double top = beam_.front().log_weight;
+  for (auto& h : beam_) h.log_weight -= top;
+  // Is the frame explained? Mismatches of the best hypothesis against the flip rate.
+  const double mismatch = 0.5 * (votes - best_corr) / votes;
+  const double sigma = std::sqrt(flip_rate_ * (1 - flip_rate_) / votes);
+  if (mismatch > flip_rate_ + params_.lost_sigmas * sigma) {
+    ++unexplained_;
+  } else {
+    unexplained_ = 0;
+    flip_rate_ = std::clamp(0.9 * flip_rate_ + 0.1 * mismatch, 0.002, 0.45);  // the channel may drift
+  }
+}
+
+bool BeliefReceiver::receive(const BitFrame* copies, int count) {
+  locked_now_ = lost_now_ = false;
+  std::fill(frame_soft_.begin(), frame_soft_.end(), 0);
+  for (int c = 0; c < count; ++c) link_.gather(copies[c], frame_soft_.data());
+  const int votes = count * link_.channel_bits();
+  if (!tracking_) {
+    for (size_t j = 0; j < sum_soft_.size(); ++j) sum_soft_[j] += frame_soft_[j];
+    ++frames_summed_;
+    if (try_lock()) {
+      tracking_ = locked_now_ = true;
+      peer_locked_[static_cast<size_t>(index_)] = true;
+      unexplained_ = 0;
+    }
+    return tracking_;
+  }
+  weigh(frame_soft_, votes);
+  if (unexplained_ >= 2) {  // lost: sync again from this frame, with the team holding still
+    tracking_ = false;
+    lost_now_ = true;
+    peer_locked_[static_cast<size_t>(index_)] = false;
+    sum_soft_ = frame_soft_;
+    frames_summed_ = 1;
+    beam_.clear();
+    return false;
+  }
+  return unexplained_ == 0;
+}
+
+void BeliefReceiver::receive_erasure() { locked_now_ = lost_now_ = false; }
+
+const Fields* BeliefReceiver::observation() {
+  if (!tracking_ || !team_locked()) return nullptr;
+  beam_.front().world.observe(fields_);
+  return &fields_;
+}
+
+void BeliefReceiver::acted(Action taken) {
+  // Until the whole team is locked every scout holds still: nothing changes.
+  if (tracking_ && team_locked()) branch(taken);
+}
+
+void BeliefReceiver::branch(Action own) {
+  const double keep = std::log(1 - params_.deviation);
+  const double other = std::log(params_.deviation / (kActionCount - 1));
+  children_.clear();
+  std::unordered_map<uint64_t, size_t> seen;
+  auto add = [&](const Hypothesis& parent, const std::vector<Action>& actions, double log_prior) {
+    Hypothesis child{parent.world, parent.log_weight + log_prior};
+    child.world.step(actions);
+    if (child.world.done()) return;  // the episode would have ended: no frame would follow
+    const uint64_t key = state_key(child.world, fields_);
+    const auto [it, fresh] = seen.emplace(key, children_.size());
+    if (fresh) children_.push_back(std::move(child));
+    else children_[it->second].log_weight = log_sum_exp(children_[it->second].log_weight, child.log_weight);
+  };
+  std::vector<Action> predicted(static_cast<size_t>(spec_.scouts));
+  for (const Hypothesis& h : beam_) {
+    h.world.observe(fields_);
+    for (int j = 0; j < spec_.scouts; ++j)
+      predicted[static_cast<size_t>(j)] = j == index_ ? own : nets_[static_cast<size_t>(j)]->greedy(fields_);
+    add(h, predicted, keep * (spec_.scouts - 1));
+    // One peer off its predicted action (two at once are rarer than the beam keeps).
+    for (int j = 0; j < spec_.scouts; ++j) {
+      if (j == index_) continue;
+      actions_ = predicted;
+      for (int a = 0; a < kActionCount; ++a) {
+        const Action alt = action_from_index(a);
+        if (alt == predicted[static_cast<size_t>(j)]) continue;
+        actions_[static_cast<size_t>(j)] = alt;
+        add(h, actions_, keep * (spec_.scouts - 2) + other);
+      }
+    }
+  }
+  if (children_.empty()) {  // every branch ends the episode: keep the beam for the frame that says otherwise
+    return;
+  }
+  std::sort(children_.begin(), children_.end(),
+            [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
+  if (static_cast<int>(children_.size()) > params_.beam) children_.erase(children_.begin() + params_.beam, children_.end());
+  const double top = children_.front().log_weight;
+  while (children_.size() > 1 && children_.back().log_weight < top - 50) children_.pop_back();
+  beam_.swap(children_);
+}
+
+}  // namespace gs
