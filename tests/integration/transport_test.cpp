@@ -306,12 +306,19 @@ class RawWorldStateType : public fdds::TopicDataType {
   bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
 };
 
-// WorldState in XCDR1: episode, step, reward, then the sequence length and `bytes`
-// (which need not match the length: that is the point).
+// WorldState in XCDR1: episode, step, reward, items_in_play (one byte, then three
+// of padding: the length is 4-aligned), then the sequence length and `bytes` (which
+// need not match the length: that is the point).
 std::vector<uint8_t> world_state_cdr(uint32_t episode, uint32_t length, const std::vector<uint8_t>& bytes) {
   std::vector<uint8_t> out;
-  for (uint32_t word : {episode, 0u, 0u, length})
-    for (int b = 0; b < 4; ++b) out.push_back(static_cast<uint8_t>(word >> (8 * b)));
+  auto word = [&](uint32_t w) {
+    for (int b = 0; b < 4; ++b) out.push_back(static_cast<uint8_t>(w >> (8 * b)));
+  };
+  word(episode);
+  word(0);
+  word(0);
+  out.insert(out.end(), {2, 0, 0, 0});
+  word(length);
   out.insert(out.end(), bytes.begin(), bytes.end());
   return out;
 }

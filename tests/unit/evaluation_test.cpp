@@ -30,7 +30,7 @@ EvalSpec spec_for(std::vector<EvalMode> modes, std::vector<double> ps, int episo
 
 TEST(Evaluation, GivesTheSameEpisodesWhateverTheThreadCount) {
   const Shipped m("finding_treat");
-  const auto spec1 = spec_for({EvalMode::Noised, EvalMode::Crc, EvalMode::Checksum}, {0.1, 0.3}, 60, 1);
+  const auto spec1 = spec_for({EvalMode::Noised, EvalMode::Crc, EvalMode::Belief}, {0.1, 0.4}, 60, 1);
   auto spec3 = spec1;
   spec3.threads = 3;
   const auto a = evaluate(m.config.world, m.config.link, m.nets, spec1, [](const EvalProgress&) {});
@@ -69,6 +69,33 @@ TEST(ShippedModel, SpreadMeetsItsNormBound) {
                              [](const EvalProgress&) {});
   EXPECT_LE(rows[0].mean_steps, 2.30);
   EXPECT_EQ(rows[0].capped, 0);
+}
+
+// Issue 6's bar, at the paper's budget (10 copies of its 96-bit frame) or less: within
+// 5% of Norm up to p = 0.2, 1.25x Norm at p = 0.3, 2x at p = 0.4.
+void expect_belief_meets_targets(const std::string& scenario) {
+  const Shipped m(scenario);
+  const auto rows = evaluate(m.config.world, m.config.link, m.nets,
+                             spec_for({EvalMode::Norm, EvalMode::Belief}, {0.1, 0.2, 0.3, 0.4}, 300, 2),
+                             [](const EvalProgress&) {});
+  ASSERT_EQ(rows.size(), 5U);
+  const double norm = rows[0].mean_steps;
+  const double bound[] = {1.05, 1.05, 1.25, 2.0};
+  for (size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_LE(rows[i].mean_steps, bound[i - 1] * norm) << scenario << " p " << rows[i].p;
+    EXPECT_LE(rows[i].max_bits_per_step, paper_budget_bits(m.config.world)) << scenario << " p " << rows[i].p;
+    EXPECT_EQ(rows[i].capped, 0);
+  }
+}
+
+TEST(Belief, FindingTreatNearNormUpToP04WithinThePapersBudget) { expect_belief_meets_targets("finding_treat"); }
+TEST(Belief, SpreadNearNormUpToP04WithinThePapersBudget) { expect_belief_meets_targets("spread"); }
+
+TEST(Evaluation, ThePapersMethodNeverExceedsItsBudget) {
+  const Shipped m("finding_treat");
+  const auto rows = evaluate(m.config.world, m.config.link, m.nets, spec_for({EvalMode::Crc}, {0.4}, 50, 2),
+                             [](const EvalProgress&) {});
+  EXPECT_EQ(rows[0].max_bits_per_step, paper_budget_bits(m.config.world));  // V reaches the cap, 10 x 96
 }
 
 TEST(Evaluation, RandomActionsAreFarWorseThanTheModel) {

@@ -133,6 +133,7 @@ EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
     flipped += r.bits_flipped;
     copies += r.copies_sent;
     holds += r.holds;
+    row.max_bits_per_step = std::max(row.max_bits_per_step, r.max_copies * row.frame_bits);
     episodes_done.fetch_add(1);
     steps_done.fetch_add(r.steps);
   }

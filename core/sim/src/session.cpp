@@ -1,5 +1,6 @@
 #include "gs/sim/session.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "gs/link/vote.h"
@@ -31,6 +32,7 @@ EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
     const BitFrame& frame = guide_->frame({observation_, reward, world_.items_in_play()});
     const int v = guide_->copies();
     result.copies_sent += v;
+    result.max_copies = std::max(result.max_copies, v);
     for (size_t i = 0; i < scouts_.size(); ++i) {
       const auto receiver = static_cast<uint32_t>(i + 1);  // scout ids start at 1; the guide is 0
       for (int c = 0; c < v; ++c) {

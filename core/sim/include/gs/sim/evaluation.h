@@ -71,6 +71,7 @@ struct EvalRow {
   double mean_copies = 0;         // the guide's V, averaged over steps
   int frame_bits = 0;
   double bits_per_step = 0;  // channel bits per step per scout: mean copies times frame bits
+  int max_bits_per_step = 0;  // the most any step spent per scout
   double holds_per_episode = 0;  // steps a scout held still waiting for the team's lock
   long steps = 0;
   double seconds = 0;

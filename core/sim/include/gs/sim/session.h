@@ -22,6 +22,7 @@ struct EpisodeResult {
   long check_failures = 0;
   long bits_flipped = 0;
   long copies_sent = 0;   // the guide's V, summed over the steps (per scout)
+  int max_copies = 0;     // the largest V of any step
   long holds = 0;         // scout-steps held still waiting for every scout's lock
 };
 

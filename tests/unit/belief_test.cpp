@@ -1,0 +1,183 @@
+#include "gs/belief/belief_receiver.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "gs/config/config.h"
+#include "gs/guide/guide.h"
+#include "gs/link/channel.h"
+#include "gs/world/world.h"
+
+namespace gs {
+namespace {
+
+const std::string kModels = std::string(GS_SOURCE_DIR) + "/models/";
+
+struct Team {
+  WorldSpec spec;
+  std::vector<std::shared_ptr<const QNetwork>> nets;
+  CodedLink link;
+  explicit Team(const std::string& scenario)
+      : spec(load_config(kModels + scenario + "/config.yaml").world),
+        nets(load_model(kModels + scenario, spec.scouts)),
+        link(CompactLayout::of(spec), paper_budget_bits(spec)) {}
+  std::vector<std::unique_ptr<BeliefReceiver>> receivers() const {
+    std::vector<std::unique_ptr<BeliefReceiver>> out;
+    for (int i = 0; i < spec.scouts; ++i) out.push_back(std::make_unique<BeliefReceiver>(spec, i, link, nets, BeliefParams{}));
+    return out;
+  }
+};
+
+BitFrame frame_of(CodedEncoder& encoder, const World& w) {
+  Fields obs;
+  w.observe(obs);
+  BitFrame out;
+  encoder.encode({obs, 0, w.items_in_play()}, out);
+  return out;
+}
+
+bool beam_holds(const BeliefReceiver& r, const World& truth) {
+  Fields want, got;
+  truth.observe(want);
+  return std::any_of(r.hypotheses().begin(), r.hypotheses().end(), [&](const Hypothesis& h) {
+    h.world.observe(got);
+    return got == want && h.world.items_in_play() == truth.items_in_play();
+  });
+}
+
+TEST(BeliefReceiver, LocksOnOneCleanFrameAndHoldsUntilThePeerLocks) {
+  const Team team("finding_treat");
+  auto rx = team.receivers();
+  World world(team.spec);
+  world.place({0, 0}, {{4, 4}, {2, 2}}, {{1, 3}, {3, 1}});
+  CodedEncoder encoder(team.link);
+  const BitFrame frame = frame_of(encoder, world);
+  EXPECT_EQ(frame.size(), 960);
+  rx[0]->begin_episode();
+  EXPECT_TRUE(rx[0]->receive(&frame, 1));
+  EXPECT_TRUE(rx[0]->locked_now());
+  EXPECT_EQ(rx[0]->observation(), nullptr);  // scout 2 has not locked: hold still
+  rx[0]->on_peer_lock(1, true);
+  const Fields* obs = rx[0]->observation();
+  ASSERT_NE(obs, nullptr);
+  Fields truth;
+  world.observe(truth);
+  EXPECT_EQ(*obs, truth);
+}
+
+TEST(BeliefReceiver, NeverLocksOnFramesNoGuideSends) {
+  const Team team("finding_treat");
+  auto rx = team.receivers();
+  rx[0]->begin_episode();
+  BitFrame zeros;
+  zeros.reset(960);  // all-zero votes: the Viterbi answer is the zero message, whose CRC fails
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(rx[0]->receive(&zeros, 1));
+  EXPECT_FALSE(rx[0]->tracking());
+}
+
+// The filter's belief holds the true state on noisy runs: the team plays whole
+// episodes at p = 0.3 and 0.4 with the shipped networks, and at every tracked
+// step each scout's beam contains the world as it is.
+void play(const std::string& scenario, double p, int episodes, int& tracked, int& held, int& relocks) {
+  const Team team(scenario);
+  auto rx = team.receivers();
+  World world(team.spec);
+  CodedEncoder encoder(team.link);
+  const BinarySymmetricChannel channel(p);
+  std::vector<Action> actions(static_cast<size_t>(team.spec.scouts));
+  for (int e = 0; e < episodes; ++e) {
+    world.reset(episode_seed(SeedStream::Eval, 5, static_cast<uint64_t>(e)));
+    for (auto& r : rx) r->begin_episode();
+    for (int t = 0; t < 60 && !world.done(); ++t) {
+      const BitFrame sent = frame_of(encoder, world);
+      for (size_t i = 0; i < rx.size(); ++i) {
+        BitFrame copy = sent;
+        channel.apply({9, static_cast<uint64_t>(e), static_cast<uint64_t>(t), static_cast<uint32_t>(i + 1), 0}, copy);
+        rx[i]->receive(&copy, 1);
+      }
+      for (size_t i = 0; i < rx.size(); ++i)
+        for (size_t j = 0; j < rx.size(); ++j)
+          if (i != j && (rx[i]->locked_now() || rx[i]->lost_now())) rx[j]->on_peer_lock(static_cast<int>(i), rx[i]->locked_now());
+      for (size_t i = 0; i < rx.size(); ++i) {
+        relocks += rx[i]->lost_now() ? 1 : 0;
+        if (rx[i]->tracking()) {
+          ++tracked;
+          held += beam_holds(*rx[i], world) ? 1 : 0;
+        }
+        const Fields* obs = rx[i]->observation();
+        actions[i] = obs ? team.nets[i]->greedy(*obs) : Action::Stay;
+        if (obs && e % 7 == 0 && t == 1) actions[i] = Action::Left;  // off-policy moves the peer must infer
+        rx[i]->acted(actions[i]);
+      }
+      world.step(actions);
+    }
+  }
+}
+
+TEST(BeliefReceiver, BeamHoldsTheTrueStateOnNoisyRuns) {
+  for (const char* scenario : {"finding_treat", "spread"}) {
+    int tracked = 0, held = 0, relocks = 0;
+    play(scenario, 0.3, 60, tracked, held, relocks);
+    EXPECT_GT(tracked, 100) << scenario;
+    EXPECT_EQ(held, tracked) << scenario << " p 0.3";
+    tracked = held = relocks = 0;
+    play(scenario, 0.4, 60, tracked, held, relocks);
+    EXPECT_GT(tracked, 100) << scenario;
+    EXPECT_GE(held, 0.97 * tracked) << scenario << " p 0.4, " << relocks << " relocks";
+  }
+}
+
+TEST(BeliefReceiver, SumsFramesWhereOneCannotCarryTheState) {
+  // At p = 0.4 a 960-bit frame carries ~8 bits reliably (targets.md): a 41-bit state
+  // needs several. The lock still comes, and it is right.
+  const Team team("finding_treat");
+  auto rx = team.receivers();
+  World world(team.spec);
+  CodedEncoder encoder(team.link);
+  const BinarySymmetricChannel channel(0.4);
+  int multi = 0;
+  for (int e = 0; e < 40; ++e) {
+    world.reset(episode_seed(SeedStream::Eval, 8, static_cast<uint64_t>(e)));
+    rx[0]->begin_episode();
+    int t = 0;
+    for (; t < 30 && !rx[0]->tracking(); ++t) {
+      BitFrame copy = frame_of(encoder, world);
+      channel.apply({4, static_cast<uint64_t>(e), static_cast<uint64_t>(t), 1, 0}, copy);
+      rx[0]->receive(&copy, 1);
+    }
+    ASSERT_TRUE(rx[0]->tracking()) << "episode " << e;
+    EXPECT_TRUE(beam_holds(*rx[0], world)) << "episode " << e;
+    EXPECT_NEAR(rx[0]->flip_rate(), 0.4, 0.05);
+    multi += rx[0]->frames_to_lock() > 1 ? 1 : 0;
+  }
+  EXPECT_GT(multi, 20);
+}
+
+TEST(BeliefReceiver, ATrackItCannotExplainIsLostAndFoundAgain) {
+  const Team team("finding_treat");
+  auto rx = team.receivers();
+  World world(team.spec), elsewhere(team.spec);
+  world.place({0, 0}, {{4, 4}, {2, 2}}, {{1, 3}, {3, 1}});
+  elsewhere.place({0, 1}, {{3, 4}, {2, 0}}, {{1, 2}, {4, 1}});
+  CodedEncoder encoder(team.link);
+  BitFrame frame = frame_of(encoder, world);
+  rx[0]->begin_episode();
+  rx[0]->receive(&frame, 1);
+  ASSERT_TRUE(rx[0]->tracking());
+  // The world jumps (as after a desync): two frames the beam cannot explain.
+  frame = frame_of(encoder, elsewhere);
+  rx[0]->receive(&frame, 1);
+  EXPECT_TRUE(rx[0]->tracking());
+  rx[0]->receive(&frame, 1);
+  EXPECT_TRUE(rx[0]->lost_now());
+  EXPECT_FALSE(rx[0]->tracking());
+  EXPECT_EQ(rx[0]->observation(), nullptr);
+  rx[0]->receive(&frame, 1);
+  EXPECT_TRUE(rx[0]->locked_now());
+  EXPECT_TRUE(beam_holds(*rx[0], elsewhere));
+}
+
+}  // namespace
+}  // namespace gs
