@@ -115,5 +115,103 @@ TEST(BinarySymmetricChannel, RejectsPOutsideZeroToHalf) {
   EXPECT_EQ(BinarySymmetricChannel(0.1).describe(), "bsc(p=0.1)");
 }
 
+double flip_rate(const ChannelModel& channel, int frames, int bits, std::vector<int>* runs = nullptr) {
+  long flips = 0;
+  int run = 0;
+  for (int c = 0; c < frames; ++c) {
+    BitFrame f = zeros(bits);
+    flips += channel.apply({21, static_cast<uint64_t>(c / 7), static_cast<uint64_t>(c % 7), 1, 0}, f);
+    for (int i = 0; i < bits; ++i) {
+      if (f.bit(i)) {
+        ++run;
+      } else if (run) {
+        if (runs) runs->push_back(run);
+        run = 0;
+      }
+    }
+  }
+  return static_cast<double>(flips) / (static_cast<double>(frames) * bits);
+}
+
+TEST(GilbertElliottChannel, FlipsAtTheMeanRateInBursts) {
+  for (double p : {0.05, 0.2, 0.4}) {
+    std::vector<int> ge_runs, bsc_runs;
+    const double rate = flip_rate(GilbertElliottChannel(p, 32), 4000, 960, &ge_runs);
+    EXPECT_NEAR(rate, p, 0.1 * p + 0.003) << p;
+    EXPECT_NEAR(flip_rate(BinarySymmetricChannel(p), 1000, 960, &bsc_runs), p, 0.01);
+    // Runs of flipped bits: a bad spell flips half its bits, so flips cluster where a
+    // BSC at the same rate scatters them; in particular runs of 6+ are far commoner.
+    auto long_runs = [](const std::vector<int>& runs) {
+      return std::count_if(runs.begin(), runs.end(), [](int r) { return r >= 6; });
+    };
+    if (p < 0.3) EXPECT_GT(long_runs(ge_runs), 4 * long_runs(bsc_runs) + 10) << p;
+  }
+}
+
+TEST(GilbertElliottChannel, DependsOnlyOnTheKey) {
+  const GilbertElliottChannel ge(0.2, 16);
+  BitFrame a = zeros(960), b = zeros(960), c = zeros(960);
+  ge.apply({3, 4, 5, 1, 0}, a);
+  ge.apply({3, 4, 5, 2, 0}, c);  // another receiver
+  ge.apply({3, 4, 5, 1, 0}, b);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(GilbertElliottChannel, RefusesABurstTooShort) {
+  EXPECT_THROW(GilbertElliottChannel(0.4, 3.9), std::invalid_argument);  // bad 80%: spells >= 4 bits
+  EXPECT_NO_THROW(GilbertElliottChannel(0.4, 4));
+  EXPECT_THROW(GilbertElliottChannel(0.2, 0.5), std::invalid_argument);
+}
+
+TEST(FadingChannel, PDriftsSlowlyAroundItsMeanWithinTheDepth) {
+  const FadingChannel fading(0.2, 0.1, 50);
+  double sum = 0, lowest = 1, highest = 0;
+  for (uint64_t e = 0; e < 40; ++e)
+    for (uint64_t t = 0; t < 50; ++t) {
+      const double p = fading.p_at(1, e, t);
+      sum += p;
+      lowest = std::min(lowest, p);
+      highest = std::max(highest, p);
+      if (t) EXPECT_LE(std::abs(p - fading.p_at(1, e, t - 1)), 0.1 * 2 * M_PI / 50 + 1e-12);  // slow
+    }
+  EXPECT_NEAR(sum / 2000, 0.2, 0.005);
+  EXPECT_NEAR(lowest, 0.1, 0.002);
+  EXPECT_NEAR(highest, 0.3, 0.002);
+  EXPECT_NE(fading.p_at(1, 0, 0), fading.p_at(1, 1, 0));  // each episode its own phase
+  EXPECT_EQ(FadingChannel(0.45, 0.1, 10).p_at(1, 0, 0) <= 0.5, true);
+}
+
+TEST(FadingChannel, FlipsAtTheRateOfItsMoment) {
+  const FadingChannel fading(0.2, 0.15, 64);
+  for (uint64_t t : {0, 16, 32, 48}) {
+    long flips = 0;
+    for (uint32_t c = 0; c < 200; ++c) {
+      BitFrame f = zeros(960);
+      flips += fading.apply({8, 3, t, 1, c}, f);
+    }
+    EXPECT_NEAR(static_cast<double>(flips) / (200 * 960), fading.p_at(8, 3, t), 0.01) << t;
+  }
+}
+
+TEST(MakeChannel, BuildsEachModelAndNamesWhatIsWrong) {
+  ChannelSpec spec;
+  spec.p = 0.1;
+  for (const char* model : kChannelModelNames) {
+    spec.model = model;
+    EXPECT_EQ(make_channel(spec)->describe().rfind(model, 0), 0U) << model;
+  }
+  spec.model = "awgn";
+  EXPECT_THROW(make_channel(spec), std::invalid_argument);
+  spec.model = "fading";
+  spec.period = 0;
+  try {
+    make_channel(spec);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("period"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace gs

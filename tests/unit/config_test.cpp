@@ -429,7 +429,29 @@ TEST(ConfigErrors, RejectsUnknownCheckListingNames) {
 
 TEST(ConfigErrors, RejectsUnknownChannelModelListingNames) {
   EXPECT_EQ(error_of("scenario: spread\nchannel: {model: awgn, p: 0.1}\n"),
-            "cfg.yaml:2:18: channel.model: unknown channel model 'awgn' (expected one of: bsc)");
+            "cfg.yaml:2:18: channel.model: unknown channel model 'awgn' (expected one of: bsc, gilbert_elliott, "
+            "fading)");
+}
+
+TEST(Config, ReadsEachChannelModelsOwnKeys) {
+  const gs::Config ge = gs::parse_config("scenario: spread\nchannel: {model: gilbert_elliott, p: 0.2, burst: 8}\n", "cfg.yaml");
+  EXPECT_EQ(ge.channel.model, "gilbert_elliott");
+  EXPECT_EQ(ge.channel.burst, 8);
+  const gs::Config fading = gs::parse_config("scenario: spread\nchannel: {model: fading, p: 0.2, depth: 0.05, period: 10}\n", "cfg.yaml");
+  EXPECT_EQ(fading.channel.depth, 0.05);
+  EXPECT_EQ(fading.channel.period, 10);
+  EXPECT_EQ(gs::parse_config(gs::to_yaml(fading), "again").channel.period, 10);
+}
+
+TEST(ConfigErrors, RejectsABurstTooShortForItsFlipRate) {
+  // Bad 80% of the time needs bad spells 4x as long as good ones, which last >= 1 bit.
+  EXPECT_EQ(error_of("scenario: spread\nchannel: {model: gilbert_elliott, p: 0.4, burst: 2}\n"),
+            "cfg.yaml:2:50: channel.burst: a mean flip rate of 0.4 needs bad spells of at least 4 bits, burst is 2");
+}
+
+TEST(ConfigErrors, RejectsAKeyOfAnotherChannelModel) {
+  EXPECT_EQ(error_of("scenario: spread\nchannel: {model: bsc, burst: 8}\n"),
+            "cfg.yaml:2:23: channel.burst: unknown key 'burst' (expected one of: model, p)");
 }
 
 }  // namespace

@@ -18,11 +18,14 @@ namespace {
 using namespace gs;
 
 constexpr const char* kUsage =
-    "usage: gs-eval --config FILE --mode M[,M...] [--p P,P,...] [--episodes N] [--max-steps N]\n"
-    "               [--seed N] [--threads N] [--no-escape] [--json FILE] [--plot FILE]\n"
+    "usage: gs-eval --config FILE --mode M[,M...] [--p P,P,...] [--channel MODEL] [--episodes N]\n"
+    "               [--max-steps N] [--seed N] [--threads N] [--no-escape] [--json FILE] [--plot FILE]\n"
     "  modes: norm (p = 0, no handling), noised (noise, no handling), crc and checksum (the\n"
-    "  paper's handling with that check), random (uniform random actions); or 'all' for the\n"
+    "  paper's handling with that check), random (uniform random actions), belief (compact\n"
+    "  frames, convolutional code, interleaving, the belief-tracking scout); or 'all' for the\n"
     "  first four. The config names the scenario and the model (model:, default its folder).\n"
+    "  --channel: bsc, gilbert_elliott or fading (default the config's channel.model, with its\n"
+    "  burst, depth and period); p is the mean flip rate of any of them.\n"
     "  Defaults: p 0,0.001,0.01,0.1,0.2,0.3,0.4; 100 episodes; cap 5000; seed = seeds.eval.\n";
 
 std::vector<std::string> split(const std::string& text) {
@@ -72,7 +75,9 @@ void print_table(const Config& config, const EvalSpec& spec, const std::vector<E
 
 std::string to_json(const Config& config, const EvalSpec& spec, const std::vector<EvalRow>& rows) {
   std::ostringstream j;
-  j << "{\n  \"config\": \"" << config.source << "\",\n  \"model\": \"" << config.model_dir << "\",\n  \"seed\": "
+  j << "{\n  \"config\": \"" << config.source << "\",\n  \"model\": \"" << config.model_dir << "\",\n  \"channel\": {\"model\": \""
+    << spec.channel.model << "\", \"burst\": " << json_number(spec.channel.burst) << ", \"depth\": "
+    << json_number(spec.channel.depth) << ", \"period\": " << spec.channel.period << "},\n  \"seed\": "
     << spec.seed << ",\n  \"noise_seed\": " << spec.noise_seed << ",\n  \"max_steps\": " << spec.max_steps
     << ",\n  \"escape_loops\": " << (spec.escape_loops ? "true" : "false") << ",\n  \"rows\": [\n";
   for (size_t i = 0; i < rows.size(); ++i) {
@@ -82,7 +87,10 @@ std::string to_json(const Config& config, const EvalSpec& spec, const std::vecto
       << ", \"mean_steps\": " << json_number(r.mean_steps) << ", \"ci95\": " << json_number(r.ci95)
       << ", \"capped\": " << r.capped << ", \"check_failure_rate\": " << json_number(r.check_failure_rate)
       << ", \"bit_error_rate\": " << json_number(r.bit_error_rate) << ", \"mean_copies\": " << json_number(r.mean_copies)
-      << ", \"channel_bits_per_step\": " << json_number(r.mean_copies * r.frame_bits)
+      << ", \"channel_bits_per_step\": " << json_number(r.bits_per_step)
+      << ", \"max_channel_bits_per_step\": " << r.max_bits_per_step
+      << ", \"holds_per_episode\": " << json_number(r.holds_per_episode)
+      << ", \"losses_per_episode\": " << json_number(r.losses_per_episode)
       << ", \"steps\": " << r.steps << ", \"seconds\": " << json_number(r.seconds)
       << ", \"steps_per_second\": " << json_number(r.seconds > 0 ? static_cast<double>(r.steps) / r.seconds : 0)
       << ", \"episode_steps\": [";
@@ -116,7 +124,7 @@ void write_plot(const std::string& path, const Config& config, const EvalSpec& s
 
 int run(int argc, char** argv) {
   const cli::Args args(argc, argv, 1,
-                       {"config", "mode", "p", "episodes", "max-steps", "seed", "threads", "json", "plot"},
+                       {"config", "mode", "p", "channel", "episodes", "max-steps", "seed", "threads", "json", "plot"},
                        {"no-escape", "help"});
   if (args.flag("help")) {
     std::fputs(kUsage, stdout);
@@ -132,7 +140,7 @@ int run(int argc, char** argv) {
     }
     EvalMode m{};
     if (!parse_mode(name, m))
-      throw cli::UsageError("--mode: '" + name + "' is not a mode (norm, noised, crc, checksum, random, all)");
+      throw cli::UsageError("--mode: '" + name + "' is not a mode (norm, noised, crc, checksum, random, belief, all)");
     spec.modes.push_back(m);
   }
   for (const std::string& p : split(args.value_or("p", "0,0.001,0.01,0.1,0.2,0.3,0.4")))
@@ -143,6 +151,13 @@ int run(int argc, char** argv) {
   spec.noise_seed = config.seeds.noise;
   spec.threads = static_cast<int>(args.integer("threads", 2, 1, 256));
   spec.escape_loops = !args.flag("no-escape");
+  spec.channel = config.channel;
+  spec.channel.model = args.value_or("channel", config.channel.model);
+  try {
+    make_channel(spec.channel);
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(std::string("--channel: ") + e.what());
+  }
 
   std::vector<std::shared_ptr<const QNetwork>> nets;
   bool need_model = false;

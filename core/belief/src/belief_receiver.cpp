@@ -92,6 +92,7 @@ bool BeliefReceiver::try_lock() {
   const int votes = frames_summed_ * link_.channel_bits();
   const int corr = correlation(w, sum_soft_);
   flip_rate_ = std::clamp(0.5 * (votes - corr) / votes, 0.002, 0.45);
+  spread_ = flip_rate_ * (1 - flip_rate_) / link_.channel_bits();
   beam_.clear();
   beam_.push_back({std::move(w), 0.0});
   return true;
@@ -109,14 +110,30 @@ void BeliefReceiver::weigh(const std::vector<int>& soft, int votes) {
   std::sort(beam_.begin(), beam_.end(), [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
   const double top = beam_.front().log_weight;
   for (auto& h : beam_) h.log_weight -= top;
-  // Is the frame explained? Mismatches of the best hypothesis against the flip rate.
+  // Is the frame explained? The best hypothesis's mismatches against the flip rate,
+  // first by the binomial spread of an independent channel (cheap, and all a quiet
+  // frame needs), then, for a frame past it, by the frame's own decoding: one that
+  // passes the CRC and beats every hypothesis says the world is not what the beam
+  // thinks; one that does not is judged against the spread seen so far, which a
+  // bursty channel widens.
   const double mismatch = 0.5 * (votes - best_corr) / votes;
-  const double sigma = std::sqrt(flip_rate_ * (1 - flip_rate_) / votes);
-  if (mismatch > flip_rate_ + params_.lost_sigmas * sigma) {
-    ++unexplained_;
-  } else {
-    unexplained_ = 0;
-    flip_rate_ = std::clamp(0.9 * flip_rate_ + 0.1 * mismatch, 0.002, 0.45);  // the channel may drift
+  const double binomial = std::sqrt(flip_rate_ * (1 - flip_rate_) / votes);
+  const double deviation = mismatch - flip_rate_;
+  bool contradicted = false, unexplained = false;
+  if (deviation > params_.lost_sigmas * binomial) {
+    decoder_.decode(soft.data(), message_);
+    if (decode_compact(link_.layout(), message_, decoded_)) {
+      link_.codeword(decoded_.fields, decoded_.items_in_play, coded_);
+      int corr = 0;
+      for (int j = 0; j < coded_.size(); ++j) corr += coded_.bit(j) ? soft[static_cast<size_t>(j)] : -soft[static_cast<size_t>(j)];
+      contradicted = corr > best_corr;
+    }
+    unexplained = contradicted || deviation > params_.lost_sigmas * std::sqrt(std::max(spread_, binomial * binomial));
+  }
+  unexplained_ = contradicted ? unexplained_ + 2 : unexplained ? unexplained_ + 1 : 0;
+  if (!contradicted) {  // the channel may drift: follow its rate and spread
+    flip_rate_ = std::clamp(0.9 * flip_rate_ + 0.1 * mismatch, 0.002, 0.45);
+    spread_ = 0.9 * spread_ + 0.1 * deviation * deviation;
   }
 }
 

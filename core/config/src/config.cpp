@@ -134,11 +134,30 @@ LinkSpec read_link(MapReader link) {
 // Each channel model reads its own keys; a new model is one function and one row.
 void read_bsc(MapReader& channel, ChannelSpec& spec) { channel.get("p", spec.p, 0.0, 0.5); }
 
+void read_gilbert_elliott(MapReader& channel, ChannelSpec& spec) {
+  read_bsc(channel, spec);
+  channel.get("burst", spec.burst, 1.0, 1e9);
+  const double bad = 2 * spec.p;
+  if (bad < 1.0 && bad / (1.0 - bad) > spec.burst * (1 + 1e-12)) {
+    std::ostringstream m;
+    m << "a mean flip rate of " << spec.p << " needs bad spells of at least " << bad / (1.0 - bad)
+      << " bits, burst is " << spec.burst;
+    channel.fail(channel.has("burst") ? "burst" : "p", m.str());
+  }
+}
+
+void read_fading(MapReader& channel, ChannelSpec& spec) {
+  read_bsc(channel, spec);
+  channel.get("depth", spec.depth, 0.0, 0.5);
+  channel.get("period", spec.period, 1);
+}
+
 struct ChannelModelReader {
   const char* name;
   void (*read)(MapReader& channel, ChannelSpec& spec);
 };
-constexpr ChannelModelReader kChannelModels[] = {{"bsc", read_bsc}};
+constexpr ChannelModelReader kChannelModels[] = {
+    {"bsc", read_bsc}, {"gilbert_elliott", read_gilbert_elliott}, {"fading", read_fading}};
 
 ChannelSpec read_channel(MapReader channel) {
   ChannelSpec spec;

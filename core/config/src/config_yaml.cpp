@@ -67,12 +67,16 @@ void write_link(std::ostream& out, const LinkSpec& link) {
       << "    deviation: " << number(link.coded.deviation) << "\n";
 }
 
-// Only bsc exists; a new channel model writes its own keys here.
+// Each channel model writes its own keys.
 void write_channel(std::ostream& out, const ChannelSpec& channel) {
-  out << "\n# The channel the link runs over (bsc: every bit flips with probability p).\n"
+  out << "\n# The channel the link runs over (bsc, gilbert_elliott or fading; p: the mean flip rate).\n"
       << "channel:\n"
       << "  model: " << channel.model << "\n"
       << "  p: " << number(channel.p) << "\n";
+  if (channel.model == "gilbert_elliott") out << "  burst: " << number(channel.burst) << "\n";
+  if (channel.model == "fading")
+    out << "  depth: " << number(channel.depth) << "\n"
+        << "  period: " << channel.period << "\n";
 }
 
 void write_seeds(std::ostream& out, const SeedSpec& seeds) {

@@ -21,6 +21,7 @@ void Scout::receive(const BitFrame* copies, int count) {
   ++counters_.frames;
   counters_.failures += last_passed_ ? 0 : 1;
   feedback_ = {copies_->on_voted(last_passed_), receiver_->locked_now(), receiver_->lost_now()};
+  counters_.losses += feedback_.lost ? 1 : 0;
 }
 
 void Scout::receive_erasure() {

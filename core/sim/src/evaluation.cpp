@@ -97,6 +97,11 @@ void mean_ci95(const std::vector<int>& values, double& mean, double& half_width)
 
 namespace {
 
+std::unique_ptr<ChannelModel> channel_at(ChannelSpec channel, double p) {
+  channel.p = p;
+  return make_channel(channel);
+}
+
 struct Job {
   EvalMode mode;
   double p;
@@ -117,12 +122,12 @@ EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
     scouts.emplace_back(i, make_receiver(job.mode, ml, world, link, i, nets), ml.copies->clone(), std::move(policy));
   }
   Session session(world, std::make_unique<Guide>(make_encoder(ml), ml.copies->clone()), std::move(scouts),
-                  std::make_unique<BinarySymmetricChannel>(ml.p), SessionSeeds{spec.seed, SeedStream::Eval, spec.noise_seed});
+                  channel_at(spec.channel, ml.p), SessionSeeds{spec.seed, SeedStream::Eval, spec.noise_seed});
   EvalRow row;
   row.mode = job.mode;
   row.p = ml.p;
   row.frame_bits = ml.frame_bits();
-  long frames = 0, failures = 0, flipped = 0, copies = 0, holds = 0;
+  long frames = 0, failures = 0, flipped = 0, copies = 0, holds = 0, losses = 0;
   for (int e = 0; e < spec.episodes; ++e) {
     const EpisodeResult r = session.run_episode(static_cast<uint64_t>(e), spec.max_steps);
     row.episode_steps.push_back(r.steps);
@@ -133,6 +138,7 @@ EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
     flipped += r.bits_flipped;
     copies += r.copies_sent;
     holds += r.holds;
+    losses += r.losses;
     row.max_bits_per_step = std::max(row.max_bits_per_step, r.max_copies * row.frame_bits);
     episodes_done.fetch_add(1);
     steps_done.fetch_add(r.steps);
@@ -145,6 +151,7 @@ EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
   row.mean_copies = row.steps ? static_cast<double>(copies) / static_cast<double>(row.steps) : 0;
   row.bits_per_step = row.mean_copies * row.frame_bits;
   row.holds_per_episode = static_cast<double>(holds) / (static_cast<double>(spec.episodes) * world.scouts);
+  row.losses_per_episode = static_cast<double>(losses) / static_cast<double>(spec.episodes);
   row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return row;
 }

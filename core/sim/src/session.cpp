@@ -45,6 +45,7 @@ EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
       scouts_[i].receive(copies_.data(), v);
       result.frames += scouts_[i].counters().frames - before.frames;
       result.check_failures += scouts_[i].counters().failures - before.failures;
+      result.losses += scouts_[i].counters().losses - before.losses;
     }
     // Broadcast feedback: a new V takes effect from the next frame; a lock, from
     // this step's decisions (every scout decides after every broadcast).

@@ -12,8 +12,9 @@
 // action every hypothesis branches on the peers' actions (the action a peer's
 // own network picks there, or, with a small prior, another), the world's rules
 // give each child, and each frame weighs them by its likelihood under the
-// channel. A frame that the best hypothesis cannot explain, twice running, means
-// the track is lost: the scout says so and the team syncs again.
+// channel. A frame whose own decoding beats every hypothesis, or two running that
+// the best one cannot explain, mean the track is lost: the scout says so and the
+// team syncs again.
 #include <memory>
 #include <vector>
 
@@ -80,6 +81,7 @@ class BeliefReceiver final : public Receiver {
   int frames_summed_ = 0;
   int unexplained_ = 0;  // consecutive frames the best hypothesis could not explain
   double flip_rate_ = 0.1;
+  double spread_ = 0;  // running variance of a frame's mismatch rate about flip_rate_
   std::vector<Hypothesis> beam_, children_;
   BitFrame message_, coded_;
   CompactState decoded_;

@@ -11,6 +11,7 @@
 
 #include "gs/agent/train_spec.h"
 #include "gs/base/spec.h"
+#include "gs/link/channel.h"
 #include "gs/link/codec.h"
 #include "gs/link/copy_policy.h"
 
@@ -45,10 +46,6 @@ struct LinkSpec {
   CodedSpec coded;
 };
 
-struct ChannelSpec {
-  std::string model = "bsc";  // the only model so far: the binary symmetric channel
-  double p = 0.0;             // bsc: bit-flip probability, in [0, 0.5]
-};
 
 struct SeedSpec {
   uint64_t train = 1;  // training episodes (SeedStream::Train)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <memory>
 
 #include "gs/link/bits.h"
 
@@ -29,6 +30,20 @@ class ChannelModel {
   virtual std::string describe() const = 0;  // e.g. "bsc(p=0.1)"
 };
 
+// What a channel is, as a config file, gsctl noise and the proxy name it. p is
+// always the mean flip probability, so one sweep over p compares models.
+struct ChannelSpec {
+  std::string model = "bsc";  // bsc, gilbert_elliott, fading
+  double p = 0.0;             // mean bit-flip probability, in [0, 0.5]
+  double burst = 32;          // gilbert_elliott: mean length of a bad spell, in bits (>= 1)
+  double depth = 0.1;         // fading: p swings between p - depth and p + depth (clipped to [0, 0.5])
+  int period = 64;            // fading: steps per fade cycle (>= 1)
+};
+extern const char* const kChannelModelNames[3];
+
+// Throws std::invalid_argument naming the parameter that is out of range.
+std::unique_ptr<ChannelModel> make_channel(const ChannelSpec& spec);
+
 // Binary symmetric channel: every bit flips independently with probability p.
 class BinarySymmetricChannel final : public ChannelModel {
  public:
@@ -40,6 +55,37 @@ class BinarySymmetricChannel final : public ChannelModel {
  private:
   double p_;
   uint64_t threshold_;  // p as a 64-bit binary fraction: a bit flips iff U < threshold
+};
+
+// Gilbert-Elliott burst channel: a two-state Markov chain, stepped once per bit.
+// In the good state no bit flips; in the bad state every bit is noise (flips with
+// probability 1/2). Bad spells last `burst` bits on average and the chain is bad a
+// fraction 2p of the time, so the mean flip rate is p. Each copy starts in a state
+// drawn from the chain's stationary law. Bursts are what interleaving is for.
+class GilbertElliottChannel final : public ChannelModel {
+ public:
+  GilbertElliottChannel(double p, double burst);  // throws unless 0 <= p <= 0.5, burst >= 1, burst long enough for p
+  int apply(const NoiseKey& key, BitFrame& frame) const override;
+  std::string describe() const override;
+
+ private:
+  double p_, burst_;
+  uint64_t bad_share_, to_good_, to_bad_;  // probabilities as 64-bit fractions
+};
+
+// Slow fading: a binary symmetric channel whose p drifts with time,
+// p_t = p + depth * sin(2 pi (t / period + phase)), t the step and the phase drawn
+// per episode, clipped to [0, 0.5]. Within a frame p is constant.
+class FadingChannel final : public ChannelModel {
+ public:
+  FadingChannel(double p, double depth, int period);
+  int apply(const NoiseKey& key, BitFrame& frame) const override;
+  std::string describe() const override;
+  double p_at(uint64_t seed, uint64_t episode, uint64_t step) const;
+
+ private:
+  double p_, depth_;
+  int period_;
 };
 
 }  // namespace gs

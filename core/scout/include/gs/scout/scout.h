@@ -18,6 +18,7 @@ struct ScoutCounters {
   long failures = 0;  // of those, failed the check
   long erasures = 0;  // steps acted on without a frame
   long holds = 0;     // steps held still, waiting for every scout's lock
+  long losses = 0;    // locks lost (the team syncs again)
 };
 
 // What a scout broadcasts after a frame (the paper's noise-free feedback): a new V

@@ -57,6 +57,7 @@ struct EvalSpec {
   uint64_t noise_seed = 1;  // NoiseKey::seed
   int threads = 2;
   bool escape_loops = true;  // GreedyPolicy's loop escape
+  ChannelSpec channel;       // the model and its shape; each run sets its own p
 };
 
 struct EvalRow {
@@ -73,6 +74,7 @@ struct EvalRow {
   double bits_per_step = 0;  // channel bits per step per scout: mean copies times frame bits
   int max_bits_per_step = 0;  // the most any step spent per scout
   double holds_per_episode = 0;  // steps a scout held still waiting for the team's lock
+  double losses_per_episode = 0;  // locks lost, all scouts together
   long steps = 0;
   double seconds = 0;
   std::vector<int> episode_steps;

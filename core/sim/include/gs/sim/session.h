@@ -24,6 +24,7 @@ struct EpisodeResult {
   long copies_sent = 0;   // the guide's V, summed over the steps (per scout)
   int max_copies = 0;     // the largest V of any step
   long holds = 0;         // scout-steps held still waiting for every scout's lock
+  long losses = 0;        // locks lost by any scout
 };
 
 struct SessionSeeds {
