@@ -166,14 +166,14 @@ TEST(BeliefReceiver, ATrackItCannotExplainIsLostAndFoundAgain) {
   rx[0]->begin_episode();
   rx[0]->receive(&frame, 1);
   ASSERT_TRUE(rx[0]->tracking());
-  // The world jumps (as after a desync): two frames the beam cannot explain.
+  // The world jumps (as after a desync): a clean frame of another state decodes on
+  // its own and beats every hypothesis, so the track is lost at once ...
   frame = frame_of(encoder, elsewhere);
-  rx[0]->receive(&frame, 1);
-  EXPECT_TRUE(rx[0]->tracking());
   rx[0]->receive(&frame, 1);
   EXPECT_TRUE(rx[0]->lost_now());
   EXPECT_FALSE(rx[0]->tracking());
   EXPECT_EQ(rx[0]->observation(), nullptr);
+  // ... and found again from the frames that follow.
   rx[0]->receive(&frame, 1);
   EXPECT_TRUE(rx[0]->locked_now());
   EXPECT_TRUE(beam_holds(*rx[0], elsewhere));
