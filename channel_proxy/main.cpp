@@ -30,7 +30,9 @@ int run(int argc, char** argv) {
   auto dds = transport::open_participant(o.vendor, o.domain);
   const int scouts = o.config.world.scouts;
   const ModeLink link = link_for_mode(o.mode, o.config.world, o.config.link, o.p);
-  std::unique_ptr<ChannelModel> channel = std::make_unique<BinarySymmetricChannel>(link.p);
+  ChannelSpec spec = o.config.channel;
+  spec.p = link.p;
+  std::unique_ptr<ChannelModel> channel = make_channel(spec);
   uint64_t noise_seed = o.config.seeds.noise;
   node::log("vendor %s, domain %d, config %s, mode %s, channel %s, noise seed %llu", dds->vendor(), o.domain,
             o.config.source.c_str(), mode_name(o.mode), channel->describe().c_str(),
@@ -60,7 +62,7 @@ int run(int argc, char** argv) {
   control.write(node::ready(node::kRoleProxy));
   node::log("ready");
 
-  const int frame_bits = link.scout.layout.frame_bits();
+  const int frame_bits = link.frame_bits();
   std::vector<PerScout> counts(static_cast<size_t>(scouts));
   std::vector<BitFrame> copies, noisy;
   wire::LinkFrame out;
@@ -99,10 +101,17 @@ int run(int argc, char** argv) {
       if (have_command && cc->sequence == last_sequence) return;  // the same command again
       have_command = true;
       last_sequence = cc->sequence;
-      if (cc->model != "bsc") return drops.drop(topics::kChannelControl, "model: '" + cc->model + "', only bsc");
-      if (!(cc->p >= 0 && cc->p <= 0.5))
-        return drops.drop(topics::kChannelControl, "p: " + std::to_string(cc->p) + ", not in [0, 0.5]");
-      channel = std::make_unique<BinarySymmetricChannel>(cc->p);
+      ChannelSpec commanded;
+      commanded.model = cc->model;
+      commanded.p = cc->p;
+      commanded.burst = cc->burst;
+      commanded.depth = cc->depth;
+      commanded.period = static_cast<int>(std::min<uint32_t>(cc->period, 1000000000));
+      try {  // its message names the field: "burst: must be at least 1 bit, ..."
+        channel = make_channel(commanded);
+      } catch (const std::invalid_argument& e) {
+        return drops.drop(topics::kChannelControl, e.what());
+      }
       noise_seed = cc->seed;
       channel_changed = true;
       node::log("channel control %u: %s, noise seed %llu, after episode %u step %u", cc->sequence,

@@ -89,7 +89,7 @@ auto fields_of(const wire::CopyAdjust& s) { return std::tie(s.episode, s.step, s
 auto fields_of(const wire::EpisodeControl& s) {
   return std::tie(s.kind, s.sender, s.episode, s.seed, s.steps, s.capped, s.team_return, s.missed_actions);
 }
-auto fields_of(const wire::ChannelControl& s) { return std::tie(s.sequence, s.model, s.p, s.seed); }
+auto fields_of(const wire::ChannelControl& s) { return std::tie(s.sequence, s.model, s.p, s.burst, s.depth, s.period, s.seed); }
 auto fields_of(const wire::ChannelStats& s) { return std::tie(s.scout, s.frames, s.bits, s.flipped, s.model); }
 auto fields_of(const wire::ScoutStats& s) { return std::tie(s.scout, s.frames, s.check_failures, s.copies); }
 
@@ -165,8 +165,10 @@ TEST_P(PairTest, EveryTypeArrivesExactly) {
   wire::ScoutAction action{43, 44, 65535, 4};
   wire::CopyAdjust adjust{45, 46, 2, true, 9};
   wire::EpisodeControl control{2, 513, 47, 0xFEDCBA9876543210ull, 250, true, -9876543210ll, 17};
-  wire::ChannelControl channel{0xFFFFFFFEu, "bsc-sixteen-chr!", 0.123456789012345, 0x0123456789ABCDEFull};
-  wire::ChannelStats channel_stats{3, 1ull << 40, (1ull << 50) + 1, 12345678901ull, "bsc(p=0.0123456789)-32-chars!!!!"};
+  wire::ChannelControl channel{0xFFFFFFFEu, "bsc-sixteen-chr!", 0.123456789012345, 16.5, 0.0625, 4000000000u,
+                               0x0123456789ABCDEFull};
+  wire::ChannelStats channel_stats{3, 1ull << 40, (1ull << 50) + 1, 12345678901ull,
+                                   "fading(p=0.0123456789,depth=0.1,period=64)-64-chars-exactly!!!!!"};
   wire::ScoutStats scout_stats{4, 99999, 1234, 7};
   ASSERT_EQ(channel.model.size(), wire::kMaxModelName);
   ASSERT_EQ(channel_stats.model.size(), wire::kMaxModelDescription);
@@ -237,7 +239,7 @@ TEST_P(PairTest, TransientLocalServesLateJoiners) {
   gt::Writer<wire::ChannelControl> channels = writer_side->writer<wire::ChannelControl>(topics::kChannelControl,
                                                                                        topics::channel_control_qos());
   auto episode = [](uint16_t sender) { return wire::EpisodeControl{0, sender, 0, 0, 0, false, 0, 0}; };
-  auto channel = [](uint32_t sequence) { return wire::ChannelControl{sequence, "bsc", 0.01 * sequence, 42}; };
+  auto channel = [](uint32_t sequence) { return wire::ChannelControl{sequence, "bsc", 0.01 * sequence, 32, 0.1, 64, 42}; };
   for (uint16_t i = 1; i <= 3; ++i) {
     episodes.write(episode(i));
     channels.write(channel(i));

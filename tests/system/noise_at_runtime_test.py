@@ -2,9 +2,10 @@
 """Integration test: `gsctl noise` changes the channel of a running system.
 
 Starts the whole system (launch/run, many episodes, p = 0), then steps the noise
-0 -> 0.3 -> 0 with gsctl noise, and checks with gsctl stats that the measured bit
-error rate and the scouts' check failures follow: none at 0, about 0.3 of the bits
-and most frames failing at 0.3, and no new flips once back at 0.
+0 -> 0.3 -> bursts at 0.2 -> 0 with gsctl noise, and checks with gsctl stats that the
+measured bit error rate and the scouts' check failures follow: none at 0, about 0.3
+of the bits and most frames failing at 0.3, about 0.2 in Gilbert-Elliott bursts, and
+no new flips once back at 0.
 
 usage: noise_at_runtime_test.py BIN_DIR DOMAIN VENDOR
 """
@@ -36,8 +37,8 @@ def stats():
     return rows, out.stdout
 
 
-def noise(p):
-    out = subprocess.run([gsctl, "noise", "--p", str(p), "--domain", domain, "--dds", vendor],
+def noise(p, *model):
+    out = subprocess.run([gsctl, "noise", "--p", str(p), *model, "--domain", domain, "--dds", vendor],
                          env=env, capture_output=True, text=True, timeout=30)
     assert out.returncode == 0, out.stderr
     print(out.stdout.strip())
@@ -67,6 +68,20 @@ try:
         assert voted > 0 and failed > 0.5 * voted, f"scout {s}: {failed} of {voted} frames failed the CRC at p = 0.3"
     log = open(os.path.join(run_dir, "channel_proxy.log")).read()
     assert re.search(r"channel bsc\(p=0\.3\) in force from episode \d+ step \d+", log), "the proxy did not log the switch"
+
+    # Another model at runtime: Gilbert-Elliott bursts at a mean rate of 0.2.
+    noise(0.2, "--model", "gilbert_elliott", "--burst", "32")
+    time.sleep(2)
+    a, _ = stats()
+    time.sleep(1.5)
+    b, text = stats()
+    print(text)
+    for s in b:
+        bits = b[s]["bits"] - a[s]["bits"]
+        rate = (b[s]["flipped"] - a[s]["flipped"]) / bits
+        assert bits > 10000 and 0.15 < rate < 0.25, f"scout {s}: bit error rate {rate:.3f} over {bits} bits, bursts at 0.2"
+    log = open(os.path.join(run_dir, "channel_proxy.log")).read()
+    assert re.search(r"channel gilbert_elliott\(p=0\.2,burst=32\) in force", log), "the proxy did not log the burst channel"
 
     noise(0)
     time.sleep(1.5)

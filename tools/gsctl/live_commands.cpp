@@ -46,19 +46,32 @@ bool poll(Pred done, std::chrono::milliseconds timeout) {
 }  // namespace
 
 int noise_command(int argc, char** argv, int first) {
-  const cli::Args args(argc, argv, first, {"p", "model", "seed", "domain", "dds", "timeout-ms"}, {});
+  const cli::Args args(argc, argv, first, {"p", "model", "burst", "depth", "period", "seed", "domain", "dds", "timeout-ms"}, {});
   const Target target = target_from(args);
   wire::ChannelControl command;
-  command.model = args.value_or("model", "bsc");
-  if (command.model != "bsc") throw cli::UsageError("--model: '" + command.model + "' is not a channel model (bsc)");
-  command.p = args.real("p", 0, 0.0, 0.5);
+  ChannelSpec spec;
+  spec.model = args.value_or("model", "bsc");
+  spec.p = args.real("p", 0, 0.0, 0.5);
   if (!args.value("p")) throw cli::UsageError("--p is required");
+  spec.burst = args.real("burst", spec.burst, 1.0, 1e9);
+  spec.depth = args.real("depth", spec.depth, 0.0, 0.5);
+  spec.period = static_cast<int>(args.integer("period", spec.period, 1, 1000000000));
+  std::string wanted;
+  try {
+    wanted = make_channel(spec)->describe();
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(std::string("--") + e.what());
+  }
+  command.model = spec.model;
+  command.p = spec.p;
+  command.burst = spec.burst;
+  command.depth = spec.depth;
+  command.period = static_cast<uint32_t>(spec.period);
   command.seed = static_cast<uint64_t>(args.integer("seed", 1, 0, INT64_MAX));
   const auto timeout = std::chrono::milliseconds(args.integer("timeout-ms", 5000, 1, 600000));
   // Any value unlike the last command's will do; the clock gives one.
   command.sequence = static_cast<uint32_t>(
       std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
-  const std::string wanted = BinarySymmetricChannel(command.p).describe();
 
   auto dds = transport::open_participant(target.vendor, target.domain);
   auto writer = dds->writer<wire::ChannelControl>(topics::kChannelControl, topics::channel_control_qos());

@@ -104,6 +104,9 @@ template <class W, class F> void fields(W& w, gs_idl_ChannelControl& v, F&& f) {
   f("sequence", w.sequence, v.sequence);
   f("model", w.model, v.model, wire::kMaxModelName);
   f("p", w.p, v.p);
+  f("burst", w.burst, v.burst);
+  f("depth", w.depth, v.depth);
+  f("period", w.period, v.period);
   f("seed", w.seed, v.seed);
 }
 template <class W, class F> void fields(W& w, gs_idl_ChannelStats& v, F&& f) {

@@ -53,7 +53,7 @@ int flip_bits(uint64_t stream, uint64_t threshold, BitFrame& frame) {
 
 void check_p(const char* model, double p) {
   if (!(p >= 0.0 && p <= 0.5))
-    throw std::invalid_argument(std::string(model) + ": p must be in [0, 0.5], got " + std::to_string(p));
+    throw std::invalid_argument("p: must be in [0, 0.5] for " + std::string(model) + ", got " + std::to_string(p));
 }
 
 }  // namespace
@@ -78,12 +78,12 @@ int BinarySymmetricChannel::apply(const NoiseKey& key, BitFrame& frame) const {
 
 GilbertElliottChannel::GilbertElliottChannel(double p, double burst) : p_(p), burst_(burst) {
   check_p("gilbert_elliott", p);
-  if (!(burst >= 1.0)) throw std::invalid_argument("gilbert_elliott: burst must be at least 1 bit, got " + std::to_string(burst));
+  if (!(burst >= 1.0)) throw std::invalid_argument("burst: must be at least 1 bit, got " + std::to_string(burst));
   const double bad = 2 * p;  // share of time in the bad state
   const double to_good = 1.0 / burst;
   const double to_bad = bad >= 1.0 ? 1.0 : to_good * bad / (1.0 - bad);
   if (to_bad > 1.0 + 1e-12)
-    throw std::invalid_argument("gilbert_elliott: burst " + std::to_string(burst) + " is too short for p " +
+    throw std::invalid_argument("burst: " + std::to_string(burst) + " bits is too short for a mean flip rate of " +
                                 std::to_string(p) + " (need burst >= " + std::to_string(bad / (1 - bad)) + ")");
   bad_share_ = fraction64(bad);
   to_good_ = bad >= 1.0 ? 0 : fraction64(to_good);
@@ -115,8 +115,8 @@ std::string GilbertElliottChannel::describe() const {
 
 FadingChannel::FadingChannel(double p, double depth, int period) : p_(p), depth_(depth), period_(period) {
   check_p("fading", p);
-  if (!(depth >= 0.0 && depth <= 0.5)) throw std::invalid_argument("fading: depth must be in [0, 0.5], got " + std::to_string(depth));
-  if (period < 1) throw std::invalid_argument("fading: period must be at least 1 step, got " + std::to_string(period));
+  if (!(depth >= 0.0 && depth <= 0.5)) throw std::invalid_argument("depth: must be in [0, 0.5], got " + std::to_string(depth));
+  if (period < 1) throw std::invalid_argument("period: must be at least 1 step, got " + std::to_string(period));
 }
 
 double FadingChannel::p_at(uint64_t seed, uint64_t episode, uint64_t step) const {

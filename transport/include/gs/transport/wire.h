@@ -58,6 +58,9 @@ struct ChannelControl {
   uint32_t sequence = 0;
   std::string model;  // at most 16 characters
   double p = 0;
+  double burst = 32;
+  double depth = 0.1;
+  uint32_t period = 64;
   uint64_t seed = 0;
 };
 
@@ -80,6 +83,6 @@ struct ScoutStats {
 constexpr size_t kMaxFrameBytes = 8192;
 constexpr size_t kMaxFields = 64;
 constexpr size_t kMaxModelName = 16;
-constexpr size_t kMaxModelDescription = 32;
+constexpr size_t kMaxModelDescription = 64;
 
 }  // namespace gs::wire
