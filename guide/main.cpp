@@ -36,7 +36,7 @@ int run(int argc, char** argv) {
 
   const int scouts = o.config.world.scouts;
   ModeLink link = link_for_mode(o.mode, o.config.world, o.config.link, o.p);
-  Guide guide(link.scout.layout, link.copies->clone());
+  Guide guide(make_encoder(link), link.copies->clone());
 
   auto tx = dds->writer<wire::LinkFrame>(topics::kLinkTx, topics::data_qos());
   auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
@@ -67,9 +67,12 @@ int run(int argc, char** argv) {
   // A state must be the one after the last frame sent (the env server's lockstep),
   // with a coordinate on the grid in every field.
   auto check_state = [&](const wire::WorldState& s) -> std::string {
-    if (static_cast<int>(s.fields.size()) != link.scout.layout.fields)
+    if (static_cast<int>(s.fields.size()) != o.config.world.field_count())
       return "fields: " + std::to_string(s.fields.size()) + " values, expected " +
-             std::to_string(link.scout.layout.fields);
+             std::to_string(o.config.world.field_count());
+    if (s.items_in_play > o.config.world.items)
+      return "items_in_play: " + std::to_string(s.items_in_play) + ", more than the world's " +
+             std::to_string(o.config.world.items);
     for (size_t i = 0; i < s.fields.size(); ++i)
       if (s.fields[i] >= o.config.world.grid)
         return "fields: [" + std::to_string(i) + "] = " + std::to_string(s.fields[i]) + ", off the grid";

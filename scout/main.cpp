@@ -2,10 +2,12 @@
 // receive topic (what crossed the channel), episode start/end, and its own
 // actions: it holds a gs::Scout, which cannot see the world by construction.
 #include <deque>
+#include <map>
 #include <optional>
 
 #include "cli/main_guard.h"
 #include "gs/scout/scout.h"
+#include "gs/sim/evaluation.h"
 #include "drop_log.h"
 #include "link_wire.h"
 #include "node.h"
@@ -14,16 +16,17 @@ namespace {
 
 using namespace gs;
 
-std::unique_ptr<Policy> make_policy(const node::Options& o, int index, const std::string& model_dir) {
+std::unique_ptr<Policy> make_policy(const node::Options& o, int index,
+                                    const std::vector<std::shared_ptr<const QNetwork>>& nets) {
   if (o.mode == EvalMode::Random) return std::make_unique<RandomPolicy>(o.seed, index);
   // The same network as gs-eval's scout `index`, loaded from the same file.
-  const std::string path = scout_model_path(model_dir, index);
-  auto net = std::make_shared<const QNetwork>(QNetwork::from_tensors(read_tensor_file(path), path));
-  return std::make_unique<GreedyPolicy>(net, true, o.seed, index);
+  return std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(index)), true, o.seed, index);
 }
 
+using StepKey = std::pair<uint32_t, uint32_t>;  // (episode, step)
+
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, node::option_names({"id", "stats-ms", "erasure-ms"}), {});
+  const cli::Args args(argc, argv, 1, node::option_names({"id", "stats-ms", "erasure-ms", "peer-ms"}), {});
   const node::Options o = node::parse_options(args);
   const int scouts = o.config.world.scouts;
   const int id = static_cast<int>(args.integer("id", 0, 1, scouts));
@@ -33,6 +36,9 @@ int run(int argc, char** argv) {
   // than the env server's step timeout (2 s), more than the guide's wait for a dead
   // scout's signal (1 s), so a healthy link never gets here.
   const auto erasure_after = std::chrono::milliseconds(args.integer("erasure-ms", 1500, 1, 600000));
+  // A belief scout acts once every peer's feedback for the step is in (their locks
+  // decide whether the team moves); a peer silent this long is taken as unchanged.
+  const auto peer_timeout = std::chrono::milliseconds(args.integer("peer-ms", 1000, 1, 600000));
   const int index = id - 1;
   node::init_log("gs-scout-" + std::to_string(id));
   node::Inbox inbox;
@@ -42,7 +48,13 @@ int run(int argc, char** argv) {
             mode_name(o.mode), o.config.model_dir.c_str());
 
   ModeLink link = link_for_mode(o.mode, o.config.world, o.config.link, o.p);
-  Scout scout(o.config.world, index, link.scout, link.copies->clone(), make_policy(o, index, o.config.model_dir));
+  // Every scout's network: a belief scout predicts each peer with the peer's own.
+  const auto nets = mode_needs_model(o.mode) ? load_model(o.config.model_dir, scouts)
+                                             : std::vector<std::shared_ptr<const QNetwork>>{};
+  Scout scout(index, make_receiver(o.mode, link, o.config.world, o.config.link, index, nets), link.copies->clone(),
+              make_policy(o, index, nets));
+  const bool exchange = mode_is_coded(o.mode);
+  const int frame_bits = link.frame_bits();
 
   auto actions = dds->writer<wire::ScoutAction>(topics::kScoutAction, topics::data_qos());
   auto adjusts = dds->writer<wire::CopyAdjust>(topics::kCopyAdjust, topics::data_qos());
@@ -50,8 +62,13 @@ int run(int argc, char** argv) {
   auto stats = dds->writer<wire::ScoutStats>(topics::kScoutStats, topics::stats_qos());
   auto frames = inbox.subscribe<wire::LinkFrame>(*dds, topics::link_rx(id), topics::data_qos());
   auto controls = inbox.subscribe<wire::EpisodeControl>(*dds, topics::kEpisodeControl, topics::control_qos());
+  std::unique_ptr<transport::Subscription> peers;  // the other scouts' feedback (coded modes)
+  if (exchange) peers = inbox.subscribe<wire::CopyAdjust>(*dds, topics::kCopyAdjust, topics::data_qos());
   const bool matched = node::wait_until(
-      [&] { return actions.matched() >= 1 && adjusts.matched() >= 1 && frames->matched() >= 1 && controls->matched() >= 1; },
+      [&] {
+        return actions.matched() >= 1 && adjusts.matched() >= 1 && frames->matched() >= 1 && controls->matched() >= 1 &&
+               (!peers || peers->matched() >= scouts);  // every scout's writer, its own included
+      },
       [&] {
         return "env server " + std::to_string(actions.matched()) + "/1, guide " + std::to_string(adjusts.matched()) +
                "/1, proxy " + std::to_string(frames->matched()) + "/1";
@@ -71,15 +88,38 @@ int run(int argc, char** argv) {
   std::optional<uint32_t> last_framed;  // the last step acted on with its frame
   auto due_since = std::chrono::steady_clock::now();
   bool erasing = false;
-  auto send = [&](uint32_t ep, uint32_t step, Action a) {
-    adjusts.write({ep, step, static_cast<uint16_t>(id), scout.last_passed(),
-                   static_cast<uint8_t>(scout.feedback().copies)});
-    actions.write({ep, step, static_cast<uint16_t>(id), static_cast<uint8_t>(action_index(a))});
-    next_step = step + 1;
+  std::map<StepKey, std::map<uint16_t, Feedback>> peer_feedback;  // what peers said, by step and scout
+  std::optional<StepKey> awaiting;  // the step taken in, whose decision waits for the peers
+  auto awaiting_since = std::chrono::steady_clock::now();
+  auto act_now = [&](StepKey at) {
+    const Action a = scout.decide();
+    actions.write({at.first, at.second, static_cast<uint16_t>(id), static_cast<uint8_t>(action_index(a))});
+    next_step = at.second + 1;
     due_since = std::chrono::steady_clock::now();
   };
+  // The step's feedback is out; act now, or once every peer's is in (or late).
+  auto after_receive = [&](uint32_t ep, uint32_t step) {
+    const Feedback& f = scout.feedback();
+    adjusts.write({ep, step, static_cast<uint16_t>(id), scout.last_passed(), static_cast<uint8_t>(f.copies), f.locked});
+    if (!exchange) return act_now({ep, step});
+    awaiting = StepKey{ep, step};
+    awaiting_since = std::chrono::steady_clock::now();
+  };
+  auto try_decide = [&](bool timed_out) {
+    if (!awaiting) return;
+    auto& heard = peer_feedback[*awaiting];
+    if (static_cast<int>(heard.size()) < scouts - 1 && !timed_out) return;
+    if (static_cast<int>(heard.size()) < scouts - 1)
+      node::log("episode %u step %u: feedback of %zu of %d peers after %lld ms; acting", awaiting->first,
+                awaiting->second, heard.size(), scouts - 1, static_cast<long long>(peer_timeout.count()));
+    for (const auto& [peer, f] : heard) scout.on_peer_feedback(peer - 1, f);  // V comes in the frame header
+    const StepKey at = *awaiting;
+    awaiting.reset();
+    peer_feedback.erase(peer_feedback.begin(), peer_feedback.upper_bound(at));
+    act_now(at);
+  };
   auto act_on = [&](const wire::LinkFrame& f) {
-    if (const std::string bad = unpack_copies(f, link.scout.layout.frame_bits(), copies); !bad.empty())
+    if (const std::string bad = unpack_copies(f, frame_bits, copies); !bad.empty())
       return drops.drop(rx_topic, bad);
     // A frame for a step already acted on with its frame is stale. One for a step
     // acted on as lost is not: the env server may not have moved on (it was waiting
@@ -93,7 +133,9 @@ int run(int argc, char** argv) {
     }
     // Another scout's broadcast shows as a new V in the frame: adopt it.
     if (f.copies != scout.copies()) scout.on_adjust(f.copies);
-    send(f.episode, f.step, scout.act(copies.data(), f.copies));
+    scout.receive(copies.data(), f.copies);
+    after_receive(f.episode, f.step);
+    try_decide(false);
   };
   auto publish_stats = [&] {
     const ScoutCounters& n = scout.counters();
@@ -105,7 +147,7 @@ int run(int argc, char** argv) {
       if (!episode || f->episode != *episode) {
         // A frame may overtake its episode's START (they come by different paths):
         // keep it, if well formed and of the next episode, until then.
-        if (const std::string bad = unpack_copies(*f, link.scout.layout.frame_bits(), copies); !bad.empty())
+        if (const std::string bad = unpack_copies(*f, frame_bits, copies); !bad.empty())
           return drops.drop(rx_topic, bad);
         const bool next = last_started ? f->episode == *last_started + 1 : true;
         if (!next || early.size() >= 64)
@@ -114,6 +156,20 @@ int run(int argc, char** argv) {
         return;
       }
       act_on(*f);
+    } else if (auto* a = std::get_if<wire::CopyAdjust>(&event)) {
+      if (a->scout == id) return;  // our own, back from the topic
+      if (a->scout < 1 || a->scout > scouts)
+        return drops.drop(topics::kCopyAdjust, "scout: " + std::to_string(a->scout) + ", not 1 to " + std::to_string(scouts));
+      const StepKey at{a->episode, a->step};
+      const bool past = episode && (a->episode < *episode ||
+                                    (a->episode == *episode && next_step &&
+                                     a->step < (awaiting ? awaiting->second : *next_step)));
+      if (past)
+        return drops.drop(topics::kCopyAdjust, "episode/step: " + std::to_string(a->episode) + "/" + std::to_string(a->step) + " is past");
+      if (peer_feedback.size() >= 256 && !peer_feedback.count(at))
+        return drops.drop(topics::kCopyAdjust, "episode/step: " + std::to_string(a->episode) + "/" + std::to_string(a->step) + " is too far ahead");
+      peer_feedback[at][a->scout] = Feedback{0, a->locked};
+      try_decide(false);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
       if (c->kind > static_cast<uint8_t>(wire::ControlKind::Shutdown))
         return drops.drop(topics::kEpisodeControl, "kind: " + std::to_string(c->kind) + ", not 0 to 3");
@@ -125,6 +181,8 @@ int run(int argc, char** argv) {
         episode = c->episode;
         last_started = c->episode;
         scout.begin_episode(c->episode);
+        awaiting.reset();
+        peer_feedback.erase(peer_feedback.begin(), peer_feedback.lower_bound(StepKey{c->episode, 0}));
         next_step = 0;
         last_framed.reset();
         due_since = std::chrono::steady_clock::now();
@@ -143,12 +201,15 @@ int run(int argc, char** argv) {
   auto last_stats = std::chrono::steady_clock::now();
   inbox.wait_closed(std::chrono::milliseconds(10), [&] {
     const auto now = std::chrono::steady_clock::now();
-    if (episode && next_step && now - due_since >= erasure_after) {
+    if (awaiting && now - awaiting_since >= peer_timeout) try_decide(true);
+    if (episode && next_step && !awaiting && now - due_since >= erasure_after) {
       if (!erasing)
         node::log("no frame for episode %u step %u in %lld ms: acting on erasures", *episode, *next_step,
                   static_cast<long long>(erasure_after.count()));
       erasing = true;
-      send(*episode, *next_step, scout.act_on_erasure());
+      scout.receive_erasure();
+      after_receive(*episode, *next_step);
+      try_decide(false);
     }
     if (now - last_stats >= stats_every) {
       last_stats = now;

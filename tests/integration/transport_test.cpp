@@ -85,7 +85,7 @@ auto fields_of(const wire::LinkFrame& s) {
 }
 auto fields_of(const wire::WorldState& s) { return std::tie(s.episode, s.step, s.reward, s.items_in_play, s.fields); }
 auto fields_of(const wire::ScoutAction& s) { return std::tie(s.episode, s.step, s.scout, s.action); }
-auto fields_of(const wire::CopyAdjust& s) { return std::tie(s.episode, s.step, s.scout, s.check_passed, s.copies); }
+auto fields_of(const wire::CopyAdjust& s) { return std::tie(s.episode, s.step, s.scout, s.check_passed, s.copies, s.locked); }
 auto fields_of(const wire::EpisodeControl& s) {
   return std::tie(s.kind, s.sender, s.episode, s.seed, s.steps, s.capped, s.team_return, s.missed_actions);
 }
@@ -163,7 +163,7 @@ TEST_P(PairTest, EveryTypeArrivesExactly) {
   wire::LinkFrame full{7, 8, 2, 3, 10, 6553, pattern(wire::kMaxFrameBytes, 99)};
   wire::WorldState state{41, 42, -123456, 2, pattern(wire::kMaxFields, 3)};
   wire::ScoutAction action{43, 44, 65535, 4};
-  wire::CopyAdjust adjust{45, 46, 2, true, 9};
+  wire::CopyAdjust adjust{45, 46, 2, true, 9, false};
   wire::EpisodeControl control{2, 513, 47, 0xFEDCBA9876543210ull, 250, true, -9876543210ll, 17};
   wire::ChannelControl channel{0xFFFFFFFEu, "bsc-sixteen-chr!", 0.123456789012345, 16.5, 0.0625, 4000000000u,
                                0x0123456789ABCDEFull};

@@ -17,6 +17,20 @@ foreach(dds_domain cyclonedds:71 fastdds:72 mixed:73)
                        PASS_REGULAR_EXPRESSION "same episodes as gs-eval in one process: yes")
 endforeach()
 
+# The belief-tracking scouts over DDS, at p = 0.4 where they sync over several frames
+# and exchange their locks before acting: still the same episodes as in one process.
+foreach(dds_domain cyclonedds:80 fastdds:81 mixed:82)
+  string(REPLACE ":" ";" parts ${dds_domain})
+  list(GET parts 0 dds)
+  list(GET parts 1 domain)
+  add_test(NAME System.BeliefScoutsGiveTheSameEpisodes.${dds}
+           COMMAND ${gs_launch} --scenario spread --mode belief --episodes 30 --p 0.4 --dds ${dds}
+                   --domain ${domain} --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_belief_${dds}
+                   --timeout 90 --compare --fresh)
+  set_tests_properties(System.BeliefScoutsGiveTheSameEpisodes.${dds} PROPERTIES LABELS integration TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "same episodes as gs-eval in one process: yes")
+endforeach()
+
 # A short evaluation of the shipped Spread model through launch/run, noise-free.
 add_test(NAME System.ShortSpreadEvaluation
          COMMAND ${gs_launch} --scenario spread --mode norm --episodes 20 --dds cyclonedds --domain 74

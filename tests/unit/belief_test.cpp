@@ -99,7 +99,7 @@ void play(const std::string& scenario, double p, int episodes, int& tracked, int
       }
       for (size_t i = 0; i < rx.size(); ++i)
         for (size_t j = 0; j < rx.size(); ++j)
-          if (i != j && (rx[i]->locked_now() || rx[i]->lost_now())) rx[j]->on_peer_lock(static_cast<int>(i), rx[i]->locked_now());
+          if (i != j) rx[j]->on_peer_lock(static_cast<int>(i), rx[i]->locked());
       for (size_t i = 0; i < rx.size(); ++i) {
         relocks += rx[i]->lost_now() ? 1 : 0;
         if (rx[i]->tracking()) {

@@ -91,6 +91,7 @@ template <class W, class F> void fields(W& w, idl::CopyAdjust& v, F&& f) {
   f("scout", w.scout, v.scout());
   f("check_passed", w.check_passed, v.check_passed());
   f("copies", w.copies, v.copies());
+  f("locked", w.locked, v.locked());
 }
 template <class W, class F> void fields(W& w, idl::EpisodeControl& v, F&& f) {
   f("kind", w.kind, v.kind());

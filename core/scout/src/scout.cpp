@@ -20,20 +20,20 @@ void Scout::receive(const BitFrame* copies, int count) {
   last_passed_ = receiver_->receive(copies, count);
   ++counters_.frames;
   counters_.failures += last_passed_ ? 0 : 1;
-  feedback_ = {copies_->on_voted(last_passed_), receiver_->locked_now(), receiver_->lost_now()};
-  counters_.losses += feedback_.lost ? 1 : 0;
+  feedback_ = {copies_->on_voted(last_passed_), receiver_->locked()};
+  counters_.losses += receiver_->lost_now() ? 1 : 0;
 }
 
 void Scout::receive_erasure() {
   ++counters_.erasures;
   receiver_->receive_erasure();
   last_passed_ = false;
-  feedback_ = {0, receiver_->locked_now(), receiver_->lost_now()};
+  feedback_ = {0, receiver_->locked()};
 }
 
 void Scout::on_peer_feedback(int scout, const Feedback& f) {
   if (f.copies != 0) copies_->on_adjust(f.copies);
-  if (f.locked || f.lost) receiver_->on_peer_lock(scout, f.locked);
+  receiver_->on_peer_lock(scout, f.locked);
 }
 
 Action Scout::decide() {

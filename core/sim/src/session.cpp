@@ -51,7 +51,6 @@ EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
     // this step's decisions (every scout decides after every broadcast).
     for (size_t i = 0; i < scouts_.size(); ++i) {
       const Feedback& f = scouts_[i].feedback();
-      if (!f.any()) continue;
       if (f.copies != 0) guide_->on_adjust(f.copies);
       for (size_t j = 0; j < scouts_.size(); ++j)
         if (j != i) scouts_[j].on_peer_feedback(static_cast<int>(i), f);

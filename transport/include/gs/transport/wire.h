@@ -39,6 +39,7 @@ struct CopyAdjust {
   uint16_t scout = 0;
   bool check_passed = false;
   uint8_t copies = 0;
+  bool locked = true;
 };
 
 enum class ControlKind : uint8_t { Ready = 0, Start = 1, End = 2, Shutdown = 3 };

@@ -48,7 +48,8 @@ class BeliefReceiver final : public Receiver {
   int frame_bits() const override { return link_.channel_bits(); }
   bool receive(const BitFrame* copies, int count) override;
   void receive_erasure() override;
-  bool locked_now() const override { return locked_now_; }
+  bool locked() const override { return tracking_; }
+  bool locked_now() const { return locked_now_; }  // locked on this step's frame
   bool lost_now() const override { return lost_now_; }
   void on_peer_lock(int scout, bool locked) override;
   const Fields* observation() override;

@@ -21,11 +21,12 @@ class Receiver {
   // This step's frame never came (the link is down).
   virtual void receive_erasure() = 0;
 
-  // Lock: the receiver knows the episode's state and says so once, on the
-  // noise-free broadcast the paper's copy adjustments use. A receiver that never
+  // Lock: whether the receiver knows the episode's state, broadcast after every
+  // frame on the noise-free feedback the paper's copy adjustments use (a state, not
+  // an event, so one lost message is mended by the next). A receiver that never
   // locks (the paper's) is always ready.
-  virtual bool locked_now() const { return false; }  // locked on this step's frame: broadcast it
-  virtual bool lost_now() const { return false; }    // lost its lock on this step's frame: broadcast it
+  virtual bool locked() const { return true; }
+  virtual bool lost_now() const { return false; }  // lost its lock on this step's frame
   virtual void on_peer_lock(int /*scout*/, bool /*locked*/) {}
 
   // The observation to act on, or nullptr to hold still (STAY) this step.

@@ -22,12 +22,10 @@ struct ScoutCounters {
 };
 
 // What a scout broadcasts after a frame (the paper's noise-free feedback): a new V
-// for the guide and its peers, and changes of its lock on the episode's state.
+// for the guide and its peers, and whether it knows the episode's state.
 struct Feedback {
-  int copies = 0;       // the new V, or 0 to keep V
-  bool locked = false;  // it now knows the episode's state
-  bool lost = false;    // it lost that knowledge
-  bool any() const { return copies != 0 || locked || lost; }
+  int copies = 0;      // the new V, or 0 to keep V
+  bool locked = true;  // it knows the episode's state (receivers that never lock: always)
 };
 
 class Scout {
