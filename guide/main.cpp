@@ -95,10 +95,9 @@ int run(int argc, char** argv) {
 
   auto send = [&](const wire::WorldState& s) {
     fields.assign(s.fields.begin(), s.fields.end());
-    const BitFrame& f = guide.frame({fields, s.reward, s.items_in_play});
+    if (s.step == 0) guide.begin_episode();
     const int v = guide.copies();
-    for (int c = 0; c < v; ++c) copies[static_cast<size_t>(c)] = f;
-    pack_copies(copies.data(), v, frame);
+    pack_copies(guide.frames({fields, s.reward, s.items_in_play}), v, frame);
     frame.episode = s.episode;
     frame.step = s.step;
     frame.sender = 0;
@@ -126,7 +125,7 @@ int run(int argc, char** argv) {
       pending_since = Clock::now();
     } else if (auto* a = std::get_if<wire::CopyAdjust>(&event)) {
       if (const std::string bad = check_adjust(*a); !bad.empty()) return drops.drop(topics::kCopyAdjust, bad);
-      if (a->copies > 0) guide.on_adjust(a->copies);
+      guide.on_feedback(a->scout - 1, {a->copies, a->locked});
       adjusted.insert(a->scout);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
       if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) inbox.close();

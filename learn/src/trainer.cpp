@@ -38,7 +38,7 @@ struct Trainer::Impl {
   // What a scout receives: the guide's frame, decoded (the training link is noise-free).
   void receive(int reward, Message& out) {
     world.observe(observation);
-    decode_frame(FrameLayout{world_spec.field_count(), Check::Crc8}, guide.frame({observation, reward, world.items_in_play()}), out);
+    decode_frame(FrameLayout{world_spec.field_count(), Check::Crc8}, guide.frames({observation, reward, world.items_in_play()})[0], out);
   }
 
   int run_episode(long episode);

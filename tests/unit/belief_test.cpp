@@ -22,7 +22,7 @@ struct Team {
   explicit Team(const std::string& scenario)
       : spec(load_config(kModels + scenario + "/config.yaml").world),
         nets(load_model(kModels + scenario, spec.scouts)),
-        link(CompactLayout::of(spec), paper_budget_bits(spec)) {}
+        link(CompactLayout::of(spec), paper_budget_bits(spec) / 10, 10) {}
   std::vector<std::unique_ptr<BeliefReceiver>> receivers() const {
     std::vector<std::unique_ptr<BeliefReceiver>> out;
     for (int i = 0; i < spec.scouts; ++i) out.push_back(std::make_unique<BeliefReceiver>(spec, i, link, nets, BeliefParams{}));
@@ -30,12 +30,22 @@ struct Team {
   }
 };
 
-BitFrame frame_of(CodedEncoder& encoder, const World& w) {
+// A step's frame at the full budget: 10 blocks of 96 bits.
+using Frame = std::vector<BitFrame>;
+constexpr int kBlocks = 10;
+
+Frame frame_of(CodedEncoder& encoder, const World& w) {
   Fields obs;
   w.observe(obs);
-  BitFrame out;
-  encoder.encode({obs, 0, w.items_in_play()}, out);
+  Frame out(kBlocks);
+  encoder.encode({obs, 0, w.items_in_play()}, kBlocks, out.data());
   return out;
+}
+
+void add_noise(const BinarySymmetricChannel& channel, uint64_t seed, uint64_t episode, uint64_t step, uint32_t receiver,
+               Frame& f) {
+  for (int c = 0; c < kBlocks; ++c)
+    channel.apply({seed, episode, step, receiver, static_cast<uint32_t>(c)}, f[static_cast<size_t>(c)]);
 }
 
 bool beam_holds(const BeliefReceiver& r, const World& truth) {
@@ -53,10 +63,10 @@ TEST(BeliefReceiver, LocksOnOneCleanFrameAndHoldsUntilThePeerLocks) {
   World world(team.spec);
   world.place({0, 0}, {{4, 4}, {2, 2}}, {{1, 3}, {3, 1}});
   CodedEncoder encoder(team.link);
-  const BitFrame frame = frame_of(encoder, world);
-  EXPECT_EQ(frame.size(), 960);
+  const Frame frame = frame_of(encoder, world);
+  EXPECT_EQ(frame[0].size(), 96);
   rx[0]->begin_episode();
-  EXPECT_TRUE(rx[0]->receive(&frame, 1));
+  EXPECT_TRUE(rx[0]->receive(frame.data(), kBlocks));
   EXPECT_TRUE(rx[0]->locked_now());
   EXPECT_EQ(rx[0]->observation(), nullptr);  // scout 2 has not locked: hold still
   rx[0]->on_peer_lock(1, true);
@@ -71,9 +81,9 @@ TEST(BeliefReceiver, NeverLocksOnFramesNoGuideSends) {
   const Team team("finding_treat");
   auto rx = team.receivers();
   rx[0]->begin_episode();
-  BitFrame zeros;
-  zeros.reset(960);  // all-zero votes: the Viterbi answer is the zero message, whose CRC fails
-  for (int i = 0; i < 5; ++i) EXPECT_FALSE(rx[0]->receive(&zeros, 1));
+  Frame zeros(kBlocks);
+  for (auto& b : zeros) b.reset(96);  // all-zero votes: the Viterbi answer is the zero message, whose CRC fails
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(rx[0]->receive(zeros.data(), kBlocks));
   EXPECT_FALSE(rx[0]->tracking());
 }
 
@@ -91,11 +101,11 @@ void play(const std::string& scenario, double p, int episodes, int& tracked, int
     world.reset(episode_seed(SeedStream::Eval, 5, static_cast<uint64_t>(e)));
     for (auto& r : rx) r->begin_episode();
     for (int t = 0; t < 60 && !world.done(); ++t) {
-      const BitFrame sent = frame_of(encoder, world);
+      const Frame sent = frame_of(encoder, world);
       for (size_t i = 0; i < rx.size(); ++i) {
-        BitFrame copy = sent;
-        channel.apply({9, static_cast<uint64_t>(e), static_cast<uint64_t>(t), static_cast<uint32_t>(i + 1), 0}, copy);
-        rx[i]->receive(&copy, 1);
+        Frame copy = sent;
+        add_noise(channel, 9, static_cast<uint64_t>(e), static_cast<uint64_t>(t), static_cast<uint32_t>(i + 1), copy);
+        rx[i]->receive(copy.data(), kBlocks);
       }
       for (size_t i = 0; i < rx.size(); ++i)
         for (size_t j = 0; j < rx.size(); ++j)
@@ -143,9 +153,9 @@ TEST(BeliefReceiver, SumsFramesWhereOneCannotCarryTheState) {
     rx[0]->begin_episode();
     int t = 0;
     for (; t < 30 && !rx[0]->tracking(); ++t) {
-      BitFrame copy = frame_of(encoder, world);
-      channel.apply({4, static_cast<uint64_t>(e), static_cast<uint64_t>(t), 1, 0}, copy);
-      rx[0]->receive(&copy, 1);
+      Frame copy = frame_of(encoder, world);
+      add_noise(channel, 4, static_cast<uint64_t>(e), static_cast<uint64_t>(t), 1, copy);
+      rx[0]->receive(copy.data(), kBlocks);
     }
     ASSERT_TRUE(rx[0]->tracking()) << "episode " << e;
     EXPECT_TRUE(beam_holds(*rx[0], world)) << "episode " << e;
@@ -162,19 +172,19 @@ TEST(BeliefReceiver, ATrackItCannotExplainIsLostAndFoundAgain) {
   world.place({0, 0}, {{4, 4}, {2, 2}}, {{1, 3}, {3, 1}});
   elsewhere.place({0, 1}, {{3, 4}, {2, 0}}, {{1, 2}, {4, 1}});
   CodedEncoder encoder(team.link);
-  BitFrame frame = frame_of(encoder, world);
+  Frame frame = frame_of(encoder, world);
   rx[0]->begin_episode();
-  rx[0]->receive(&frame, 1);
+  rx[0]->receive(frame.data(), kBlocks);
   ASSERT_TRUE(rx[0]->tracking());
   // The world jumps (as after a desync): a clean frame of another state decodes on
   // its own and beats every hypothesis, so the track is lost at once ...
   frame = frame_of(encoder, elsewhere);
-  rx[0]->receive(&frame, 1);
+  rx[0]->receive(frame.data(), kBlocks);
   EXPECT_TRUE(rx[0]->lost_now());
   EXPECT_FALSE(rx[0]->tracking());
   EXPECT_EQ(rx[0]->observation(), nullptr);
   // ... and found again from the frames that follow.
-  rx[0]->receive(&frame, 1);
+  rx[0]->receive(frame.data(), kBlocks);
   EXPECT_TRUE(rx[0]->locked_now());
   EXPECT_TRUE(beam_holds(*rx[0], elsewhere));
 }

@@ -56,8 +56,22 @@ TEST(Spreader, InterleavingSpreadsABurstOverFarApartCodedBits) {
   EXPECT_EQ(plain.source(101) - plain.source(100), 1);
 }
 
-TEST(Spreader, RefusesACodewordLargerThanTheChannel) {
-  EXPECT_THROW(Spreader(100, 99), std::invalid_argument);
+TEST(Spreader, PuncturesEvenlyWhenTheChannelIsShorter) {
+  // 192 channel bits for 330 coded bits: 192 different coded bits, in every
+  // stretch of 55 coded bits (a sixth of the trellis) between 25 and 40 of them.
+  const Spreader s(330, 192);
+  std::set<int> sent;
+  for (int i = 0; i < 192; ++i) sent.insert(s.source(i));
+  EXPECT_EQ(sent.size(), 192U);
+  for (int start = 0; start < 330; start += 55) {
+    const auto n = std::distance(sent.lower_bound(start), sent.lower_bound(start + 55));
+    EXPECT_GE(n, 25) << start;
+    EXPECT_LE(n, 40) << start;
+  }
+}
+
+TEST(Spreader, RefusesAnEmptyOrOversizedChannel) {
+  EXPECT_THROW(Spreader(100, 0), std::invalid_argument);
   EXPECT_THROW(Spreader(10, BitFrame::kMaxBits + 1), std::invalid_argument);
 }
 

@@ -56,7 +56,7 @@ void BeliefReceiver::begin_episode() {
   locked_now_ = lost_now_ = false;
   std::fill(peer_locked_.begin(), peer_locked_.end(), false);
   std::fill(sum_soft_.begin(), sum_soft_.end(), 0);
-  frames_summed_ = 0;
+  frames_summed_ = votes_summed_ = 0;
   unexplained_ = 0;
   beam_.clear();
 }
@@ -89,10 +89,10 @@ bool BeliefReceiver::try_lock() {
     return false;
   }
   // The flip rate the summed frames show against the decoded codeword.
-  const int votes = frames_summed_ * link_.channel_bits();
+  const int votes = votes_summed_;
   const int corr = correlation(w, sum_soft_);
   flip_rate_ = std::clamp(0.5 * (votes - corr) / votes, 0.002, 0.45);
-  spread_ = flip_rate_ * (1 - flip_rate_) / link_.channel_bits();
+  spread_ = flip_rate_ * (1 - flip_rate_) * frames_summed_ / votes;
   beam_.clear();
   beam_.push_back({std::move(w), 0.0});
   return true;
@@ -140,11 +140,12 @@ void BeliefReceiver::weigh(const std::vector<int>& soft, int votes) {
 bool BeliefReceiver::receive(const BitFrame* copies, int count) {
   locked_now_ = lost_now_ = false;
   std::fill(frame_soft_.begin(), frame_soft_.end(), 0);
-  for (int c = 0; c < count; ++c) link_.gather(copies[c], frame_soft_.data());
-  const int votes = count * link_.channel_bits();
+  link_.gather(copies, count, frame_soft_.data());
+  const int votes = count * link_.block_bits();
   if (!tracking_) {
     for (size_t j = 0; j < sum_soft_.size(); ++j) sum_soft_[j] += frame_soft_[j];
     ++frames_summed_;
+    votes_summed_ += votes;
     if (try_lock()) {
       tracking_ = locked_now_ = true;
       peer_locked_[static_cast<size_t>(index_)] = true;
@@ -159,6 +160,7 @@ bool BeliefReceiver::receive(const BitFrame* copies, int count) {
     peer_locked_[static_cast<size_t>(index_)] = false;
     sum_soft_ = frame_soft_;
     frames_summed_ = 1;
+    votes_summed_ = votes;
     beam_.clear();
     return false;
   }

@@ -100,7 +100,11 @@ void read_recoverer(MapReader recoverer, RecovererSpec& out) {
 }
 
 void read_coded(MapReader coded, CodedSpec& out) {
-  coded.get("channel_bits", out.channel_bits, 0, BitFrame::kMaxBits);
+  coded.get("cap", out.cap, 1, 10);
+  coded.get("adapt", out.adapt);
+  coded.get("floor", out.floor, 1, 10);
+  coded.get("window", out.window, 1);
+  if (out.floor > out.cap) coded.fail(coded.has("floor") ? "floor" : "cap", "floor (" + std::to_string(out.floor) + ") must not exceed cap (" + std::to_string(out.cap) + ")");
   coded.get("interleave", out.interleave);
   coded.get("beam", out.beam, 1, 4096);
   if (coded.get("deviation", out.deviation) && !(out.deviation > 0.0 && out.deviation < 1.0))

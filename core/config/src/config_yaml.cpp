@@ -60,8 +60,11 @@ void write_link(std::ostream& out, const LinkSpec& link) {
       << "    enabled: " << (link.recoverer.enabled ? "true" : "false") << "\n"
       << "    history: " << link.recoverer.history << "\n"
       << "    valid_weight: " << link.recoverer.valid_weight << "\n"
-      << "  coded:  # modes coded and belief; channel_bits 0 = the paper's budget\n"
-      << "    channel_bits: " << link.coded.channel_bits << "\n"
+      << "  coded:  # mode belief: V blocks of the paper's frame size\n"
+      << "    cap: " << link.coded.cap << "\n"
+      << "    adapt: " << (link.coded.adapt ? "true" : "false") << "\n"
+      << "    floor: " << link.coded.floor << "\n"
+      << "    window: " << link.coded.window << "\n"
       << "    interleave: " << (link.coded.interleave ? "true" : "false") << "\n"
       << "    beam: " << link.coded.beam << "\n"
       << "    deviation: " << number(link.coded.deviation) << "\n";

@@ -61,4 +61,20 @@ void AdaptiveCopies::on_adjust(int copies) {
   frames_ = failures_ = 0;
 }
 
+LockedCopies::LockedCopies(int scouts, const AdaptiveCopiesParams& tracking)
+    : tracking_(tracking), cap_(tracking.cap), locked_(static_cast<size_t>(scouts), false), unlocked_(scouts) {
+  if (scouts < 1) throw std::invalid_argument("LockedCopies: at least one scout");
+}
+
+void LockedCopies::begin_episode() {
+  std::fill(locked_.begin(), locked_.end(), false);
+  unlocked_ = static_cast<int>(locked_.size());
+}
+
+void LockedCopies::on_lock(int scout, bool locked) {
+  if (scout < 0 || scout >= static_cast<int>(locked_.size()) || locked_[static_cast<size_t>(scout)] == locked) return;
+  locked_[static_cast<size_t>(scout)] = locked;
+  unlocked_ += locked ? -1 : 1;
+}
+
 }  // namespace gs

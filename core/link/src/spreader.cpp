@@ -7,9 +7,9 @@
 namespace gs {
 
 Spreader::Spreader(int coded_bits, int channel_bits, bool interleave) : coded_bits_(coded_bits) {
-  if (coded_bits < 1 || channel_bits < coded_bits || channel_bits > BitFrame::kMaxBits)
+  if (coded_bits < 1 || channel_bits < 1 || channel_bits > BitFrame::kMaxBits)
     throw std::invalid_argument("Spreader: " + std::to_string(coded_bits) + " coded bits in " +
-                                std::to_string(channel_bits) + " channel bits (need 1 <= coded <= channel <= " +
+                                std::to_string(channel_bits) + " channel bits (need coded >= 1 and 1 <= channel <= " +
                                 std::to_string(BitFrame::kMaxBits) + ")");
   if (interleave && coded_bits > 2) {
     stride_ = static_cast<int>(coded_bits * 0.6180339887 + 0.5);

@@ -13,6 +13,7 @@ Scout::Scout(int index, std::unique_ptr<Receiver> receiver, std::unique_ptr<Copy
 void Scout::begin_episode(uint64_t episode) {
   receiver_->begin_episode();
   policy_->begin_episode(episode);
+  copies_->begin_episode();
   feedback_ = {};
 }
 
@@ -21,6 +22,7 @@ void Scout::receive(const BitFrame* copies, int count) {
   ++counters_.frames;
   counters_.failures += last_passed_ ? 0 : 1;
   feedback_ = {copies_->on_voted(last_passed_), receiver_->locked()};
+  copies_->on_lock(index_, feedback_.locked);
   counters_.losses += receiver_->lost_now() ? 1 : 0;
 }
 
@@ -29,10 +31,12 @@ void Scout::receive_erasure() {
   receiver_->receive_erasure();
   last_passed_ = false;
   feedback_ = {0, receiver_->locked()};
+  copies_->on_lock(index_, feedback_.locked);
 }
 
 void Scout::on_peer_feedback(int scout, const Feedback& f) {
   if (f.copies != 0) copies_->on_adjust(f.copies);
+  copies_->on_lock(scout, f.locked);
   receiver_->on_peer_lock(scout, f.locked);
 }
 

@@ -54,12 +54,20 @@ ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& li
     case EvalMode::Crc: handled(Check::Crc8); break;
     case EvalMode::Checksum: handled(Check::SumComplement); break;
     case EvalMode::Random: handled(link.check); break;
-    case EvalMode::Belief:
-      unhandled();  // one copy of a coded frame
-      out.coded = std::make_unique<CodedLink>(CompactLayout::of(world),
-                                              link.coded.channel_bits ? link.coded.channel_bits : paper_budget_bits(world),
-                                              link.coded.interleave);
+    case EvalMode::Belief: {
+      const CodedSpec& c = link.coded;
+      out.scout = ScoutLink{FrameLayout{world.field_count(), Check::None}, false, recoverer};
+      out.coded = std::make_unique<CodedLink>(CompactLayout::of(world), FrameLayout{world.field_count(), Check::Crc8}.frame_bits(),
+                                              c.cap, c.interleave);
+      AdaptiveCopiesParams tracking;
+      tracking.start = tracking.cap = c.cap;
+      tracking.step = 1;
+      tracking.lower_at = c.adapt ? 0.1 : 0;
+      tracking.window = c.window;
+      tracking.floor = c.floor;
+      out.copies = std::make_unique<LockedCopies>(world.scouts, tracking);
       break;
+    }
   }
   out.p = p;
   return out;

@@ -25,18 +25,19 @@ EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
   EpisodeResult result;
   result.episode = episode;
   world_.reset(episode_seed(seeds_.stream, seeds_.world, episode));
+  guide_->begin_episode();
   for (auto& scout : scouts_) scout.begin_episode(episode);
   int reward = 0;
   for (int t = 0; t < max_steps; ++t) {
     world_.observe(observation_);
-    const BitFrame& frame = guide_->frame({observation_, reward, world_.items_in_play()});
     const int v = guide_->copies();
+    const BitFrame* sent = guide_->frames({observation_, reward, world_.items_in_play()});
     result.copies_sent += v;
     result.max_copies = std::max(result.max_copies, v);
     for (size_t i = 0; i < scouts_.size(); ++i) {
       const auto receiver = static_cast<uint32_t>(i + 1);  // scout ids start at 1; the guide is 0
       for (int c = 0; c < v; ++c) {
-        copies_[static_cast<size_t>(c)] = frame;
+        copies_[static_cast<size_t>(c)] = sent[c];
         result.bits_flipped += channel_->apply(
             {seeds_.noise, episode, static_cast<uint64_t>(t), receiver, static_cast<uint32_t>(c)},
             copies_[static_cast<size_t>(c)]);
@@ -51,7 +52,7 @@ EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
     // this step's decisions (every scout decides after every broadcast).
     for (size_t i = 0; i < scouts_.size(); ++i) {
       const Feedback& f = scouts_[i].feedback();
-      if (f.copies != 0) guide_->on_adjust(f.copies);
+      guide_->on_feedback(static_cast<int>(i), f);
       for (size_t j = 0; j < scouts_.size(); ++j)
         if (j != i) scouts_[j].on_peer_feedback(static_cast<int>(i), f);
     }

@@ -45,7 +45,7 @@ class BeliefReceiver final : public Receiver {
                  std::vector<std::shared_ptr<const QNetwork>> nets, const BeliefParams& params);
 
   void begin_episode() override;
-  int frame_bits() const override { return link_.channel_bits(); }
+  int frame_bits() const override { return link_.block_bits(); }
   bool receive(const BitFrame* copies, int count) override;
   void receive_erasure() override;
   bool locked() const override { return tracking_; }
@@ -80,6 +80,7 @@ class BeliefReceiver final : public Receiver {
   std::vector<bool> peer_locked_;
   std::vector<int> frame_soft_, sum_soft_;
   int frames_summed_ = 0;
+  int votes_summed_ = 0;  // channel bits behind sum_soft_
   int unexplained_ = 0;  // consecutive frames the best hypothesis could not explain
   double flip_rate_ = 0.1;
   double spread_ = 0;  // running variance of a frame's mismatch rate about flip_rate_

@@ -26,8 +26,13 @@ struct RecovererSpec {
 };
 
 // The coded link and the belief-tracking scout (modes `coded` and `belief`).
+// The frame is V blocks of the paper's frame size (96 bits for FindingTreat): V = cap
+// while a scout syncs, and, with adapt, between floor and cap while the team tracks.
 struct CodedSpec {
-  int channel_bits = 0;     // channel bits per step per scout; 0: the paper's budget (paper_budget_bits)
+  int cap = 10;             // blocks while syncing (the paper's bandwidth cap: its budget)
+  bool adapt = true;        // shrink V while the team tracks calmly, grow it back when it does not
+  int floor = 1;            // the fewest blocks while tracking
+  int window = 8;           // tracking frames judged together before V shrinks by one
   bool interleave = true;   // interleave the repeated codeword over the channel frame
   int beam = 32;            // belief: hypotheses kept
   double deviation = 0.05;  // belief: prior probability that a peer leaves its predicted action

@@ -2,11 +2,13 @@
 // The guide's side of the link: it sees the observation and the team reward,
 // encodes them into a frame, and says how many copies to send. It never moves.
 #include <memory>
+#include <vector>
 
 #include "gs/link/bits.h"
 #include "gs/link/codec.h"
 #include "gs/link/coded_link.h"
 #include "gs/link/copy_policy.h"
+#include "gs/link/feedback.h"
 
 namespace gs {
 
@@ -19,11 +21,13 @@ struct GuideView {
   int items_in_play = 0;
 };
 
+// Writes a step's V copies (the paper's: one frame V times; the coded link's: V
+// blocks of one longer frame), each frame_bits() long.
 class FrameEncoder {
  public:
   virtual ~FrameEncoder() = default;
   virtual int frame_bits() const = 0;
-  virtual void encode(const GuideView& view, BitFrame& out) = 0;
+  virtual void encode(const GuideView& view, int copies, BitFrame* out) = 0;
 };
 
 // The paper's frame: a byte per coordinate, the reward, the check (codec.h).
@@ -31,18 +35,18 @@ class PaperEncoder final : public FrameEncoder {
  public:
   explicit PaperEncoder(const FrameLayout& layout) : layout_(layout) {}
   int frame_bits() const override { return layout_.frame_bits(); }
-  void encode(const GuideView& view, BitFrame& out) override { encode_frame(layout_, view.observation, view.reward, out); }
+  void encode(const GuideView& view, int copies, BitFrame* out) override;
 
  private:
   FrameLayout layout_;
 };
 
-// The coded frame: compact state, convolutional code, spread over the channel frame.
+// The coded frame: compact state, convolutional code, spread over V blocks.
 class CodedEncoder final : public FrameEncoder {
  public:
   explicit CodedEncoder(const CodedLink& link) : link_(link) {}
-  int frame_bits() const override { return link_.channel_bits(); }
-  void encode(const GuideView& view, BitFrame& out) override;
+  int frame_bits() const override { return link_.block_bits(); }
+  void encode(const GuideView& view, int copies, BitFrame* out) override;
 
  private:
   CodedLink link_;
@@ -54,16 +58,19 @@ class Guide {
   Guide(const FrameLayout& layout, std::unique_ptr<CopyPolicy> copies);  // the paper's frame
   Guide(std::unique_ptr<FrameEncoder> encoder, std::unique_ptr<CopyPolicy> copies);
 
-  // The frame for this step.
-  const BitFrame& frame(const GuideView& view);
+  void begin_episode() { copies_->begin_episode(); }
+  // This step's copies(), frame_bits() each.
+  const BitFrame* frames(const GuideView& view);
   int frame_bits() const { return encoder_->frame_bits(); }
   int copies() const { return copies_->copies(); }
   void on_adjust(int copies) { copies_->on_adjust(copies); }
+  // A scout's feedback after a frame: its V broadcast and its lock.
+  void on_feedback(int scout, const Feedback& f);
 
  private:
   std::unique_ptr<FrameEncoder> encoder_;
   std::unique_ptr<CopyPolicy> copies_;
-  BitFrame frame_;
+  std::vector<BitFrame> frames_;
 };
 
 }  // namespace gs

@@ -3,6 +3,7 @@
 // The guide and every scout hold one; a scout that decides to change V broadcasts
 // the new value and every other holder adopts it (effective from the next step).
 #include <memory>
+#include <vector>
 
 namespace gs {
 
@@ -14,6 +15,10 @@ class CopyPolicy {
   virtual int on_voted(bool check_passed) = 0;
   // Another party broadcast a new V.
   virtual void on_adjust(int copies) = 0;
+  // Episode start, and each scout's lock after each frame (feedback.h): policies
+  // that follow the team's lock (LockedCopies) hear them; the rest ignore them.
+  virtual void begin_episode() {}
+  virtual void on_lock(int /*scout*/, bool /*locked*/) {}
   virtual std::unique_ptr<CopyPolicy> clone() const = 0;
 };
 
@@ -60,6 +65,30 @@ class AdaptiveCopies final : public CopyPolicy {
   int copies_;
   int frames_ = 0;
   int failures_ = 0;
+};
+
+// The coded link's V (blocks of its frame, feedback.h): the cap while any scout is
+// still syncing, so an episode's state crosses in as few frames as the channel
+// allows; while the whole team is locked, the V of an AdaptiveCopies of its own,
+// judged on tracking frames only, which shrinks after calm frames and grows again
+// on frames the scouts cannot explain. Every party holds one and hears the same
+// locks, so all agree on V without another message.
+class LockedCopies final : public CopyPolicy {
+ public:
+  LockedCopies(int scouts, const AdaptiveCopiesParams& tracking);
+  int copies() const override { return team_locked() ? tracking_.copies() : cap_; }
+  int on_voted(bool check_passed) override { return team_locked() ? tracking_.on_voted(check_passed) : 0; }
+  void on_adjust(int copies) override { tracking_.on_adjust(copies); }
+  void begin_episode() override;
+  void on_lock(int scout, bool locked) override;
+  std::unique_ptr<CopyPolicy> clone() const override { return std::make_unique<LockedCopies>(*this); }
+
+ private:
+  bool team_locked() const { return unlocked_ == 0; }
+  AdaptiveCopies tracking_;
+  int cap_;
+  std::vector<bool> locked_;
+  int unlocked_;
 };
 
 }  // namespace gs

@@ -1,9 +1,10 @@
 #pragma once
-// Fits a codeword of C bits to a channel frame of N >= C bits: repeated to fill N
-// and interleaved. Channel bit i carries coded bit (i * s) mod C, s coprime with C
-// and near C / golden ratio, so any C consecutive channel bits carry C different
-// coded bits and neighbours on the channel are far apart in the trellis: a burst
-// of errors costs many coded bits one vote each, not a few coded bits all theirs.
+// Fits a codeword of C bits to a channel frame of N bits: repeated to fill N >= C,
+// punctured (coded bits left out, evenly over the trellis) when N < C, and
+// interleaved. Channel bit i carries coded bit (i * s) mod C, s coprime with C and
+// near C / golden ratio, so any C consecutive channel bits carry C different coded
+// bits and neighbours on the channel are far apart in the trellis: a burst of
+// errors costs many coded bits one vote each, not a few coded bits all theirs.
 #include <cstdint>
 #include <vector>
 
@@ -13,7 +14,7 @@ namespace gs {
 
 class Spreader {
  public:
-  // Throws std::invalid_argument unless 1 <= coded_bits <= channel_bits <= kMaxBits.
+  // Throws std::invalid_argument unless coded_bits >= 1 and 1 <= channel_bits <= kMaxBits.
   Spreader(int coded_bits, int channel_bits, bool interleave = true);
   int stride() const { return stride_; }  // s (1 without interleaving)
 

@@ -7,6 +7,7 @@
 #include "gs/base/spec.h"
 #include "gs/link/bits.h"
 #include "gs/link/copy_policy.h"
+#include "gs/link/feedback.h"
 #include "gs/scout/policy.h"
 #include "gs/scout/receiver.h"
 #include "gs/scout/voting_receiver.h"
@@ -19,13 +20,6 @@ struct ScoutCounters {
   long erasures = 0;  // steps acted on without a frame
   long holds = 0;     // steps held still, waiting for every scout's lock
   long losses = 0;    // locks lost (the team syncs again)
-};
-
-// What a scout broadcasts after a frame (the paper's noise-free feedback): a new V
-// for the guide and its peers, and whether it knows the episode's state.
-struct Feedback {
-  int copies = 0;      // the new V, or 0 to keep V
-  bool locked = true;  // it knows the episode's state (receivers that never lock: always)
 };
 
 class Scout {

@@ -38,7 +38,7 @@ struct ModeLink {
   std::unique_ptr<CodedLink> coded;    // coded modes
   std::unique_ptr<CopyPolicy> copies;  // a prototype; clone it per party
   double p = 0;                        // the channel the mode runs over
-  int frame_bits() const { return coded ? coded->channel_bits() : scout.layout.frame_bits(); }
+  int frame_bits() const { return coded ? coded->block_bits() : scout.layout.frame_bits(); }  // per copy
 };
 ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& link, double p);
 
