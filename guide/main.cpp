@@ -59,7 +59,6 @@ int run(int argc, char** argv) {
   node::DropLog drops;
   std::optional<wire::WorldState> pending;  // a state waiting for those signals
   Clock::time_point pending_since;
-  std::vector<BitFrame> copies(kMaxCopies);
   wire::LinkFrame frame;
   Fields fields;
   long frames_sent = 0;
