@@ -9,6 +9,7 @@
 #include "gs/guide/guide.h"
 #include "gs/link/channel.h"
 #include "gs/link/codec.h"
+#include "gs/link/coded_link.h"
 #include "gs/link/vote.h"
 #include "gs/scout/scout.h"
 #include "gs/sim/evaluation.h"
@@ -89,13 +90,13 @@ double session_steps(double p) {
 
 // The report's evaluation of the shipped FindingTreat model, one mode at a time,
 // on one thread (gs::evaluate, as gs-eval runs it).
-double evaluation_steps(EvalMode mode, double p) {
+double evaluation_steps(EvalMode mode, double p, int episodes = 2000) {
   const Config config = load_config(std::string(GS_SOURCE_DIR) + "/models/finding_treat/config.yaml");
   const auto nets = load_model(config.model_dir, config.world.scouts);
   EvalSpec spec;
   spec.modes = {mode};
   spec.ps = {p};
-  spec.episodes = 2000;
+  spec.episodes = episodes;
   spec.threads = 1;
   double rate = 0;
   for (int repeat = 0; repeat < 3; ++repeat) {
@@ -103,6 +104,26 @@ double evaluation_steps(EvalMode mode, double p) {
     rate = std::max(rate, static_cast<double>(rows[0].steps) / rows[0].seconds);
   }
   return rate;
+}
+
+// One Viterbi decode of FindingTreat's coded frame (41 bits, K = 15: 16,384 states).
+double viterbi_decodes() {
+  const CompactLayout layout = CompactLayout::of(WorldSpec::finding_treat());
+  CodedLink link(layout, 96, 10);
+  BitFrame coded, message;
+  link.codeword({0, 0, 1, 2, 3, 4, 2, 2, 4, 4}, 2, coded);
+  std::vector<int> soft(static_cast<size_t>(coded.size()));
+  for (int i = 0; i < coded.size(); ++i) soft[static_cast<size_t>(i)] = coded.bit(i) ? 3 : -3;
+  ViterbiDecoder decoder(layout.frame_bits());
+  return bench::rate([&](long n) {
+    long ones = 0;
+    for (long i = 0; i < n; ++i) {
+      soft[static_cast<size_t>(i % coded.size())] *= -1;  // a different input each time
+      decoder.decode(soft.data(), message);
+      ones += message.bit(0);
+    }
+    g_sink = ones;
+  });
 }
 
 }  // namespace
@@ -126,6 +147,12 @@ int main(int argc, char** argv) {
                      65, "seed full evaluation step, noise handling on, p=0.1"});
   results.push_back({"gs-eval checksum mode, p=0.1, shipped model, 1 thread", "step",
                      evaluation_steps(EvalMode::Checksum, 0.1), 65, "seed full evaluation step, noise handling on, p=0.1"});
+  results.push_back({"Viterbi decode, K=15 r=1/6, 41-bit message (libfec)", "decode", viterbi_decodes(), 0,
+                     "no counterpart in the seed"});
+  results.push_back({"gs-eval belief mode, p=0.1, shipped model, 1 thread", "step",
+                     evaluation_steps(EvalMode::Belief, 0.1, 300), 65, "seed full evaluation step, noise handling on, p=0.1"});
+  results.push_back({"gs-eval belief mode, p=0.4, shipped model, 1 thread", "step",
+                     evaluation_steps(EvalMode::Belief, 0.4, 300), 65, "seed full evaluation step, noise handling on, p=0.1"});
   bench::report("core (FindingTreat 5x5, 2 scouts, 2 treats)", results, out);
   return 0;
 }
