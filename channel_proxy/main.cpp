@@ -8,6 +8,7 @@
 
 #include "cli/main_guard.h"
 #include "gs/link/channel.h"
+#include "gs/link/vote.h"
 #include "drop_log.h"
 #include "link_wire.h"
 #include "node.h"
@@ -64,7 +65,7 @@ int run(int argc, char** argv) {
 
   const int frame_bits = link.frame_bits();
   std::vector<PerScout> counts(static_cast<size_t>(scouts));
-  std::vector<BitFrame> copies, noisy;
+  std::vector<BitFrame> copies, noisy, erased(kMaxCopies);
   wire::LinkFrame out;
   uint32_t last_sequence = 0;
   bool have_command = false;
@@ -81,16 +82,17 @@ int run(int argc, char** argv) {
       }
       last_episode = f->episode;
       last_step = f->step;
+      const bool erasing = channel->erases();  // the scouts are told which bits were lost
       for (int id = 1; id <= scouts; ++id) {
         noisy.assign(copies.begin(), copies.begin() + f->copies);  // reuses its storage frame after frame
         PerScout& n = counts[static_cast<size_t>(id - 1)];
         for (int c = 0; c < f->copies; ++c)
           n.flipped += static_cast<uint64_t>(channel->apply(
               {noise_seed, f->episode, f->step, static_cast<uint32_t>(id), static_cast<uint32_t>(c)},
-              noisy[static_cast<size_t>(c)]));
+              noisy[static_cast<size_t>(c)], erasing ? &erased[static_cast<size_t>(c)] : nullptr));
         ++n.frames;
         n.bits += static_cast<uint64_t>(f->copies) * static_cast<uint64_t>(f->bit_length);
-        pack_copies(noisy.data(), f->copies, out);
+        pack_copies(noisy.data(), f->copies, out, erasing ? erased.data() : nullptr);
         out.episode = f->episode;
         out.step = f->step;
         out.sender = f->sender;

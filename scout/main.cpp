@@ -81,7 +81,7 @@ int run(int argc, char** argv) {
   std::optional<uint32_t> episode;       // the episode in progress
   std::optional<uint32_t> last_started;  // the last episode started
   std::deque<wire::LinkFrame> early;  // frames that came before their episode's START
-  std::vector<BitFrame> copies;
+  std::vector<BitFrame> copies, erased;
   node::DropLog drops;
   const std::string rx_topic = topics::link_rx(id);
   std::optional<uint32_t> next_step;    // the step whose frame is due in the running episode
@@ -119,7 +119,7 @@ int run(int argc, char** argv) {
     act_now(at);
   };
   auto act_on = [&](const wire::LinkFrame& f) {
-    if (const std::string bad = unpack_copies(f, frame_bits, copies); !bad.empty())
+    if (const std::string bad = unpack_copies(f, frame_bits, copies, &erased); !bad.empty())
       return drops.drop(rx_topic, bad);
     // A frame for a step already acted on with its frame is stale. One for a step
     // acted on as lost is not: the env server may not have moved on (it was waiting
@@ -133,7 +133,7 @@ int run(int argc, char** argv) {
     }
     // Another scout's broadcast shows as a new V in the frame: adopt it.
     if (f.copies != scout.copies()) scout.on_adjust(f.copies);
-    scout.receive(copies.data(), f.copies);
+    scout.receive(copies.data(), f.copies, erased.empty() ? nullptr : erased.data());
     after_receive(f.episode, f.step);
     try_decide(false);
   };

@@ -81,7 +81,7 @@ template <class T> class Inbox {
 
 // Every field of each wire type, for exact comparison (gtest prints both on a mismatch).
 auto fields_of(const wire::LinkFrame& s) {
-  return std::tie(s.episode, s.step, s.sender, s.receiver, s.copies, s.bit_length, s.bits);
+  return std::tie(s.episode, s.step, s.sender, s.receiver, s.copies, s.bit_length, s.bits, s.erased);
 }
 auto fields_of(const wire::WorldState& s) { return std::tie(s.episode, s.step, s.reward, s.items_in_play, s.fields); }
 auto fields_of(const wire::ScoutAction& s) { return std::tie(s.episode, s.step, s.scout, s.action); }
@@ -160,7 +160,7 @@ class PairTest : public testing::TestWithParam<Pair> {
 TEST_P(PairTest, EveryTypeArrivesExactly) {
   open(0);
   wire::LinkFrame frame{0xA1B2C3D4u, 0x0BADF00Du, 0, 0, 5, 3200, pattern(2000, 7)};
-  wire::LinkFrame full{7, 8, 2, 3, 10, 6553, pattern(wire::kMaxFrameBytes, 99)};
+  wire::LinkFrame full{7, 8, 2, 3, 10, 6553, pattern(wire::kMaxFrameBytes, 99), pattern(wire::kMaxFrameBytes, 5)};
   wire::WorldState state{41, 42, -123456, 2, pattern(wire::kMaxFields, 3)};
   wire::ScoutAction action{43, 44, 65535, 4};
   wire::CopyAdjust adjust{45, 46, 2, true, 9, false};

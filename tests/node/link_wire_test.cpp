@@ -56,5 +56,23 @@ TEST(LinkWire, UnpackNamesTheFieldThatIsWrong) {
   EXPECT_EQ(unpack_copies(short_bits, 96, out), "bits holds 35 bytes, 3 copies of 96 bits need 36");
 }
 
+TEST(LinkWire, ErasureMasksTravelBesideTheBits) {
+  const auto copies = random_copies(4, 96, 5);
+  const auto masks = random_copies(4, 96, 6);
+  wire::LinkFrame f;
+  pack_copies(copies.data(), 4, f, masks.data());
+  ASSERT_EQ(f.erased.size(), f.bits.size());
+  std::vector<BitFrame> back, erased;
+  ASSERT_EQ(unpack_copies(f, 96, back, &erased), "");
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(erased[static_cast<size_t>(c)], masks[static_cast<size_t>(c)]) << c;
+  pack_copies(copies.data(), 4, f);  // no masks: none on the wire, none unpacked
+  EXPECT_TRUE(f.erased.empty());
+  ASSERT_EQ(unpack_copies(f, 96, back, &erased), "");
+  EXPECT_TRUE(erased.empty());
+  wire::LinkFrame bad = f;
+  bad.erased.assign(3, 0);
+  EXPECT_EQ(unpack_copies(bad, 96, back, &erased), "erased holds 3 bytes, bits 48");
+}
+
 }  // namespace
 }  // namespace gs

@@ -2,9 +2,10 @@
 """Integration test: `gsctl noise` changes the channel of a running system.
 
 Starts the whole system (launch/run, many episodes, p = 0), then steps the noise
-0 -> 0.3 -> bursts at 0.2 -> 0 with gsctl noise, and checks with gsctl stats that the
+0 -> 0.3 -> bursts at 0.2 -> erasures at 0.2 -> 0 with gsctl noise, and checks with gsctl stats that the
 measured bit error rate and the scouts' check failures follow: none at 0, about 0.3
-of the bits and most frames failing at 0.3, about 0.2 in Gilbert-Elliott bursts, and
+of the bits and most frames failing at 0.3, about 0.2 in Gilbert-Elliott bursts and
+in erasures, and
 no new flips once back at 0.
 
 usage: noise_at_runtime_test.py BIN_DIR DOMAIN VENDOR
@@ -82,6 +83,20 @@ try:
         assert bits > 10000 and 0.15 < rate < 0.25, f"scout {s}: bit error rate {rate:.3f} over {bits} bits, bursts at 0.2"
     log = open(os.path.join(run_dir, "channel_proxy.log")).read()
     assert re.search(r"channel gilbert_elliott\(p=0\.2,burst=32\) in force", log), "the proxy did not log the burst channel"
+
+    # Erasures: the proxy marks the bits it erases and the scouts vote around them.
+    noise(0.2, "--model", "erasure")
+    time.sleep(2)
+    a, _ = stats()
+    time.sleep(1.5)
+    b, text = stats()
+    print(text)
+    for s in b:
+        bits = b[s]["bits"] - a[s]["bits"]
+        rate = (b[s]["flipped"] - a[s]["flipped"]) / bits
+        assert bits > 10000 and 0.18 < rate < 0.22, f"scout {s}: erasure rate {rate:.3f} over {bits} bits at 0.2"
+    log = open(os.path.join(run_dir, "channel_proxy.log")).read()
+    assert re.search(r"channel erasure\(p=0\.2\) in force", log), "the proxy did not log the erasure channel"
 
     noise(0)
     time.sleep(1.5)

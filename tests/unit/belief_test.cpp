@@ -66,7 +66,7 @@ TEST(BeliefReceiver, LocksOnOneCleanFrameAndHoldsUntilThePeerLocks) {
   const Frame frame = frame_of(encoder, world);
   EXPECT_EQ(frame[0].size(), 96);
   rx[0]->begin_episode();
-  EXPECT_TRUE(rx[0]->receive(frame.data(), kBlocks));
+  EXPECT_TRUE(rx[0]->receive(frame.data(), nullptr, kBlocks));
   EXPECT_TRUE(rx[0]->locked_now());
   EXPECT_EQ(rx[0]->observation(), nullptr);  // scout 2 has not locked: hold still
   rx[0]->on_peer_lock(1, true);
@@ -83,7 +83,7 @@ TEST(BeliefReceiver, NeverLocksOnFramesNoGuideSends) {
   rx[0]->begin_episode();
   Frame zeros(kBlocks);
   for (auto& b : zeros) b.reset(96);  // all-zero votes: the Viterbi answer is the zero message, whose CRC fails
-  for (int i = 0; i < 5; ++i) EXPECT_FALSE(rx[0]->receive(zeros.data(), kBlocks));
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(rx[0]->receive(zeros.data(), nullptr, kBlocks));
   EXPECT_FALSE(rx[0]->tracking());
 }
 
@@ -105,7 +105,7 @@ void play(const std::string& scenario, double p, int episodes, int& tracked, int
       for (size_t i = 0; i < rx.size(); ++i) {
         Frame copy = sent;
         add_noise(channel, 9, static_cast<uint64_t>(e), static_cast<uint64_t>(t), static_cast<uint32_t>(i + 1), copy);
-        rx[i]->receive(copy.data(), kBlocks);
+        rx[i]->receive(copy.data(), nullptr, kBlocks);
       }
       for (size_t i = 0; i < rx.size(); ++i)
         for (size_t j = 0; j < rx.size(); ++j)
@@ -155,7 +155,7 @@ TEST(BeliefReceiver, SumsFramesWhereOneCannotCarryTheState) {
     for (; t < 30 && !rx[0]->tracking(); ++t) {
       Frame copy = frame_of(encoder, world);
       add_noise(channel, 4, static_cast<uint64_t>(e), static_cast<uint64_t>(t), 1, copy);
-      rx[0]->receive(copy.data(), kBlocks);
+      rx[0]->receive(copy.data(), nullptr, kBlocks);
     }
     ASSERT_TRUE(rx[0]->tracking()) << "episode " << e;
     EXPECT_TRUE(beam_holds(*rx[0], world)) << "episode " << e;
@@ -174,17 +174,17 @@ TEST(BeliefReceiver, ATrackItCannotExplainIsLostAndFoundAgain) {
   CodedEncoder encoder(team.link);
   Frame frame = frame_of(encoder, world);
   rx[0]->begin_episode();
-  rx[0]->receive(frame.data(), kBlocks);
+  rx[0]->receive(frame.data(), nullptr, kBlocks);
   ASSERT_TRUE(rx[0]->tracking());
   // The world jumps (as after a desync): a clean frame of another state decodes on
   // its own and beats every hypothesis, so the track is lost at once ...
   frame = frame_of(encoder, elsewhere);
-  rx[0]->receive(frame.data(), kBlocks);
+  rx[0]->receive(frame.data(), nullptr, kBlocks);
   EXPECT_TRUE(rx[0]->lost_now());
   EXPECT_FALSE(rx[0]->tracking());
   EXPECT_EQ(rx[0]->observation(), nullptr);
   // ... and found again from the frames that follow.
-  rx[0]->receive(frame.data(), kBlocks);
+  rx[0]->receive(frame.data(), nullptr, kBlocks);
   EXPECT_TRUE(rx[0]->locked_now());
   EXPECT_TRUE(beam_holds(*rx[0], elsewhere));
 }

@@ -213,5 +213,40 @@ TEST(MakeChannel, BuildsEachModelAndNamesWhatIsWrong) {
   }
 }
 
+TEST(BitErasureChannel, ErasesAtItsRateAndSaysWhich) {
+  const BitErasureChannel bec(0.25);
+  EXPECT_TRUE(bec.erases());
+  long lost = 0;
+  for (uint32_t c = 0; c < 400; ++c) {
+    BitFrame f, mask;
+    for (int i = 0; i < 96; ++i) f.append(1, 1);  // all ones: an erased bit shows as a 0
+    const int n = bec.apply({2, 0, 0, 1, c}, f, &mask);
+    ASSERT_EQ(mask.size(), 96);
+    int marked = 0;
+    for (int i = 0; i < 96; ++i) {
+      marked += mask.bit(i) ? 1 : 0;
+      EXPECT_EQ(f.bit(i), !mask.bit(i)) << i;  // every erased bit carries 0, every kept bit is intact
+    }
+    EXPECT_EQ(n, marked);
+    lost += n;
+  }
+  EXPECT_NEAR(static_cast<double>(lost) / (400 * 96), 0.25, 0.01);
+  // The flipping channels mark nothing.
+  BitFrame f = zeros(96), mask;
+  BinarySymmetricChannel(0.3).apply({2, 0, 0, 1, 0}, f, &mask);
+  EXPECT_EQ(mask, zeros(96));
+}
+
+TEST(BitErasureChannel, WithoutAMaskALostBitIsACoin) {
+  const BitErasureChannel bec(0.5);
+  long ones = 0;
+  for (uint32_t c = 0; c < 200; ++c) {
+    BitFrame f = zeros(96);
+    bec.apply({2, 0, 0, 1, c}, f);
+    for (int i = 0; i < 96; ++i) ones += f.bit(i) ? 1 : 0;
+  }
+  EXPECT_NEAR(static_cast<double>(ones) / (200 * 96), 0.25, 0.02);  // half erased, half of those read 1
+}
+
 }  // namespace
 }  // namespace gs

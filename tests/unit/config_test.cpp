@@ -430,7 +430,7 @@ TEST(ConfigErrors, RejectsUnknownCheckListingNames) {
 TEST(ConfigErrors, RejectsUnknownChannelModelListingNames) {
   EXPECT_EQ(error_of("scenario: spread\nchannel: {model: awgn, p: 0.1}\n"),
             "cfg.yaml:2:18: channel.model: unknown channel model 'awgn' (expected one of: bsc, gilbert_elliott, "
-            "fading)");
+            "fading, erasure)");
 }
 
 TEST(Config, ReadsEachChannelModelsOwnKeys) {

@@ -48,5 +48,21 @@ TEST(MajorityVote, RejectsMismatchedSizesAndBadCounts) {
   EXPECT_THROW(majority_vote(copies.data(), 0, out), std::invalid_argument);
 }
 
+TEST(MajorityVote, OverErasuresCountsOnlyTheCopiesThatKeptABit) {
+  // bit 0: kept by all, 2 of 3 ones -> 1; bit 1: copy 0 (a 1) erased, the other two
+  // split -> tie -> 0; bit 2: only copy 2 kept it, a 1 -> 1; bit 3: all erased -> 0.
+  const std::vector<BitFrame> copies = {BitFrame::parse("1100"), BitFrame::parse("1000"), BitFrame::parse("0111")};
+  const std::vector<BitFrame> erased = {BitFrame::parse("0111"), BitFrame::parse("0011"), BitFrame::parse("0001")};
+  BitFrame out;
+  majority_vote(copies.data(), erased.data(), 3, out);
+  EXPECT_EQ(out.to_string(), "1010");
+  // With nothing erased it is the plain vote.
+  const std::vector<BitFrame> none(3, BitFrame::parse("0000"));
+  BitFrame plain;
+  majority_vote(copies.data(), none.data(), 3, out);
+  majority_vote(copies.data(), 3, plain);
+  EXPECT_EQ(out, plain);
+}
+
 }  // namespace
 }  // namespace gs

@@ -24,8 +24,8 @@ constexpr const char* kUsage =
     "  paper's handling with that check), random (uniform random actions), belief (compact\n"
     "  frames, convolutional code, interleaving, the belief-tracking scout); or 'all' for the\n"
     "  first four. The config names the scenario and the model (model:, default its folder).\n"
-    "  --channel: bsc, gilbert_elliott or fading (default the config's channel.model, with its\n"
-    "  burst, depth and period); p is the mean flip rate of any of them.\n"
+    "  --channel: bsc, gilbert_elliott, fading or erasure (default the config's channel.model, with its\n"
+    "  burst, depth and period); p is the mean flip rate (erasure: the erasure rate).\n"
     "  Defaults: p 0,0.001,0.01,0.1,0.2,0.3,0.4; 100 episodes; cap 5000; seed = seeds.eval.\n";
 
 std::vector<std::string> split(const std::string& text) {

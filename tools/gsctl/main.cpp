@@ -13,7 +13,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: gsctl COMMAND ...\n"
     "  frame encode|decode   show a link frame bit by bit (gsctl frame --help)\n"
-    "  noise --p P [--model bsc|gilbert_elliott|fading] [--burst BITS] [--depth D] [--period STEPS]\n"
+    "  noise --p P [--model bsc|gilbert_elliott|fading|erasure] [--burst BITS] [--depth D] [--period STEPS]\n"
     "        [--seed N] [--domain D] [--dds V]\n"
     "                        change the running channel proxy's channel; waits until it is in force\n"
     "  stats [--domain D] [--dds V] [--listen-ms MS]\n"

@@ -69,6 +69,7 @@ template <class W, class F> void fields(W& w, gs_idl_LinkFrame& v, F&& f) {
   f("copies", w.copies, v.copies);
   f("bit_length", w.bit_length, v.bit_length);
   f("bits", w.bits, v.bits, wire::kMaxFrameBytes);
+  f("erased", w.erased, v.erased, wire::kMaxFrameBytes);
 }
 template <class W, class F> void fields(W& w, gs_idl_WorldState& v, F&& f) {
   f("episode", w.episode, v.episode);

@@ -71,6 +71,7 @@ template <class W, class F> void fields(W& w, idl::LinkFrame& v, F&& f) {
   f("copies", w.copies, v.copies());
   f("bit_length", w.bit_length, v.bit_length());
   f("bits", w.bits, v.bits(), wire::kMaxFrameBytes);
+  f("erased", w.erased, v.erased(), wire::kMaxFrameBytes);
 }
 template <class W, class F> void fields(W& w, idl::WorldState& v, F&& f) {
   f("episode", w.episode, v.episode());

@@ -137,10 +137,10 @@ void BeliefReceiver::weigh(const std::vector<int>& soft, int votes) {
   }
 }
 
-bool BeliefReceiver::receive(const BitFrame* copies, int count) {
+bool BeliefReceiver::receive(const BitFrame* copies, const BitFrame* erased, int count) {
   locked_now_ = lost_now_ = false;
   std::fill(frame_soft_.begin(), frame_soft_.end(), 0);
-  link_.gather(copies, count, frame_soft_.data());
+  link_.gather(copies, erased, count, frame_soft_.data());
   const int votes = count * link_.block_bits();
   if (!tracking_) {
     for (size_t j = 0; j < sum_soft_.size(); ++j) sum_soft_[j] += frame_soft_[j];

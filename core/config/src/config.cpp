@@ -161,7 +161,7 @@ struct ChannelModelReader {
   void (*read)(MapReader& channel, ChannelSpec& spec);
 };
 constexpr ChannelModelReader kChannelModels[] = {
-    {"bsc", read_bsc}, {"gilbert_elliott", read_gilbert_elliott}, {"fading", read_fading}};
+    {"bsc", read_bsc}, {"gilbert_elliott", read_gilbert_elliott}, {"fading", read_fading}, {"erasure", read_bsc}};
 
 ChannelSpec read_channel(MapReader channel) {
   ChannelSpec spec;

@@ -23,27 +23,34 @@ uint64_t fraction64(double p) { return p >= 1.0 ? ~0ULL : static_cast<uint64_t>(
 
 uint64_t bsc_threshold(double p) { return p == 0.5 ? (1ULL << 63) : fraction64(p); }
 
+// The mask of the bits of word w that a lane-parallel draw with probability
+// threshold / 2^64 picks, drawing from `stream`.
+uint64_t pick_bits(uint64_t stream, uint64_t threshold, int w) {
+  // Each of the 64 lanes compares its own uniform U with p, one binary digit at
+  // a time from the most significant; a lane is decided at its first digit that
+  // differs from p's. Exact for p as a 64-bit fraction, and about 8 draws per
+  // word for any p. Draw k of word w is always number w*64+k of this copy's
+  // stream, so a bit's fate depends only on the key and its position.
+  uint64_t picked = 0;
+  uint64_t undecided = ~0ULL;
+  for (int digit = 0; digit < 64 && undecided; ++digit) {
+    const uint64_t u = draw(stream, static_cast<uint64_t>(w) * 64 + digit);
+    if ((threshold >> (63 - digit)) & 1U) {
+      picked |= undecided & ~u;  // U's digit 0 < p's digit 1: U < p
+      undecided &= u;
+    } else {
+      undecided &= ~u;  // U's digit 1 > p's digit 0: U > p
+    }
+  }
+  return picked;
+}
+
 // Flips each bit of `frame` with probability threshold / 2^64, drawing from `stream`.
 int flip_bits(uint64_t stream, uint64_t threshold, BitFrame& frame) {
   if (threshold == 0) return 0;
   int flipped = 0;
   for (int w = 0; w < frame.word_count(); ++w) {
-    // Each of the 64 lanes compares its own uniform U with p, one binary digit at
-    // a time from the most significant; a lane is decided at its first digit that
-    // differs from p's. Exact for p as a 64-bit fraction, and about 8 draws per
-    // word for any p. Draw k of word w is always number w*64+k of this copy's
-    // stream, so a bit's fate depends only on the key and its position.
-    uint64_t flips = 0;
-    uint64_t undecided = ~0ULL;
-    for (int digit = 0; digit < 64 && undecided; ++digit) {
-      const uint64_t u = draw(stream, static_cast<uint64_t>(w) * 64 + digit);
-      if ((threshold >> (63 - digit)) & 1U) {
-        flips |= undecided & ~u;  // U's digit 0 < p's digit 1: U < p
-        undecided &= u;
-      } else {
-        undecided &= ~u;  // U's digit 1 > p's digit 0: U > p
-      }
-    }
+    uint64_t flips = pick_bits(stream, threshold, w);
     flips &= frame.word_mask(w);
     frame.set_word(w, frame.word(w) ^ flips);
     flipped += __builtin_popcountll(flips);
@@ -58,13 +65,15 @@ void check_p(const char* model, double p) {
 
 }  // namespace
 
-const char* const kChannelModelNames[3] = {"bsc", "gilbert_elliott", "fading"};
+const char* const kChannelModelNames[4] = {"bsc", "gilbert_elliott", "fading", "erasure"};
 
 std::unique_ptr<ChannelModel> make_channel(const ChannelSpec& spec) {
   if (spec.model == "bsc") return std::make_unique<BinarySymmetricChannel>(spec.p);
   if (spec.model == "gilbert_elliott") return std::make_unique<GilbertElliottChannel>(spec.p, spec.burst);
   if (spec.model == "fading") return std::make_unique<FadingChannel>(spec.p, spec.depth, spec.period);
-  throw std::invalid_argument("model: unknown channel model '" + spec.model + "' (expected bsc, gilbert_elliott or fading)");
+  if (spec.model == "erasure") return std::make_unique<BitErasureChannel>(spec.p);
+  throw std::invalid_argument("model: unknown channel model '" + spec.model +
+                              "' (expected bsc, gilbert_elliott, fading or erasure)");
 }
 
 BinarySymmetricChannel::BinarySymmetricChannel(double p) : p_(p) {
@@ -72,7 +81,7 @@ BinarySymmetricChannel::BinarySymmetricChannel(double p) : p_(p) {
   threshold_ = bsc_threshold(p);
 }
 
-int BinarySymmetricChannel::apply(const NoiseKey& key, BitFrame& frame) const {
+int BinarySymmetricChannel::corrupt(const NoiseKey& key, BitFrame& frame, BitFrame*) const {
   return flip_bits(key.hash(), threshold_, frame);
 }
 
@@ -90,7 +99,7 @@ GilbertElliottChannel::GilbertElliottChannel(double p, double burst) : p_(p), bu
   to_bad_ = fraction64(std::min(to_bad, 1.0));
 }
 
-int GilbertElliottChannel::apply(const NoiseKey& key, BitFrame& frame) const {
+int GilbertElliottChannel::corrupt(const NoiseKey& key, BitFrame& frame, BitFrame*) const {
   if (bad_share_ == 0) return 0;
   const uint64_t stream = key.hash();
   bool bad = draw(stream, 0) < bad_share_;
@@ -125,7 +134,7 @@ double FadingChannel::p_at(uint64_t seed, uint64_t episode, uint64_t step) const
   return std::clamp(p_ + depth_ * std::sin(2 * M_PI * t), 0.0, 0.5);
 }
 
-int FadingChannel::apply(const NoiseKey& key, BitFrame& frame) const {
+int FadingChannel::corrupt(const NoiseKey& key, BitFrame& frame, BitFrame*) const {
   return flip_bits(key.hash(), bsc_threshold(p_at(key.seed, key.episode, key.step)), frame);
 }
 
@@ -138,6 +147,32 @@ std::string FadingChannel::describe() const {
 std::string BinarySymmetricChannel::describe() const {
   std::ostringstream s;
   s << "bsc(p=" << p_ << ")";
+  return s.str();
+}
+
+BitErasureChannel::BitErasureChannel(double p) : p_(p) {
+  check_p("erasure", p);
+  threshold_ = bsc_threshold(p);
+}
+
+int BitErasureChannel::corrupt(const NoiseKey& key, BitFrame& frame, BitFrame* erased) const {
+  if (threshold_ == 0) return 0;
+  const uint64_t stream = key.hash();
+  int lost = 0;
+  for (int w = 0; w < frame.word_count(); ++w) {
+    const uint64_t gone = pick_bits(stream, threshold_, w) & frame.word_mask(w);
+    // The value a lost bit carries: 0 when the receiver is told, a coin otherwise.
+    const uint64_t value = erased ? 0 : draw(hash_combine(stream, 0x636F696EULL), static_cast<uint64_t>(w));
+    frame.set_word(w, (frame.word(w) & ~gone) | (value & gone));
+    if (erased) erased->set_word(w, gone);
+    lost += __builtin_popcountll(gone);
+  }
+  return lost;
+}
+
+std::string BitErasureChannel::describe() const {
+  std::ostringstream s;
+  s << "erasure(p=" << p_ << ")";
   return s.str();
 }
 

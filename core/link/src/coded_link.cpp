@@ -38,13 +38,14 @@ void CodedLink::spread(const BitFrame& coded, int copies, BitFrame* out) {
   }
 }
 
-void CodedLink::gather(const BitFrame* blocks, int copies, int* soft) const {
+void CodedLink::gather(const BitFrame* blocks, const BitFrame* erased, int copies, int* soft) const {
   const Spreader& s = spreader(copies);
   for (int c = 0; c < copies; ++c) {
     if (blocks[c].size() != block_bits_)
       throw std::invalid_argument("coded link: block of " + std::to_string(blocks[c].size()) + " bits, expected " +
                                   std::to_string(block_bits_));
-    for (int i = 0; i < block_bits_; ++i) soft[s.source(c * block_bits_ + i)] += blocks[c].bit(i) ? 1 : -1;
+    for (int i = 0; i < block_bits_; ++i)
+      if (!erased || !erased[c].bit(i)) soft[s.source(c * block_bits_ + i)] += blocks[c].bit(i) ? 1 : -1;
   }
 }
 

@@ -48,4 +48,21 @@ void majority_vote(const BitFrame* copies, int count, BitFrame& out) {
   }
 }
 
+void majority_vote(const BitFrame* copies, const BitFrame* erased, int count, BitFrame& out) {
+  majority_vote(copies, count, out);  // checks the shapes
+  for (int c = 0; c < count; ++c)
+    if (erased[c].size() != copies[0].size())
+      throw std::invalid_argument("majority_vote: erasure mask " + std::to_string(c) + " has " +
+                                  std::to_string(erased[c].size()) + " bits, the copies " + std::to_string(copies[0].size()));
+  for (int i = 0; i < out.size(); ++i) {
+    int ones = 0, kept = 0;
+    for (int c = 0; c < count; ++c) {
+      if (erased[c].bit(i)) continue;
+      ++kept;
+      ones += copies[c].bit(i) ? 1 : 0;
+    }
+    if ((2 * ones > kept) != out.bit(i)) out.flip(i);
+  }
+}
+
 }  // namespace gs

@@ -17,8 +17,8 @@ void Scout::begin_episode(uint64_t episode) {
   feedback_ = {};
 }
 
-void Scout::receive(const BitFrame* copies, int count) {
-  last_passed_ = receiver_->receive(copies, count);
+void Scout::receive(const BitFrame* copies, int count, const BitFrame* erased) {
+  last_passed_ = receiver_->receive(copies, erased, count);
   ++counters_.frames;
   counters_.failures += last_passed_ ? 0 : 1;
   feedback_ = {copies_->on_voted(last_passed_), receiver_->locked()};

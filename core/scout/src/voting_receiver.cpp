@@ -12,8 +12,9 @@ void VotingReceiver::begin_episode() {
   message_.fields.clear();
 }
 
-bool VotingReceiver::receive(const BitFrame* copies, int count) {
-  majority_vote(copies, count, voted_);
+bool VotingReceiver::receive(const BitFrame* copies, const BitFrame* erased, int count) {
+  if (erased) majority_vote(copies, erased, count, voted_);
+  else majority_vote(copies, count, voted_);
   decode_frame(link_.layout, voted_, message_);
   passed_ = message_.verdict != Verdict::Failed;
   return passed_;

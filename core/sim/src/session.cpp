@@ -15,6 +15,7 @@ Session::Session(const WorldSpec& spec, std::unique_ptr<Guide> guide, std::vecto
       channel_(std::move(channel)),
       seeds_(seeds),
       copies_(kMaxCopies),
+      erased_(kMaxCopies),
       actions_(static_cast<size_t>(spec.scouts)) {
   if (static_cast<int>(scouts_.size()) != spec.scouts)
     throw std::invalid_argument("Session: " + std::to_string(scouts_.size()) + " scouts for a world of " +
@@ -31,6 +32,7 @@ EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
   for (int t = 0; t < max_steps; ++t) {
     world_.observe(observation_);
     const int v = guide_->copies();
+    const bool erasing = channel_->erases();
     const BitFrame* sent = guide_->frames({observation_, reward, world_.items_in_play()});
     result.copies_sent += v;
     result.max_copies = std::max(result.max_copies, v);
@@ -40,10 +42,10 @@ EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
         copies_[static_cast<size_t>(c)] = sent[c];
         result.bits_flipped += channel_->apply(
             {seeds_.noise, episode, static_cast<uint64_t>(t), receiver, static_cast<uint32_t>(c)},
-            copies_[static_cast<size_t>(c)]);
+            copies_[static_cast<size_t>(c)], erasing ? &erased_[static_cast<size_t>(c)] : nullptr);
       }
       const ScoutCounters before = scouts_[i].counters();
-      scouts_[i].receive(copies_.data(), v);
+      scouts_[i].receive(copies_.data(), v, erasing ? erased_.data() : nullptr);
       result.frames += scouts_[i].counters().frames - before.frames;
       result.check_failures += scouts_[i].counters().failures - before.failures;
       result.losses += scouts_[i].counters().losses - before.losses;

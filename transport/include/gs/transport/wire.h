@@ -16,6 +16,7 @@ struct LinkFrame {
   uint8_t copies = 0;
   uint16_t bit_length = 0;
   std::vector<uint8_t> bits;  // copies * bit_length bits, MSB first, at most 8192 bytes
+  std::vector<uint8_t> erased;  // empty, or as `bits`: 1 marks a bit the channel erased
 };
 
 struct WorldState {

@@ -46,7 +46,7 @@ class BeliefReceiver final : public Receiver {
 
   void begin_episode() override;
   int frame_bits() const override { return link_.block_bits(); }
-  bool receive(const BitFrame* copies, int count) override;
+  bool receive(const BitFrame* copies, const BitFrame* erased, int count) override;
   void receive_erasure() override;
   bool locked() const override { return tracking_; }
   bool locked_now() const { return locked_now_; }  // locked on this step's frame

@@ -25,34 +25,44 @@ struct NoiseKey {
 class ChannelModel {
  public:
   virtual ~ChannelModel() = default;
-  // Corrupts `frame` in place; returns how many bits flipped.
-  virtual int apply(const NoiseKey& key, BitFrame& frame) const = 0;
+  // Corrupts `frame` in place; returns how many bits it flipped or erased. With
+  // `erased`, marks the erased bits there (a frame of the same size; all zero for a
+  // channel that only flips).
+  int apply(const NoiseKey& key, BitFrame& frame, BitFrame* erased = nullptr) const {
+    if (erased) erased->reset(frame.size());
+    return corrupt(key, frame, erased);
+  }
+  virtual bool erases() const { return false; }  // receivers must be told which bits
   virtual std::string describe() const = 0;  // e.g. "bsc(p=0.1)"
+
+ private:
+  virtual int corrupt(const NoiseKey& key, BitFrame& frame, BitFrame* erased) const = 0;
 };
 
 // What a channel is, as a config file, gsctl noise and the proxy name it. p is
 // always the mean flip probability, so one sweep over p compares models.
 struct ChannelSpec {
-  std::string model = "bsc";  // bsc, gilbert_elliott, fading
-  double p = 0.0;             // mean bit-flip probability, in [0, 0.5]
+  std::string model = "bsc";  // bsc, gilbert_elliott, fading, erasure
+  double p = 0.0;             // mean bit-flip probability (erasure: erasure probability), in [0, 0.5]
   double burst = 32;          // gilbert_elliott: mean length of a bad spell, in bits (>= 1)
   double depth = 0.1;         // fading: p swings between p - depth and p + depth (clipped to [0, 0.5])
   int period = 64;            // fading: steps per fade cycle (>= 1)
 };
-extern const char* const kChannelModelNames[3];
+extern const char* const kChannelModelNames[4];
 
 // Throws std::invalid_argument naming the parameter that is out of range.
+// For `erasure`, p is the probability that a bit is erased.
 std::unique_ptr<ChannelModel> make_channel(const ChannelSpec& spec);
 
 // Binary symmetric channel: every bit flips independently with probability p.
 class BinarySymmetricChannel final : public ChannelModel {
  public:
   explicit BinarySymmetricChannel(double p);  // throws std::invalid_argument outside [0, 0.5]
-  int apply(const NoiseKey& key, BitFrame& frame) const override;
   std::string describe() const override;
   double p() const { return p_; }
 
  private:
+  int corrupt(const NoiseKey& key, BitFrame& frame, BitFrame* erased) const override;
   double p_;
   uint64_t threshold_;  // p as a 64-bit binary fraction: a bit flips iff U < threshold
 };
@@ -65,10 +75,10 @@ class BinarySymmetricChannel final : public ChannelModel {
 class GilbertElliottChannel final : public ChannelModel {
  public:
   GilbertElliottChannel(double p, double burst);  // throws unless 0 <= p <= 0.5, burst >= 1, burst long enough for p
-  int apply(const NoiseKey& key, BitFrame& frame) const override;
   std::string describe() const override;
 
  private:
+  int corrupt(const NoiseKey& key, BitFrame& frame, BitFrame* erased) const override;
   double p_, burst_;
   uint64_t bad_share_, to_good_, to_bad_;  // probabilities as 64-bit fractions
 };
@@ -79,13 +89,28 @@ class GilbertElliottChannel final : public ChannelModel {
 class FadingChannel final : public ChannelModel {
  public:
   FadingChannel(double p, double depth, int period);
-  int apply(const NoiseKey& key, BitFrame& frame) const override;
   std::string describe() const override;
   double p_at(uint64_t seed, uint64_t episode, uint64_t step) const;
 
  private:
+  int corrupt(const NoiseKey& key, BitFrame& frame, BitFrame* erased) const override;
   double p_, depth_;
   int period_;
+};
+
+// Bit-erasure channel: every bit is lost with probability p, independently, and
+// the receiver knows which (the mask); a lost bit carries 0. Without a mask the
+// receiver cannot tell, and a lost bit is a coin flip instead.
+class BitErasureChannel final : public ChannelModel {
+ public:
+  explicit BitErasureChannel(double p);
+  bool erases() const override { return true; }
+  std::string describe() const override;
+
+ private:
+  int corrupt(const NoiseKey& key, BitFrame& frame, BitFrame* erased) const override;
+  double p_;
+  uint64_t threshold_;
 };
 
 }  // namespace gs

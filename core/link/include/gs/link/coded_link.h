@@ -28,8 +28,9 @@ class CodedLink {
   void codeword(const Fields& observation, int items_in_play, BitFrame& coded);
   // The codeword over `copies` blocks, out[0 .. copies).
   void spread(const BitFrame& coded, int copies, BitFrame* out);
-  // Adds the received blocks' votes to soft[0 .. coded_bits()).
-  void gather(const BitFrame* blocks, int copies, int* soft) const;
+  // Adds the received blocks' votes to soft[0 .. coded_bits()); an erased bit
+  // (erased[c], when given) votes neither way.
+  void gather(const BitFrame* blocks, const BitFrame* erased, int copies, int* soft) const;
 
  private:
   const Spreader& spreader(int copies) const;

@@ -11,4 +11,8 @@ constexpr int kMaxCopies = 63;
 // copies[0..count) must all have the same size; 1 <= count <= kMaxCopies.
 void majority_vote(const BitFrame* copies, int count, BitFrame& out);
 
+// The same over an erasure channel: erased[c] marks the bits copy c lost; a bit is
+// 1 when more than half of the copies that kept it have it 1 (0 when none did).
+void majority_vote(const BitFrame* copies, const BitFrame* erased, int count, BitFrame& out);
+
 }  // namespace gs

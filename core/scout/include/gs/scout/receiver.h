@@ -15,9 +15,9 @@ class Receiver {
   virtual void begin_episode() = 0;
   virtual int frame_bits() const = 0;  // bits per copy this receiver reads
 
-  // This step's copies. Returns whether the frame passed its check (true when
-  // nothing is checked).
-  virtual bool receive(const BitFrame* copies, int count) = 0;
+  // This step's copies, and which of their bits the channel erased (null: none).
+  // Returns whether the frame passed its check (true when nothing is checked).
+  virtual bool receive(const BitFrame* copies, const BitFrame* erased, int count) = 0;
   // This step's frame never came (the link is down).
   virtual void receive_erasure() = 0;
 

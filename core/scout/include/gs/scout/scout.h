@@ -36,15 +36,15 @@ class Scout {
 
   // A step in two halves, so that feedback can cross between them: take the
   // frame (or its absence), then decide.
-  void receive(const BitFrame* copies, int count);
+  void receive(const BitFrame* copies, int count, const BitFrame* erased = nullptr);
   void receive_erasure();
   const Feedback& feedback() const { return feedback_; }
   void on_peer_feedback(int scout, const Feedback& f);
   Action decide();
 
   // Both halves at once, where peers' feedback arrives between steps (processes).
-  Action act(const BitFrame* copies, int count) {
-    receive(copies, count);
+  Action act(const BitFrame* copies, int count, const BitFrame* erased = nullptr) {
+    receive(copies, count, erased);
     return decide();
   }
   Action act_on_erasure() {

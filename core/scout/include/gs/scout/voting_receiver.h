@@ -19,7 +19,7 @@ class VotingReceiver final : public Receiver {
 
   void begin_episode() override;
   int frame_bits() const override { return link_.layout.frame_bits(); }
-  bool receive(const BitFrame* copies, int count) override;
+  bool receive(const BitFrame* copies, const BitFrame* erased, int count) override;
   // Acts on what the recoverer makes of the last message, as on a failed frame.
   void receive_erasure() override;
   const Fields* observation() override;

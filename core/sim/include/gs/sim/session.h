@@ -53,6 +53,7 @@ class Session {
   SessionSeeds seeds_;
   Fields observation_;
   std::vector<BitFrame> copies_;
+  std::vector<BitFrame> erased_;  // which bits of each copy the channel erased (erasure channels)
   std::vector<Action> actions_;
 };
 
