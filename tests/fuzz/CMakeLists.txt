@@ -1,6 +1,6 @@
 # libFuzzer targets with ASan and UBSan, built by clang on their own (scripts/fuzz):
 # the frame decoder and the wire frame unpacker, the vote/check/recover path, the
-# YAML config loader. They compile the core's sources directly.
+# YAML config loader, the coded frame (gather, Viterbi, compact decode). They compile the core's sources directly.
 cmake_minimum_required(VERSION 3.22)
 project(guidescout_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -13,11 +13,14 @@ add_library(fuzz_core STATIC ${core_sources} ${root}/node/link_wire.cpp)
 target_include_directories(fuzz_core PUBLIC ${root}/core/base/include ${root}/core/link/include
                            ${root}/core/scout/include ${root}/core/config/include ${root}/core/agent/include
                            ${root}/transport/include ${root}/node)
-target_link_libraries(fuzz_core PUBLIC yaml-cpp Eigen3::Eigen)
+find_library(FEC_LIBRARY NAMES libfec.a fec REQUIRED)  # the convolutional code's Viterbi decoder
+find_path(FEC_INCLUDE_DIR fec.h REQUIRED)
+target_include_directories(fuzz_core PUBLIC ${FEC_INCLUDE_DIR})
+target_link_libraries(fuzz_core PUBLIC yaml-cpp Eigen3::Eigen ${FEC_LIBRARY})
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
 target_compile_options(fuzz_core PUBLIC ${sanitizers} -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_core PUBLIC -fsanitize=address,undefined)
-foreach(target frame_decoder vote_recover config_loader)
+foreach(target frame_decoder vote_recover config_loader coded_frame)
   add_executable(fuzz_${target} ${target}_fuzz.cpp)
   target_link_libraries(fuzz_${target} PRIVATE fuzz_core)
   target_compile_options(fuzz_${target} PRIVATE ${sanitizers} -fsanitize=fuzzer)

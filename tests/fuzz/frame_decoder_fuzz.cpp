@@ -31,8 +31,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   wire.copies = data[0];
   wire.bit_length = static_cast<uint16_t>(data[1] | (data[2] << 8));
   wire.bits.assign(data + 3 < data + size ? data + 3 : data + size, data + size);
-  std::vector<gs::BitFrame> copies;
+  std::vector<gs::BitFrame> copies, erased;
   (void)gs::unpack_copies(wire, layout.frame_bits(), copies);
   (void)gs::unpack_copies(wire, wire.bit_length, copies);
+  wire.erased.assign(wire.bits.rbegin(), wire.bits.rend());  // erasure marks of the right length
+  (void)gs::unpack_copies(wire, wire.bit_length, copies, &erased);
+  if (!wire.erased.empty()) wire.erased.pop_back();
+  (void)gs::unpack_copies(wire, wire.bit_length, copies, &erased);
   return 0;
 }
