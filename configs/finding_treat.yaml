@@ -26,10 +26,19 @@ link:
     enabled: true    # repair a message whose check failed before acting on it
     history: 20      # H: steps remembered for recall (>= 1)
     valid_weight: 3  # C: anchor weight of a message whose check passed (>= 1)
+  coded:             # mode belief: V blocks of the paper's frame size per step
+    cap: 10          # blocks while any scout syncs: the paper's whole budget, in [1, 10]
+    adapt: true      # while the team tracks, shrink V after calm frames and grow it back
+    floor: 1         # the fewest blocks while tracking, in [1, cap]
+    window: 8        # tracking frames judged together before V shrinks by one (>= 1)
+    interleave: true # spread neighbouring coded bits apart on the channel
+    beam: 32         # hypotheses a scout keeps while tracking (>= 1)
+    deviation: 0.05  # prior probability that a peer leaves its network's action, in (0, 1)
 
 channel:
-  model: bsc  # bsc: binary symmetric channel, every bit flips independently
-  p: 0.1      # bit-flip probability, in [0, 0.5]
+  model: bsc  # bsc (every bit flips independently), gilbert_elliott (burst: mean bad spell in bits),
+              # fading (depth, period: p drifts by +-depth over period steps), erasure (bits lost, marked)
+  p: 0.1      # the mean bit-flip probability (erasure: the erasure probability), in [0, 0.5]
 
 seeds:
   train: 1  # training episodes' worlds (unsigned 64-bit)

@@ -26,6 +26,14 @@ link:
     enabled: true
     history: 20
     valid_weight: 3
+  coded:  # mode belief: V blocks of the paper's frame size per step (docs/PROTOCOL.md)
+    cap: 10
+    adapt: true
+    floor: 1
+    window: 8
+    interleave: true
+    beam: 32
+    deviation: 0.05
 
 # The channel the link runs over (bsc: every bit flips with probability p).
 channel:
