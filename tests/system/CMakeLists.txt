@@ -4,31 +4,25 @@ set(gs_launch ${PROJECT_SOURCE_DIR}/launch/run)
 set(gs_bin ${PROJECT_BINARY_DIR}/bin)
 set(gs_programs gs-env-server gs-guide gs-channel-proxy gs-scout gs-eval gsctl)
 
-# The same episodes over DDS as in one process (gs-eval), for each vendor and mixed.
-foreach(dds_domain cyclonedds:71 fastdds:72 mixed:73)
-  string(REPLACE ":" ";" parts ${dds_domain})
-  list(GET parts 0 dds)
-  list(GET parts 1 domain)
-  add_test(NAME System.SameEpisodesAsOneProcess.${dds}
-           COMMAND ${gs_launch} --scenario finding_treat --mode crc --episodes 30 --p 0.2 --dds ${dds}
-                   --domain ${domain} --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_${dds}
-                   --timeout 90 --compare --fresh)
-  set_tests_properties(System.SameEpisodesAsOneProcess.${dds} PROPERTIES LABELS integration TIMEOUT 120
-                       PASS_REGULAR_EXPRESSION "same episodes as gs-eval in one process: yes")
-endforeach()
-
-# The belief-tracking scouts over DDS, at p = 0.4 where they sync over several frames
-# and exchange their locks before acting: still the same episodes as in one process.
-foreach(dds_domain cyclonedds:80 fastdds:81 mixed:82)
-  string(REPLACE ":" ";" parts ${dds_domain})
-  list(GET parts 0 dds)
-  list(GET parts 1 domain)
-  add_test(NAME System.BeliefScoutsGiveTheSameEpisodes.${dds}
-           COMMAND ${gs_launch} --scenario spread --mode belief --episodes 30 --p 0.4 --dds ${dds}
-                   --domain ${domain} --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_belief_${dds}
-                   --timeout 90 --compare --fresh)
-  set_tests_properties(System.BeliefScoutsGiveTheSameEpisodes.${dds} PROPERTIES LABELS integration TIMEOUT 120
-                       PASS_REGULAR_EXPRESSION "same episodes as gs-eval in one process: yes")
+# The same episodes over DDS as in one process (gs-eval), for each vendor and mixed:
+# the paper's method at p = 0.2, and the belief-tracking scouts at p = 0.4, where they
+# sync over several frames and exchange their locks before acting.
+foreach(run SameEpisodesAsOneProcess:finding_treat:crc:0.2:71 BeliefScoutsGiveTheSameEpisodes:spread:belief:0.4:80)
+  string(REPLACE ":" ";" parts ${run})
+  list(GET parts 0 name)
+  list(GET parts 1 scenario)
+  list(GET parts 2 mode)
+  list(GET parts 3 p)
+  list(GET parts 4 first_domain)
+  foreach(dds cyclonedds fastdds mixed)
+    add_test(NAME System.${name}.${dds}
+             COMMAND ${gs_launch} --scenario ${scenario} --mode ${mode} --episodes 30 --p ${p} --dds ${dds}
+                     --domain ${first_domain} --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_${mode}_${dds}
+                     --timeout 90 --compare --fresh)
+    set_tests_properties(System.${name}.${dds} PROPERTIES LABELS integration TIMEOUT 120
+                         PASS_REGULAR_EXPRESSION "same episodes as gs-eval in one process: yes")
+    math(EXPR first_domain "${first_domain} + 1")
+  endforeach()
 endforeach()
 
 # A short evaluation of the shipped Spread model through launch/run, noise-free.

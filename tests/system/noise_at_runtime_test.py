@@ -54,49 +54,33 @@ try:
     print(text)
     assert base and all(r["flipped"] == 0 and r["failed"] == 0 for r in base.values()), "bits flipped at p = 0"
 
-    noise(0.3)
-    time.sleep(2)
-    a, _ = stats()
-    time.sleep(1.5)
-    b, text = stats()
-    print(text)
-    for s in b:
-        bits = b[s]["bits"] - a[s]["bits"]
-        flipped = b[s]["flipped"] - a[s]["flipped"]
-        rate = flipped / bits
-        assert bits > 10000 and 0.27 < rate < 0.33, f"scout {s}: bit error rate {rate:.3f} over {bits} bits at p = 0.3"
-        voted, failed = b[s]["voted"] - a[s]["voted"], b[s]["failed"] - a[s]["failed"]
-        assert voted > 0 and failed > 0.5 * voted, f"scout {s}: {failed} of {voted} frames failed the CRC at p = 0.3"
-    log = open(os.path.join(run_dir, "channel_proxy.log")).read()
-    assert re.search(r"channel bsc\(p=0\.3\) in force from episode \d+ step \d+", log), "the proxy did not log the switch"
+    def switch(p, logged, low, high, *model):
+        """Switch the channel, check the proxy logged it, and return each scout's
+        counts over 1.5 s once it is in force, after checking the rate of changed bits."""
+        noise(p, *model)
+        time.sleep(2)
+        a, _ = stats()
+        time.sleep(1.5)
+        b, text = stats()
+        print(text)
+        delta = {}
+        for s in b:
+            delta[s] = {k: b[s][k] - a[s][k] for k in b[s]}
+            bits = delta[s]["bits"]
+            rate = delta[s]["flipped"] / bits
+            assert bits > 10000 and low < rate < high, f"scout {s}: {rate:.3f} of {bits} bits changed, {logged}"
+        log = open(os.path.join(run_dir, "channel_proxy.log")).read()
+        assert re.search(r"channel " + re.escape(logged) + r" in force from episode \d+ step \d+", log), \
+            f"the proxy did not log {logged}"
+        return delta
 
+    for s, d in switch(0.3, "bsc(p=0.3)", 0.27, 0.33).items():
+        assert d["voted"] > 0 and d["failed"] > 0.5 * d["voted"], \
+            f"scout {s}: {d['failed']} of {d['voted']} frames failed the CRC at p = 0.3"
     # Another model at runtime: Gilbert-Elliott bursts at a mean rate of 0.2.
-    noise(0.2, "--model", "gilbert_elliott", "--burst", "32")
-    time.sleep(2)
-    a, _ = stats()
-    time.sleep(1.5)
-    b, text = stats()
-    print(text)
-    for s in b:
-        bits = b[s]["bits"] - a[s]["bits"]
-        rate = (b[s]["flipped"] - a[s]["flipped"]) / bits
-        assert bits > 10000 and 0.15 < rate < 0.25, f"scout {s}: bit error rate {rate:.3f} over {bits} bits, bursts at 0.2"
-    log = open(os.path.join(run_dir, "channel_proxy.log")).read()
-    assert re.search(r"channel gilbert_elliott\(p=0\.2,burst=32\) in force", log), "the proxy did not log the burst channel"
-
+    switch(0.2, "gilbert_elliott(p=0.2,burst=32)", 0.15, 0.25, "--model", "gilbert_elliott", "--burst", "32")
     # Erasures: the proxy marks the bits it erases and the scouts vote around them.
-    noise(0.2, "--model", "erasure")
-    time.sleep(2)
-    a, _ = stats()
-    time.sleep(1.5)
-    b, text = stats()
-    print(text)
-    for s in b:
-        bits = b[s]["bits"] - a[s]["bits"]
-        rate = (b[s]["flipped"] - a[s]["flipped"]) / bits
-        assert bits > 10000 and 0.18 < rate < 0.22, f"scout {s}: erasure rate {rate:.3f} over {bits} bits at 0.2"
-    log = open(os.path.join(run_dir, "channel_proxy.log")).read()
-    assert re.search(r"channel erasure\(p=0\.2\) in force", log), "the proxy did not log the erasure channel"
+    switch(0.2, "erasure(p=0.2)", 0.18, 0.22, "--model", "erasure")
 
     noise(0)
     time.sleep(1.5)
