@@ -20,7 +20,7 @@ gs_core_library(link DEPS gs_base fec::fec SOURCES
   link/src/vote.cpp link/src/copy_policy.cpp link/src/channel.cpp
   link/src/compact.cpp link/src/convolutional.cpp link/src/spreader.cpp link/src/coded_link.cpp)
 gs_core_library(world DEPS gs_base SOURCES world/src/world.cpp)
-gs_core_library(scout DEPS gs_link SOURCES scout/src/recoverer.cpp scout/src/voting_receiver.cpp scout/src/scout.cpp)
+gs_core_library(scout DEPS gs_link SOURCES scout/src/recoverer.cpp scout/src/voting_receiver.cpp scout/src/coded_receiver.cpp scout/src/scout.cpp)
 gs_core_library(agent DEPS gs_scout Eigen3::Eigen SOURCES agent/src/tensor_file.cpp agent/src/q_network.cpp)
 # belief: a scout's model of the world (it runs a World of its own, built from bits).
 gs_core_library(belief DEPS gs_world gs_scout gs_agent SOURCES belief/src/belief_receiver.cpp)

@@ -53,7 +53,7 @@ int run(int argc, char** argv) {
                                              : std::vector<std::shared_ptr<const QNetwork>>{};
   Scout scout(index, make_receiver(o.mode, link, o.config.world, o.config.link, index, nets), link.copies->clone(),
               make_policy(o, index, nets));
-  const bool exchange = mode_is_coded(o.mode);
+  const bool exchange = mode_locks(o.mode);
   const int frame_bits = link.frame_bits();
 
   auto actions = dds->writer<wire::ScoutAction>(topics::kScoutAction, topics::data_qos());

@@ -30,12 +30,12 @@ EvalSpec spec_for(std::vector<EvalMode> modes, std::vector<double> ps, int episo
 
 TEST(Evaluation, GivesTheSameEpisodesWhateverTheThreadCount) {
   const Shipped m("finding_treat");
-  const auto spec1 = spec_for({EvalMode::Noised, EvalMode::Crc, EvalMode::Belief}, {0.1, 0.4}, 60, 1);
+  const auto spec1 = spec_for({EvalMode::Noised, EvalMode::Crc, EvalMode::Coded, EvalMode::Belief}, {0.1, 0.4}, 60, 1);
   auto spec3 = spec1;
   spec3.threads = 3;
   const auto a = evaluate(m.config.world, m.config.link, m.nets, spec1, [](const EvalProgress&) {});
   const auto b = evaluate(m.config.world, m.config.link, m.nets, spec3, [](const EvalProgress&) {});
-  ASSERT_EQ(a.size(), 6U);
+  ASSERT_EQ(a.size(), 8U);
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].episode_steps, b[i].episode_steps) << mode_name(a[i].mode) << " p " << a[i].p;
     EXPECT_EQ(a[i].check_failure_rate, b[i].check_failure_rate);
@@ -90,6 +90,18 @@ void expect_belief_meets_targets(const std::string& scenario) {
 
 TEST(Belief, FindingTreatNearNormUpToP04WithinThePapersBudget) { expect_belief_meets_targets("finding_treat"); }
 TEST(Belief, SpreadNearNormUpToP04WithinThePapersBudget) { expect_belief_meets_targets("spread"); }
+
+TEST(Coded, TheCodeAloneBeatsThePapersVotingWithinItsBudget) {
+  // Compact frames and the convolutional code, decoded frame by frame (no belief):
+  // at p = 0.3 the paper's voting collapses, the code stays near Norm.
+  const Shipped m("finding_treat");
+  const auto rows = evaluate(m.config.world, m.config.link, m.nets,
+                             spec_for({EvalMode::Norm, EvalMode::Crc, EvalMode::Coded}, {0.3}, 200, 2),
+                             [](const EvalProgress&) {});
+  EXPECT_LE(rows[2].mean_steps, 1.25 * rows[0].mean_steps);
+  EXPECT_LE(5 * rows[2].mean_steps, rows[1].mean_steps);
+  EXPECT_LE(rows[2].max_bits_per_step, paper_budget_bits(m.config.world));
+}
 
 TEST(Evaluation, ThePapersMethodNeverExceedsItsBudget) {
   const Shipped m("finding_treat");

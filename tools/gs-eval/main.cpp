@@ -22,7 +22,8 @@ constexpr const char* kUsage =
     "               [--max-steps N] [--seed N] [--threads N] [--no-escape] [--json FILE] [--plot FILE]\n"
     "  modes: norm (p = 0, no handling), noised (noise, no handling), crc and checksum (the\n"
     "  paper's handling with that check), random (uniform random actions), belief (compact\n"
-    "  frames, convolutional code, interleaving, the belief-tracking scout); or 'all' for the\n"
+    "  frames, convolutional code, interleaving, the belief-tracking scout), coded (the same\n"
+    "  frames decoded one at a time, the paper's V and recoverer); or 'all' for the\n"
     "  first four. The config names the scenario and the model (model:, default its folder).\n"
     "  --channel: bsc, gilbert_elliott, fading or erasure (default the config's channel.model, with its\n"
     "  burst, depth and period); p is the mean flip rate (erasure: the erasure rate).\n"
@@ -140,7 +141,7 @@ int run(int argc, char** argv) {
     }
     EvalMode m{};
     if (!parse_mode(name, m))
-      throw cli::UsageError("--mode: '" + name + "' is not a mode (norm, noised, crc, checksum, random, belief, all)");
+      throw cli::UsageError("--mode: '" + name + "' is not a mode (norm, noised, crc, checksum, random, belief, coded, all)");
     spec.modes.push_back(m);
   }
   for (const std::string& p : split(args.value_or("p", "0,0.001,0.01,0.1,0.2,0.3,0.4")))

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "gs/belief/belief_receiver.h"
+#include "gs/scout/coded_receiver.h"
 #include "gs/sim/session.h"
 
 namespace gs {
@@ -20,12 +21,13 @@ const char* mode_name(EvalMode m) {
     case EvalMode::Checksum: return "checksum";
     case EvalMode::Random: return "random";
     case EvalMode::Belief: return "belief";
+    case EvalMode::Coded: return "coded";
   }
   return "?";
 }
 
 bool parse_mode(const std::string& name, EvalMode& out) {
-  for (EvalMode m : {EvalMode::Norm, EvalMode::Noised, EvalMode::Crc, EvalMode::Checksum, EvalMode::Random, EvalMode::Belief})
+  for (EvalMode m : {EvalMode::Norm, EvalMode::Noised, EvalMode::Crc, EvalMode::Checksum, EvalMode::Random, EvalMode::Belief, EvalMode::Coded})
     if (name == mode_name(m)) {
       out = m;
       return true;
@@ -35,7 +37,7 @@ bool parse_mode(const std::string& name, EvalMode& out) {
 
 bool mode_needs_model(EvalMode m) { return m != EvalMode::Random; }
 
-bool mode_is_coded(EvalMode m) { return m == EvalMode::Belief; }
+bool mode_locks(EvalMode m) { return m == EvalMode::Belief; }
 
 ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& link, double p) {
   ModeLink out;
@@ -54,6 +56,11 @@ ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& li
     case EvalMode::Crc: handled(Check::Crc8); break;
     case EvalMode::Checksum: handled(Check::SumComplement); break;
     case EvalMode::Random: handled(link.check); break;
+    case EvalMode::Coded:  // the paper's adaptive V, counting blocks of the coded frame
+      handled(Check::Crc8);
+      out.coded = std::make_unique<CodedLink>(CompactLayout::of(world), FrameLayout{world.field_count(), Check::Crc8}.frame_bits(),
+                                              link.adaptive_params.cap, link.coded.interleave);
+      break;
     case EvalMode::Belief: {
       const CodedSpec& c = link.coded;
       out.scout = ScoutLink{FrameLayout{world.field_count(), Check::None}, false, recoverer};
@@ -84,6 +91,9 @@ std::unique_ptr<Receiver> make_receiver(EvalMode mode, const ModeLink& link, con
   if (mode == EvalMode::Belief)
     return std::make_unique<BeliefReceiver>(world, index, *link.coded, nets,
                                             BeliefParams{spec.coded.beam, spec.coded.deviation});
+  if (mode == EvalMode::Coded)
+    return std::make_unique<CodedReceiver>(world, index, *link.coded,
+                                           RecovererParams{spec.recoverer.history, spec.recoverer.valid_weight});
   return std::make_unique<VotingReceiver>(world, index, link.scout);
 }
 

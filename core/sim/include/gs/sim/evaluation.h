@@ -25,12 +25,13 @@ enum class EvalMode : uint8_t {
   Checksum,  // the same with the sum-complement checksum
   Random,    // uniform random actions: a baseline
   Belief,    // compact frames, convolutional code, interleaving, the belief-tracking scout
+  Coded,     // the same coded frames decoded one at a time, the paper's recoverer on failures
 };
 const char* mode_name(EvalMode m);  // "norm", "noised", "crc", "checksum", "random"
 bool parse_mode(const std::string& name, EvalMode& out);
 bool mode_needs_model(EvalMode m);
 
-bool mode_is_coded(EvalMode m);  // sends coded frames (coded_link.h), not the paper's
+bool mode_locks(EvalMode m);  // scouts exchange locks before acting (belief)
 
 // The link a mode runs: its frame layout, copy policy and recovery.
 struct ModeLink {
