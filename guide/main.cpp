@@ -56,6 +56,7 @@ int run(int argc, char** argv) {
 
   std::optional<Step> last_sent;           // the frame whose adjust signals we await
   std::set<uint16_t> adjusted;             // the scouts whose signal for it has come
+  std::set<uint16_t> silent;               // scouts that missed a signal: not waited for until heard again
   node::DropLog drops;
   std::optional<wire::WorldState> pending;  // a state waiting for those signals
   Clock::time_point pending_since;
@@ -63,8 +64,10 @@ int run(int argc, char** argv) {
   Fields fields;
   long frames_sent = 0;
 
-  // A state must be the one after the last frame sent (the env server's lockstep),
-  // with a coordinate on the grid in every field.
+  // A state must come after the last frame sent: the next step, a later step of the
+  // same episode (the env server moved on while frames were lost and the scouts acted
+  // on erasures), or the next episode's start; with a coordinate on the grid in
+  // every field.
   auto check_state = [&](const wire::WorldState& s) -> std::string {
     if (static_cast<int>(s.fields.size()) != o.config.world.field_count())
       return "fields: " + std::to_string(s.fields.size()) + " values, expected " +
@@ -76,7 +79,7 @@ int run(int argc, char** argv) {
       if (s.fields[i] >= o.config.world.grid)
         return "fields: [" + std::to_string(i) + "] = " + std::to_string(s.fields[i]) + ", off the grid";
     // With nothing sent yet (a fresh start, or a restart mid-run) any state will do.
-    const bool next = !last_sent || (s.episode == last_sent->episode && s.step == last_sent->step + 1) ||
+    const bool next = !last_sent || (s.episode == last_sent->episode && s.step > last_sent->step) ||
                       (s.episode == last_sent->episode + 1 && s.step == 0);
     if (!next)
       return "episode/step: " + std::to_string(s.episode) + "/" + std::to_string(s.step) + " does not follow " +
@@ -108,11 +111,18 @@ int run(int argc, char** argv) {
   };
   auto try_send = [&](bool timed_out) {
     if (!pending) return;
-    const int got = last_sent ? static_cast<int>(adjusted.size()) : scouts;
-    if (got < scouts && !timed_out) return;
-    if (got < scouts)
-      node::log("episode %u step %u: %d of %d copy-adjust signals after %lld ms; sending", pending->episode,
-                pending->step, got, scouts, static_cast<long long>(adjust_timeout.count()));
+    // Signals still due for the last frame from scouts not known to be silent; none
+    // when the env server has gone past it (those signals will never come).
+    const bool follows = last_sent && ((pending->episode == last_sent->episode && pending->step == last_sent->step + 1) ||
+                                       (pending->episode == last_sent->episode + 1 && pending->step == 0));
+    int awaited = 0;
+    for (uint16_t id = 1; id <= scouts; ++id) awaited += follows && !adjusted.count(id) && !silent.count(id) ? 1 : 0;
+    if (awaited > 0 && !timed_out) return;
+    if (timed_out && follows)
+      for (uint16_t id = 1; id <= scouts; ++id)
+        if (!adjusted.count(id) && silent.insert(id).second)
+          node::log("episode %u step %u: no copy-adjust signal from scout %u in %lld ms; not waiting for it until it "
+                    "signals again", pending->episode, pending->step, id, static_cast<long long>(adjust_timeout.count()));
     send(*pending);
     pending.reset();
   };
@@ -126,6 +136,7 @@ int run(int argc, char** argv) {
       if (const std::string bad = check_adjust(*a); !bad.empty()) return drops.drop(topics::kCopyAdjust, bad);
       guide.on_feedback(a->scout - 1, {a->copies, a->locked});
       adjusted.insert(a->scout);
+      silent.erase(a->scout);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
       if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) inbox.close();
     }

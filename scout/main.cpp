@@ -3,6 +3,7 @@
 // actions: it holds a gs::Scout, which cannot see the world by construction.
 #include <deque>
 #include <map>
+#include <set>
 #include <optional>
 
 #include "cli/main_guard.h"
@@ -90,6 +91,7 @@ int run(int argc, char** argv) {
   bool erasing = false;
   std::map<StepKey, std::map<uint16_t, Feedback>> peer_feedback;  // what peers said, by step and scout
   std::optional<StepKey> awaiting;  // the step taken in, whose decision waits for the peers
+  std::set<uint16_t> silent;        // peers that missed a step: not waited for until heard again
   auto awaiting_since = std::chrono::steady_clock::now();
   auto act_now = [&](StepKey at) {
     const Action a = scout.decide();
@@ -108,10 +110,16 @@ int run(int argc, char** argv) {
   auto try_decide = [&](bool timed_out) {
     if (!awaiting) return;
     auto& heard = peer_feedback[*awaiting];
-    if (static_cast<int>(heard.size()) < scouts - 1 && !timed_out) return;
-    if (static_cast<int>(heard.size()) < scouts - 1)
-      node::log("episode %u step %u: feedback of %zu of %d peers after %lld ms; acting", awaiting->first,
-                awaiting->second, heard.size(), scouts - 1, static_cast<long long>(peer_timeout.count()));
+    int awaited = 0;
+    for (uint16_t peer = 1; peer <= scouts; ++peer)
+      awaited += peer != id && !heard.count(peer) && !silent.count(peer) ? 1 : 0;
+    if (awaited > 0 && !timed_out) return;
+    if (timed_out)
+      for (uint16_t peer = 1; peer <= scouts; ++peer)
+        if (peer != id && !heard.count(peer) && silent.insert(peer).second)
+          node::log("episode %u step %u: no feedback from scout %u in %lld ms; acting on its last lock, not waiting "
+                    "for it until it is heard again", awaiting->first, awaiting->second, peer,
+                    static_cast<long long>(peer_timeout.count()));
     for (const auto& [peer, f] : heard) scout.on_peer_feedback(peer - 1, f);  // V comes in the frame header
     const StepKey at = *awaiting;
     awaiting.reset();
@@ -161,6 +169,7 @@ int run(int argc, char** argv) {
       if (a->scout < 1 || a->scout > scouts)
         return drops.drop(topics::kCopyAdjust, "scout: " + std::to_string(a->scout) + ", not 1 to " + std::to_string(scouts));
       const StepKey at{a->episode, a->step};
+      silent.erase(a->scout);  // heard, even if late: wait for it again from the next step
       const bool past = episode && (a->episode < *episode ||
                                     (a->episode == *episode && next_step &&
                                      a->step < (awaiting ? awaiting->second : *next_step)));

@@ -84,6 +84,9 @@ set_tests_properties(System.EightScoutsHoldLockstep PROPERTIES LABELS integratio
 add_test(NAME System.KilledProcessesComeBackAndTheRunGoesOn
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.py ${gs_bin} 69)
 set_tests_properties(System.KilledProcessesComeBackAndTheRunGoesOn PROPERTIES LABELS integration TIMEOUT 240)
+add_test(NAME System.KilledProcessesComeBackAndTheRunGoesOn.belief
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.py ${gs_bin} 83 belief 12000)
+set_tests_properties(System.KilledProcessesComeBackAndTheRunGoesOn.belief PROPERTIES LABELS integration TIMEOUT 240)
 
 # DDS Security, each vendor: unauthenticated and foreign-CA participants get nothing in,
 # payloads are encrypted on the wire; without --secure both fail, as they should.

@@ -5,9 +5,11 @@ is gone the env server says it is missing and from which step, and its actions a
 STAY (and counted) until it is back. While the proxy or the guide is gone no frame
 comes: the scouts take the frames as lost after 1.5 s and act on their recoverer,
 so the lockstep goes on, and when frames come again they act on them. The run
-finishes every episode.
+finishes every episode. In mode belief the living scouts stop waiting for a dead
+peer's lock after one timeout, the restarted one syncs anew, and the team's mean
+stays near Norm.
 
-usage: restart_test.py BIN_DIR DOMAIN
+usage: restart_test.py BIN_DIR DOMAIN [MODE [EPISODES]]
 """
 import json
 import os
@@ -20,9 +22,10 @@ import time
 from harness import start_run
 
 bin_dir, domain = sys.argv[1], sys.argv[2]
+mode = sys.argv[3] if len(sys.argv) > 3 else "crc"
+episodes = int(sys.argv[4]) if len(sys.argv) > 4 else 30000
 run_dir = tempfile.mkdtemp(prefix="gs-restart-")
-episodes = 30000
-run = start_run(["--episodes", episodes, "--p", "0.1", "--mode", "crc", "--dds", "cyclonedds", "--domain", domain,
+run = start_run(["--episodes", episodes, "--p", "0.1", "--mode", mode, "--dds", "cyclonedds", "--domain", domain,
                  "--run-dir", run_dir, "--bin-dir", bin_dir, "--restart", "--restart-delay", "3", "--timeout", "150"])
 lines = []
 pids = {}
@@ -79,4 +82,6 @@ assert run.returncode == 0, "the run did not finish"
 results = json.load(open(os.path.join(run_dir, "results.json")))
 assert results["episodes"] == episodes
 assert results["missed_actions"] > 0, "the outages cost no action?"
+if mode == "belief":  # Norm is 3.64; a few outage episodes must not drag the team down
+    assert results["mean_steps"] < 4.5, f"mean {results['mean_steps']} steps after the restarts"
 print("restarts: OK,", results["missed_actions"], "actions became STAY during the outages")
