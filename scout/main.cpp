@@ -63,12 +63,23 @@ int run(int argc, char** argv) {
   auto stats = dds->writer<wire::ScoutStats>(topics::kScoutStats, topics::stats_qos());
   auto frames = inbox.subscribe<wire::LinkFrame>(*dds, topics::link_rx(id), topics::data_qos());
   auto controls = inbox.subscribe<wire::EpisodeControl>(*dds, topics::kEpisodeControl, topics::control_qos());
-  std::unique_ptr<transport::Subscription> peers;  // the other scouts' feedback (coded modes)
-  if (exchange) peers = inbox.subscribe<wire::CopyAdjust>(*dds, topics::kCopyAdjust, topics::data_qos());
+  // Belief: this scout's feedback to its peers, and theirs, on per-scout topics.
+  std::optional<transport::Writer<wire::CopyAdjust>> feedback_out;
+  std::vector<std::unique_ptr<transport::Subscription>> peers;
+  if (exchange) {
+    feedback_out.emplace(dds->writer<wire::CopyAdjust>(topics::link_feedback(id), topics::data_qos()));
+    for (int peer = 1; peer <= scouts; ++peer)
+      if (peer != id) peers.push_back(inbox.subscribe<wire::CopyAdjust>(*dds, topics::link_feedback(peer), topics::data_qos()));
+  }
+  auto peers_matched = [&] {
+    for (const auto& p : peers)
+      if (p->matched() < 1) return false;
+    return !feedback_out || feedback_out->matched() >= scouts - 1;
+  };
   const bool matched = node::wait_until(
       [&] {
         return actions.matched() >= 1 && adjusts.matched() >= 1 && frames->matched() >= 1 && controls->matched() >= 1 &&
-               (!peers || peers->matched() >= scouts);  // every scout's writer, its own included
+               peers_matched();
       },
       [&] {
         return "env server " + std::to_string(actions.matched()) + "/1, guide " + std::to_string(adjusts.matched()) +
@@ -102,7 +113,10 @@ int run(int argc, char** argv) {
   // The step's feedback is out; act now, or once every peer's is in (or late).
   auto after_receive = [&](uint32_t ep, uint32_t step) {
     const Feedback& f = scout.feedback();
-    adjusts.write({ep, step, static_cast<uint16_t>(id), scout.last_passed(), static_cast<uint8_t>(f.copies), f.locked});
+    const wire::CopyAdjust signal{ep, step, static_cast<uint16_t>(id), scout.last_passed(),
+                                  static_cast<uint8_t>(f.copies), f.locked};
+    adjusts.write(signal);
+    if (feedback_out) feedback_out->write(signal);
     if (!exchange) return act_now({ep, step});
     awaiting = StepKey{ep, step};
     awaiting_since = std::chrono::steady_clock::now();
@@ -165,18 +179,19 @@ int run(int argc, char** argv) {
       }
       act_on(*f);
     } else if (auto* a = std::get_if<wire::CopyAdjust>(&event)) {
-      if (a->scout == id) return;  // our own, back from the topic
-      if (a->scout < 1 || a->scout > scouts)
-        return drops.drop(topics::kCopyAdjust, "scout: " + std::to_string(a->scout) + ", not 1 to " + std::to_string(scouts));
+      const std::string topic = "gs/link/feedback/*";
+      if (a->scout < 1 || a->scout > scouts || a->scout == id)
+        return drops.drop(topic, "scout: " + std::to_string(a->scout) + ", not a peer (1 to " + std::to_string(scouts) +
+                                     ", not " + std::to_string(id) + ")");
       const StepKey at{a->episode, a->step};
       silent.erase(a->scout);  // heard, even if late: wait for it again from the next step
       const bool past = episode && (a->episode < *episode ||
                                     (a->episode == *episode && next_step &&
                                      a->step < (awaiting ? awaiting->second : *next_step)));
       if (past)
-        return drops.drop(topics::kCopyAdjust, "episode/step: " + std::to_string(a->episode) + "/" + std::to_string(a->step) + " is past");
+        return drops.drop(topic, "episode/step: " + std::to_string(a->episode) + "/" + std::to_string(a->step) + " is past");
       if (peer_feedback.size() >= 256 && !peer_feedback.count(at))
-        return drops.drop(topics::kCopyAdjust, "episode/step: " + std::to_string(a->episode) + "/" + std::to_string(a->step) + " is too far ahead");
+        return drops.drop(topic, "episode/step: " + std::to_string(a->episode) + "/" + std::to_string(a->step) + " is too far ahead");
       peer_feedback[at][a->scout] = Feedback{0, a->locked};
       try_decide(false);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {

@@ -159,7 +159,7 @@ class PairTest : public testing::TestWithParam<Pair> {
 
 TEST_P(PairTest, EveryTypeArrivesExactly) {
   open(0);
-  wire::LinkFrame frame{0xA1B2C3D4u, 0x0BADF00Du, 0, 0, 5, 3200, pattern(2000, 7)};
+  wire::LinkFrame frame{0xA1B2C3D4u, 0x0BADF00Du, 0, 0, 5, 3200, pattern(2000, 7), {}};
   wire::LinkFrame full{7, 8, 2, 3, 10, 6553, pattern(wire::kMaxFrameBytes, 99), pattern(wire::kMaxFrameBytes, 5)};
   wire::WorldState state{41, 42, -123456, 2, pattern(wire::kMaxFields, 3)};
   wire::ScoutAction action{43, 44, 65535, 4};

@@ -15,6 +15,10 @@ inline std::string link_rx(int scout_id) { return "gs/link/rx/" + std::to_string
 inline const std::string kWorldState = "gs/world/state";
 inline const std::string kScoutAction = "gs/scout/action";
 inline const std::string kCopyAdjust = "gs/link/copy_adjust";
+// A belief scout's feedback to its peers, one topic per scout: no process reads a
+// topic it writes, so no write delivers locally into a reader that another DDS
+// thread is delivering to (a lock-order inversion under the inbox's lock).
+inline std::string link_feedback(int scout_id) { return "gs/link/feedback/" + std::to_string(scout_id); }
 // Control: episodes and readiness (late joiners see them), the channel, statistics.
 inline const std::string kEpisodeControl = "gs/episode/control";
 inline const std::string kChannelControl = "gs/channel/control";
