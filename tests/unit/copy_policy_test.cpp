@@ -97,5 +97,56 @@ TEST(FixedCopies, NeverChanges) {
   EXPECT_EQ(p.copies(), 1);
 }
 
+AdaptiveCopiesParams tracking_params() {
+  AdaptiveCopiesParams p;
+  p.start = p.cap = 10;
+  p.step = 1;
+  p.lower_at = 0.1;
+  p.window = 4;
+  p.floor = 1;
+  return p;
+}
+
+TEST(LockedCopies, SendsTheCapUntilTheWholeTeamIsLocked) {
+  LockedCopies v(2, tracking_params());
+  EXPECT_EQ(v.copies(), 10);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(v.on_voted(true), 0);  // syncing frames never adapt V
+  v.on_lock(0, true);
+  EXPECT_EQ(v.copies(), 10);
+  v.on_lock(1, true);
+  EXPECT_EQ(v.copies(), 10);  // locked: the tracking V, which starts at the cap
+}
+
+TEST(LockedCopies, ShrinksOnCalmTrackingAndSyncsAgainAtTheCap) {
+  LockedCopies v(2, tracking_params());
+  v.on_lock(0, true);
+  v.on_lock(1, true);
+  int last = 0;
+  for (int i = 0; i < 4; ++i) last = v.on_voted(true);
+  EXPECT_EQ(last, 9);  // a calm window of 4: one block less, broadcast
+  EXPECT_EQ(v.copies(), 9);
+  v.on_lock(1, false);  // scout 2 lost its lock: the team syncs at the cap
+  EXPECT_EQ(v.copies(), 10);
+  v.on_lock(1, true);
+  EXPECT_EQ(v.copies(), 9);  // and tracks on where it was
+  v.begin_episode();          // a new episode syncs at the cap; the tracking V persists
+  EXPECT_EQ(v.copies(), 10);
+  v.on_lock(0, true);
+  v.on_lock(1, true);
+  EXPECT_EQ(v.copies(), 9);
+}
+
+TEST(LockedCopies, GrowsBackWhenTrackingFramesGoUnexplained) {
+  LockedCopies v(1, tracking_params());
+  v.on_lock(0, true);
+  for (int i = 0; i < 16; ++i) v.on_voted(true);
+  EXPECT_EQ(v.copies(), 6);
+  int grown = 0;
+  for (int i = 0; i < 3; ++i) grown = v.on_voted(false);  // 3 of 3 fail: past the threshold
+  EXPECT_EQ(grown, 7);
+  v.on_adjust(4);  // a peer's broadcast
+  EXPECT_EQ(v.copies(), 4);
+}
+
 }  // namespace
 }  // namespace gs

@@ -1,0 +1,110 @@
+#include "gs/link/coded_link.h"
+
+#include <gtest/gtest.h>
+
+#include "gs/scout/coded_receiver.h"
+
+#include <vector>
+
+namespace gs {
+namespace {
+
+const CompactLayout kFindingTreat = CompactLayout::of(WorldSpec::finding_treat());
+const Fields kState{0, 1, 2, 3, 4, 4, 1, 0, 3, 3};
+
+// Votes from a clean reception of `copies` blocks, decoded back to the state.
+bool round_trip(int copies, const std::vector<BitFrame>* erased = nullptr) {
+  CodedLink link(kFindingTreat, 96, 10);
+  BitFrame coded, message;
+  link.codeword(kState, 2, coded);
+  std::vector<BitFrame> blocks(static_cast<size_t>(copies));
+  link.spread(coded, copies, blocks.data());
+  std::vector<int> soft(static_cast<size_t>(link.coded_bits()), 0);
+  link.gather(blocks.data(), erased ? erased->data() : nullptr, copies, soft.data());
+  ViterbiDecoder decoder(kFindingTreat.frame_bits());
+  decoder.decode(soft.data(), message);
+  CompactState state;
+  return decode_compact(kFindingTreat, message, state) && state.fields == kState && state.items_in_play == 2;
+}
+
+TEST(CodedLink, FindingTreatsCodewordIs330BitsIn96BitBlocks) {
+  CodedLink link(kFindingTreat, 96, 10);
+  EXPECT_EQ(link.coded_bits(), 330);
+  BitFrame coded;
+  link.codeword(kState, 2, coded);
+  std::vector<BitFrame> blocks(10);
+  link.spread(coded, 10, blocks.data());
+  for (const auto& b : blocks) EXPECT_EQ(b.size(), 96);
+}
+
+TEST(CodedLink, EveryBlockCountFromOneToTenDecodesACleanFrame) {
+  // One block (96 of 330 coded bits: punctured at rate 41/96) still carries the state.
+  for (int v = 1; v <= 10; ++v) EXPECT_TRUE(round_trip(v)) << v << " blocks";
+}
+
+TEST(CodedLink, ErasedBitsGiveNoVote) {
+  // Half of every block erased, and the erased bits inverted: ignored, they cannot hurt.
+  CodedLink link(kFindingTreat, 96, 10);
+  BitFrame coded;
+  link.codeword(kState, 2, coded);
+  std::vector<BitFrame> blocks(10), erased(10);
+  link.spread(coded, 10, blocks.data());
+  for (int c = 0; c < 10; ++c) {
+    erased[static_cast<size_t>(c)].reset(96);
+    for (int i = c % 2; i < 96; i += 2) {
+      erased[static_cast<size_t>(c)].flip(i);
+      blocks[static_cast<size_t>(c)].flip(i);
+    }
+  }
+  std::vector<int> with_marks(330, 0), without(330, 0);
+  link.gather(blocks.data(), erased.data(), 10, with_marks.data());
+  link.gather(blocks.data(), nullptr, 10, without.data());
+  int agree = 0, votes = 0;
+  for (int j = 0; j < 330; ++j) {
+    votes += std::abs(with_marks[static_cast<size_t>(j)]);
+    agree += (with_marks[static_cast<size_t>(j)] > 0) == coded.bit(j) && with_marks[static_cast<size_t>(j)] != 0 ? 1 : 0;
+  }
+  EXPECT_EQ(votes, 480);          // only the kept half voted
+  EXPECT_EQ(agree, 330);          // and each coded bit's votes all point the right way
+  EXPECT_NE(with_marks, without);  // read as bits, the inverted half would have voted against
+}
+
+TEST(CodedLink, RefusesBlocksOfTheWrongSizeOrCount) {
+  CodedLink link(kFindingTreat, 96, 10);
+  std::vector<BitFrame> blocks(11);
+  for (auto& b : blocks) b.reset(96);
+  std::vector<int> soft(330, 0);
+  EXPECT_THROW(link.gather(blocks.data(), nullptr, 11, soft.data()), std::invalid_argument);
+  blocks[0].reset(95);
+  EXPECT_THROW(link.gather(blocks.data(), nullptr, 1, soft.data()), std::invalid_argument);
+  EXPECT_THROW(CodedLink(kFindingTreat, 96, 11), std::invalid_argument);  // 1056 bits: past a frame
+}
+
+TEST(CodedReceiver, ActsOnAFrameThatDecodesAndRecoversOneThatDoesNot) {
+  const WorldSpec world = WorldSpec::finding_treat();
+  CodedLink link(kFindingTreat, 96, 10);
+  CodedReceiver rx(world, 0, link, RecovererParams{});
+  rx.begin_episode();
+  BitFrame coded;
+  link.codeword(kState, 2, coded);
+  std::vector<BitFrame> blocks(5);
+  link.spread(coded, 5, blocks.data());
+  EXPECT_TRUE(rx.receive(blocks.data(), nullptr, 5));
+  ASSERT_NE(rx.observation(), nullptr);
+  EXPECT_EQ(*rx.observation(), kState);
+  rx.acted(Action::Stay);
+  // Every bit inverted: the decode fails its CRC; the recoverer keeps the anchors
+  // (guide, treats) and replays this scout's own cell from the last good step.
+  for (auto& b : blocks)
+    for (int i = 0; i < 96; ++i) b.flip(i);
+  EXPECT_FALSE(rx.receive(blocks.data(), nullptr, 5));
+  const Fields* recovered = rx.observation();
+  ASSERT_NE(recovered, nullptr);
+  EXPECT_EQ((*recovered)[0], kState[0]);
+  EXPECT_EQ((*recovered)[1], kState[1]);
+  EXPECT_EQ((*recovered)[2], kState[2]);  // scout 1 stayed: still at (2, 3)
+  EXPECT_EQ((*recovered)[3], kState[3]);
+}
+
+}  // namespace
+}  // namespace gs
