@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "cli/main_guard.h"
+#include "gs/link/vote.h"
 #include "gs/scout/scout.h"
 #include "gs/sim/evaluation.h"
 #include "drop_log.h"
@@ -140,9 +141,13 @@ int run(int argc, char** argv) {
     peer_feedback.erase(peer_feedback.begin(), peer_feedback.upper_bound(at));
     act_now(at);
   };
+  // The coded link's frames are at most its cap of blocks.
+  const int max_copies = link.coded ? link.coded->max_copies() : kMaxCopies;
   auto act_on = [&](const wire::LinkFrame& f) {
     if (const std::string bad = unpack_copies(f, frame_bits, copies, &erased); !bad.empty())
       return drops.drop(rx_topic, bad);
+    if (f.copies > max_copies)
+      return drops.drop(rx_topic, "copies: " + std::to_string(f.copies) + " blocks, at most " + std::to_string(max_copies));
     // A frame for a step already acted on with its frame is stale. One for a step
     // acted on as lost is not: the env server may not have moved on (it was waiting
     // for another scout), so act on it, and the lockstep is whole again.

@@ -53,6 +53,9 @@ target_link_libraries(rogue_publisher PRIVATE gs_transport gs_cli gs_warnings)
 add_test(NAME System.RogueInputIsDroppedAndCounted
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rogue_input_test.py ${gs_bin} 77)
 set_tests_properties(System.RogueInputIsDroppedAndCounted PROPERTIES LABELS integration TIMEOUT 180)
+add_test(NAME System.RogueInputIsDroppedAndCounted.belief
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rogue_input_test.py ${gs_bin} 84 belief)
+set_tests_properties(System.RogueInputIsDroppedAndCounted.belief PROPERTIES LABELS integration TIMEOUT 180)
 
 # The env server killed mid-run; a new launch/run on the same run folder resumes
 # from its journal, neither redoing nor losing an episode.

@@ -3,7 +3,7 @@
 the system runs. Every process drops and counts them (topic and field in its log),
 nothing crashes or stalls, and the episodes are still exactly gs-eval's.
 
-usage: rogue_input_test.py BIN_DIR DOMAIN
+usage: rogue_input_test.py BIN_DIR DOMAIN [MODE]
 """
 import os
 import subprocess
@@ -14,10 +14,12 @@ import time
 from harness import ROOT, start_run
 
 bin_dir, domain = sys.argv[1], sys.argv[2]
+mode = sys.argv[3] if len(sys.argv) > 3 else "crc"
 env = dict(os.environ)
 env["CYCLONEDDS_URI"] = "file://" + os.path.join(ROOT, "launch", "dds", "cyclone_lo.xml")
 run_dir = tempfile.mkdtemp(prefix="gs-rogue-")
-system = start_run(["--episodes", "3000", "--p", "0.1", "--mode", "crc", "--dds", "cyclonedds", "--domain", domain,
+system = start_run(["--episodes", "3000", "--p", "0.1", "--mode", mode, "--dds",
+                    "cyclonedds", "--domain", domain,
                     "--run-dir", run_dir, "--bin-dir", bin_dir, "--timeout", "120", "--compare"])
 time.sleep(1)
 rogue = subprocess.run([os.path.join(bin_dir, "rogue_publisher"), "--dds", "cyclonedds", "--domain", domain,
@@ -34,7 +36,8 @@ expected = {
               "gs/link/copy_adjust: copies", "gs/link/copy_adjust: episode/step"],
     "channel_proxy": ["gs/link/tx: copies", "gs/link/tx: bit_length", "gs/channel/control: model",
                       "gs/channel/control: p"],
-    "scout1": ["gs/link/rx/1: bits", "gs/link/rx/1: copies", "gs/episode/control: kind"],
+    "scout1": ["gs/link/rx/1: bits", "gs/link/rx/1: copies", "gs/episode/control: kind"]
+    + (["gs/link/feedback/*: scout"] if mode == "belief" else []),
     "env_server": ["gs/scout/action: scout", "gs/scout/action: action"],
 }
 for process, kinds in expected.items():

@@ -46,6 +46,9 @@ int run(int argc, char** argv) {
   auto state = dds->writer<wire::WorldState>(topics::kWorldState, topics::data_qos());
   auto action = dds->writer<wire::ScoutAction>(topics::kScoutAction, topics::data_qos());
   auto adjust = dds->writer<wire::CopyAdjust>(topics::kCopyAdjust, topics::data_qos());
+  std::vector<transport::Writer<wire::CopyAdjust>> feedback;  // belief scouts' peer feedback
+  for (int id = 1; id <= scouts; ++id)
+    feedback.push_back(dds->writer<wire::CopyAdjust>(topics::link_feedback(id), topics::data_qos()));
   auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
   auto channel = dds->writer<wire::ChannelControl>(topics::kChannelControl, topics::channel_control_qos());
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
@@ -74,12 +77,13 @@ int run(int argc, char** argv) {
     adjust.write({0, 0, 0, true, 5});                              // no such scout
     adjust.write({0, 0, 1, true, 200});                            // absurd copies
     adjust.write({4000000000U, 3, 1, true, 0});                    // a frame never sent
+    for (auto& w : feedback) w.write({0, 0, 99, true, 0, true});   // no such scout
     wire::EpisodeControl c;
     c.kind = 77;  // no such kind
     control.write(c);
-    channel.write({i, "zzz", 0.1, 1});                             // no such channel model
-    channel.write({i + 1000000U, "bsc", 3.0, 1});                  // p outside [0, 0.5]
-    sent += 16 + 2 * scouts;
+    channel.write({i, "zzz", 0.1, 32, 0.1, 64, 1});                // no such channel model
+    channel.write({i + 1000000U, "bsc", 3.0, 32, 0.1, 64, 1});     // p outside [0, 0.5]
+    sent += 16 + 3 * scouts;
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
   std::printf("rogue: sent %ld malformed samples\n", sent);
