@@ -106,8 +106,10 @@ double evaluation_steps(EvalMode mode, double p, int episodes = 2000) {
   return rate;
 }
 
-// One Viterbi decode of FindingTreat's coded frame (41 bits, K = 15: 16,384 states).
-double viterbi_decodes() {
+// One decode of FindingTreat's coded frame (41 bits, K = 15: 16,384 states): with a
+// vote against the codeword (through libfec's trellis), or clean (the votes agree
+// with a codeword, which the decoder reads off without the trellis).
+double viterbi_decodes(bool clean) {
   const CompactLayout layout = CompactLayout::of(WorldSpec::finding_treat());
   CodedLink link(layout, 96, 10);
   BitFrame coded, message;
@@ -118,7 +120,7 @@ double viterbi_decodes() {
   return bench::rate([&](long n) {
     long ones = 0;
     for (long i = 0; i < n; ++i) {
-      soft[static_cast<size_t>(i % coded.size())] *= -1;  // a different input each time
+      if (!clean) soft[static_cast<size_t>(i % coded.size())] *= -1;  // a different input each time
       decoder.decode(soft.data(), message);
       ones += message.bit(0);
     }
@@ -147,8 +149,12 @@ int main(int argc, char** argv) {
                      65, "seed full evaluation step, noise handling on, p=0.1"});
   results.push_back({"gs-eval checksum mode, p=0.1, shipped model, 1 thread", "step",
                      evaluation_steps(EvalMode::Checksum, 0.1), 65, "seed full evaluation step, noise handling on, p=0.1"});
-  results.push_back({"Viterbi decode, K=15 r=1/6, 41-bit message (libfec)", "decode", viterbi_decodes(), 0,
+  results.push_back({"Viterbi decode through the trellis, K=15 r=1/6, 41 bits (libfec)", "decode",
+                     viterbi_decodes(false), 0, "no counterpart in the seed"});
+  results.push_back({"decode of a clean coded frame (votes agree with a codeword)", "decode", viterbi_decodes(true), 0,
                      "no counterpart in the seed"});
+  results.push_back({"gs-eval belief mode, p=0, shipped model, 1 thread", "step",
+                     evaluation_steps(EvalMode::Belief, 0, 300), 192, "seed full evaluation step, noise handling on, p=0"});
   results.push_back({"gs-eval belief mode, p=0.1, shipped model, 1 thread", "step",
                      evaluation_steps(EvalMode::Belief, 0.1, 300), 65, "seed full evaluation step, noise handling on, p=0.1"});
   results.push_back({"gs-eval belief mode, p=0.4, shipped model, 1 thread", "step",

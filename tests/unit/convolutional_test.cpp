@@ -88,5 +88,26 @@ TEST(ViterbiDecoder, RefusesAnAbsurdLength) {
   EXPECT_THROW(ViterbiDecoder(513), std::invalid_argument);
 }
 
+TEST(ViterbiDecoder, VotesThatAgreeWithACodewordGiveItsMessageWhateverAbstains) {
+  // Clean votes with abstentions (zero votes: ties, erasures, punctured bits) on any
+  // bit but the first of each step; and the same with one vote turned against the
+  // codeword, so the trellis, not the shortcut, must answer, and still right.
+  Rng rng(21);
+  ViterbiDecoder decoder(41);
+  for (int trial = 0; trial < 30; ++trial) {
+    const BitFrame message = random_message(rng, 41);
+    BitFrame coded, decoded;
+    ConvolutionalCode::encode(message, coded);
+    std::vector<int> soft = hard_votes(coded);
+    for (size_t i = 0; i < soft.size(); ++i)
+      if (i % 6 != 0 && rng.uniform(3) == 0) soft[i] = 0;
+    decoder.decode(soft.data(), decoded);
+    EXPECT_EQ(decoded, message) << trial;
+    soft[static_cast<size_t>(6 * rng.uniform(41))] *= -1;
+    decoder.decode(soft.data(), decoded);
+    EXPECT_EQ(decoded, message) << trial << " (one vote against)";
+  }
+}
+
 }  // namespace
 }  // namespace gs

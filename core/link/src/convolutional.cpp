@@ -1,6 +1,7 @@
 #include "gs/link/convolutional.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdlib>
 #include <mutex>
 #include <stdexcept>
@@ -57,7 +58,34 @@ ViterbiDecoder::ViterbiDecoder(int message_bits) : message_bits_(message_bits), 
 
 ViterbiDecoder::~ViterbiDecoder() { delete_viterbi615(fec_); }
 
+// The encoder run backwards on the first polynomial's outputs (its newest tap is 1,
+// so each output gives its input bit). When every coded bit's votes agree with the
+// codeword found (a zero vote abstains), that codeword reaches the largest
+// correlation any can, sum |soft|, so it is the maximum-likelihood answer the trellis
+// would give, found in microseconds instead of milliseconds.
+bool ViterbiDecoder::read_agreeing(const int* soft, BitFrame& message) const {
+  static_assert(kPolynomials[0] & 1, "the first polynomial must tap the newest bit");
+  const unsigned mask = (1U << ConvolutionalCode::kConstraint) - 1;
+  unsigned reg = 0;
+  message.clear();
+  for (int t = 0; t < message_bits_ + ConvolutionalCode::kConstraint - 1; ++t) {
+    const int* votes = soft + static_cast<ptrdiff_t>(t) * ConvolutionalCode::kRate;
+    if (votes[0] == 0) return false;
+    const unsigned older = (reg << 1) & mask;
+    const unsigned bit = (votes[0] > 0 ? 1U : 0U) ^ static_cast<unsigned>(parity_of(older & static_cast<unsigned>(kPolynomials[0])));
+    if (t >= message_bits_ && bit) return false;  // the tail is zeros
+    reg = older | bit;
+    for (int k = 1; k < ConvolutionalCode::kRate; ++k) {
+      const bool one = parity_of(reg & static_cast<unsigned>(kPolynomials[k])) != 0;
+      if (votes[k] != 0 && (votes[k] > 0) != one) return false;
+    }
+    if (t < message_bits_) message.append(bit, 1);
+  }
+  return true;
+}
+
 void ViterbiDecoder::decode(const int* soft, BitFrame& message) {
+  if (read_agreeing(soft, message)) return;
   // libfec takes 8-bit soft symbols, 0 a sure 0 and 255 a sure 1, and its branch
   // metric is linear in them: scaling the votes linearly keeps the decision
   // maximum-likelihood (up to rounding) however many frames were summed.

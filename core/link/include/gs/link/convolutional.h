@@ -33,6 +33,7 @@ class ViterbiDecoder {
   void decode(const int* soft, BitFrame& message);
 
  private:
+  bool read_agreeing(const int* soft, BitFrame& message) const;
   int message_bits_;
   void* fec_;
   std::vector<unsigned char> symbols_, decoded_;
