@@ -32,6 +32,7 @@ link:
     floor: 1         # the fewest blocks while tracking, in [1, cap]
     window: 8        # tracking frames judged together before V shrinks by one (>= 1)
     interleave: true # spread neighbouring coded bits apart on the channel
+    tracking_frames: true  # once every scout is locked, frames carry the scouts' cells only
     beam: 32         # hypotheses a scout keeps while tracking (>= 1)
     deviation: 0.05  # prior probability that a peer leaves its network's action, in (0, 1)
 

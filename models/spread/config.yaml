@@ -32,6 +32,7 @@ link:
     floor: 1
     window: 8
     interleave: true
+    tracking_frames: true
     beam: 32
     deviation: 0.05
 

@@ -18,14 +18,17 @@ const std::string kModels = std::string(GS_SOURCE_DIR) + "/models/";
 struct Team {
   WorldSpec spec;
   std::vector<std::shared_ptr<const QNetwork>> nets;
-  CodedLink link;
+  CodedLink link, tracking;
   explicit Team(const std::string& scenario)
       : spec(load_config(kModels + scenario + "/config.yaml").world),
         nets(load_model(kModels + scenario, spec.scouts)),
-        link(CompactLayout::of(spec), paper_budget_bits(spec) / 10, 10) {}
-  std::vector<std::unique_ptr<BeliefReceiver>> receivers() const {
+        link(CompactLayout::of(spec), paper_budget_bits(spec) / 10, 10),
+        tracking(CompactLayout::tracking(spec), paper_budget_bits(spec) / 10, 10) {}
+  std::vector<std::unique_ptr<BeliefReceiver>> receivers(bool tracking_frames = false) const {
     std::vector<std::unique_ptr<BeliefReceiver>> out;
-    for (int i = 0; i < spec.scouts; ++i) out.push_back(std::make_unique<BeliefReceiver>(spec, i, link, nets, BeliefParams{}));
+    for (int i = 0; i < spec.scouts; ++i)
+      out.push_back(std::make_unique<BeliefReceiver>(spec, i, link, tracking_frames ? &tracking : nullptr, nets,
+                                                     BeliefParams{}));
     return out;
   }
 };
@@ -34,11 +37,11 @@ struct Team {
 using Frame = std::vector<BitFrame>;
 constexpr int kBlocks = 10;
 
-Frame frame_of(CodedEncoder& encoder, const World& w) {
+Frame frame_of(CodedEncoder& encoder, const World& w, bool team_locked = false) {
   Fields obs;
   w.observe(obs);
   Frame out(kBlocks);
-  encoder.encode({obs, 0, w.items_in_play()}, kBlocks, out.data());
+  encoder.encode({obs, 0, w.items_in_play()}, kBlocks, team_locked, out.data());
   return out;
 }
 
@@ -62,7 +65,7 @@ TEST(BeliefReceiver, LocksOnOneCleanFrameAndHoldsUntilThePeerLocks) {
   auto rx = team.receivers();
   World world(team.spec);
   world.place({0, 0}, {{4, 4}, {2, 2}}, {{1, 3}, {3, 1}});
-  CodedEncoder encoder(team.link);
+  CodedEncoder encoder(team.link, nullptr);
   const Frame frame = frame_of(encoder, world);
   EXPECT_EQ(frame[0].size(), 96);
   rx[0]->begin_episode();
@@ -90,18 +93,22 @@ TEST(BeliefReceiver, NeverLocksOnFramesNoGuideSends) {
 // The filter's belief holds the true state on noisy runs: the team plays whole
 // episodes at p = 0.3 and 0.4 with the shipped networks, and at every tracked
 // step each scout's beam contains the world as it is.
-void play(const std::string& scenario, double p, int episodes, int& tracked, int& held, int& relocks) {
+// With tracking frames, the guide sends the scouts' cells only while every scout
+// is locked (as the guide's LockedCopies would hear it).
+void play(const std::string& scenario, double p, int episodes, bool tracking_frames, int& tracked, int& held,
+          int& relocks) {
   const Team team(scenario);
-  auto rx = team.receivers();
+  auto rx = team.receivers(tracking_frames);
   World world(team.spec);
-  CodedEncoder encoder(team.link);
+  CodedEncoder encoder(team.link, tracking_frames ? &team.tracking : nullptr);
   const BinarySymmetricChannel channel(p);
   std::vector<Action> actions(static_cast<size_t>(team.spec.scouts));
   for (int e = 0; e < episodes; ++e) {
     world.reset(episode_seed(SeedStream::Eval, 5, static_cast<uint64_t>(e)));
     for (auto& r : rx) r->begin_episode();
     for (int t = 0; t < 60 && !world.done(); ++t) {
-      const Frame sent = frame_of(encoder, world);
+      const bool team_locked = std::all_of(rx.begin(), rx.end(), [](const auto& r) { return r->locked(); });
+      const Frame sent = frame_of(encoder, world, team_locked);
       for (size_t i = 0; i < rx.size(); ++i) {
         Frame copy = sent;
         add_noise(channel, 9, static_cast<uint64_t>(e), static_cast<uint64_t>(t), static_cast<uint32_t>(i + 1), copy);
@@ -126,17 +133,19 @@ void play(const std::string& scenario, double p, int episodes, int& tracked, int
   }
 }
 
-TEST(BeliefReceiver, BeamHoldsTheTrueStateOnNoisyRuns) {
-  for (const char* scenario : {"finding_treat", "spread"}) {
-    int tracked = 0, held = 0, relocks = 0;
-    play(scenario, 0.3, 60, tracked, held, relocks);
-    EXPECT_GT(tracked, 100) << scenario;
-    EXPECT_EQ(held, tracked) << scenario << " p 0.3";
-    tracked = held = relocks = 0;
-    play(scenario, 0.4, 60, tracked, held, relocks);
-    EXPECT_GT(tracked, 100) << scenario;
-    EXPECT_GE(held, 0.97 * tracked) << scenario << " p 0.4, " << relocks << " relocks";
-  }
+TEST(BeliefReceiver, BeamHoldsTheTrueStateOnNoisyRunsWithFullOrTrackingFrames) {
+  for (const char* scenario : {"finding_treat", "spread"})
+    for (bool tracking_frames : {false, true}) {
+      int tracked = 0, held = 0, relocks = 0;
+      play(scenario, 0.3, 60, tracking_frames, tracked, held, relocks);
+      EXPECT_GT(tracked, 100) << scenario;
+      EXPECT_EQ(held, tracked) << scenario << " p 0.3, tracking frames " << tracking_frames;
+      tracked = held = relocks = 0;
+      play(scenario, 0.4, 60, tracking_frames, tracked, held, relocks);
+      EXPECT_GT(tracked, 100) << scenario;
+      EXPECT_GE(held, 0.97 * tracked) << scenario << " p 0.4, " << relocks << " relocks, tracking frames "
+                                      << tracking_frames;
+    }
 }
 
 TEST(BeliefReceiver, SumsFramesWhereOneCannotCarryTheState) {
@@ -145,7 +154,7 @@ TEST(BeliefReceiver, SumsFramesWhereOneCannotCarryTheState) {
   const Team team("finding_treat");
   auto rx = team.receivers();
   World world(team.spec);
-  CodedEncoder encoder(team.link);
+  CodedEncoder encoder(team.link, nullptr);
   const BinarySymmetricChannel channel(0.4);
   int multi = 0;
   for (int e = 0; e < 40; ++e) {
@@ -171,7 +180,7 @@ TEST(BeliefReceiver, ATrackItCannotExplainIsLostAndFoundAgain) {
   World world(team.spec), elsewhere(team.spec);
   world.place({0, 0}, {{4, 4}, {2, 2}}, {{1, 3}, {3, 1}});
   elsewhere.place({0, 1}, {{3, 4}, {2, 0}}, {{1, 2}, {4, 1}});
-  CodedEncoder encoder(team.link);
+  CodedEncoder encoder(team.link, nullptr);
   Frame frame = frame_of(encoder, world);
   rx[0]->begin_episode();
   rx[0]->receive(frame.data(), nullptr, kBlocks);

@@ -65,5 +65,18 @@ TEST(CompactFrame, RefusesFieldsOfTheWrongShape) {
   EXPECT_THROW(decode_compact(kFindingTreat, BitFrame::parse("0101"), out), std::invalid_argument);
 }
 
+TEST(CompactFrame, ATrackingFrameCarriesTheScoutsOnly) {
+  const CompactLayout tracking = CompactLayout::tracking(WorldSpec::finding_treat());
+  EXPECT_EQ(tracking.frame_bits(), 26);  // 2 scouts x 5 bits + CRC-16
+  const Fields obs{0, 1, 2, 3, 4, 4, 1, 0, 3, 3};
+  BitFrame frame;
+  encode_compact(tracking, obs, 2, frame);
+  EXPECT_EQ(frame.read(0, 5), 13U);
+  EXPECT_EQ(frame.read(5, 5), 24U);
+  CompactState back;
+  ASSERT_TRUE(decode_compact(tracking, frame, back));
+  EXPECT_EQ(back.fields, (Fields{0, 0, 2, 3, 4, 4, 0, 0, 0, 0}));
+}
+
 }  // namespace
 }  // namespace gs

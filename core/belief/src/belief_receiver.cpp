@@ -31,16 +31,16 @@ double log_sum_exp(double a, double b) {
 
 }  // namespace
 
-BeliefReceiver::BeliefReceiver(const WorldSpec& world, int index, const CodedLink& link,
+BeliefReceiver::BeliefReceiver(const WorldSpec& world, int index, const CodedLink& link, const CodedLink* tracking,
                                std::vector<std::shared_ptr<const QNetwork>> nets, const BeliefParams& params)
     : spec_(world),
       index_(index),
-      link_(link),
-      decoder_(link.layout().frame_bits()),
+      full_(link),
+      tracking_code_(tracking ? std::make_unique<Code>(*tracking) : nullptr),
       nets_(std::move(nets)),
       params_(params),
       peer_locked_(static_cast<size_t>(world.scouts), false),
-      frame_soft_(static_cast<size_t>(link.coded_bits()), 0),
+      frame_soft_(static_cast<size_t>(std::max(link.coded_bits(), tracking ? tracking->coded_bits() : 0)), 0),
       sum_soft_(static_cast<size_t>(link.coded_bits()), 0),
       actions_(static_cast<size_t>(world.scouts), Action::Stay) {
   if (static_cast<int>(nets_.size()) != world.scouts)
@@ -69,17 +69,17 @@ void BeliefReceiver::on_peer_lock(int scout, bool locked) {
   if (scout >= 0 && scout < spec_.scouts && scout != index_) peer_locked_[static_cast<size_t>(scout)] = locked;
 }
 
-int BeliefReceiver::correlation(const World& w, const std::vector<int>& soft) {
+int BeliefReceiver::correlation(Code& code, const World& w, const std::vector<int>& soft) {
   w.observe(fields_);
-  link_.codeword(fields_, w.items_in_play(), coded_);
+  code.link.codeword(fields_, w.items_in_play(), coded_);
   int corr = 0;
   for (int j = 0; j < coded_.size(); ++j) corr += coded_.bit(j) ? soft[static_cast<size_t>(j)] : -soft[static_cast<size_t>(j)];
   return corr;
 }
 
 bool BeliefReceiver::try_lock() {
-  decoder_.decode(sum_soft_.data(), message_);
-  if (!decode_compact(link_.layout(), message_, decoded_)) return false;
+  full_.decoder.decode(sum_soft_.data(), message_);
+  if (!decode_compact(full_.link.layout(), message_, decoded_)) return false;
   const int agents = 1 + spec_.scouts;
   World w(spec_);
   try {  // the CRC passed; the state must also be one the world allows
@@ -90,7 +90,7 @@ bool BeliefReceiver::try_lock() {
   }
   // The flip rate the summed frames show against the decoded codeword.
   const int votes = votes_summed_;
-  const int corr = correlation(w, sum_soft_);
+  const int corr = correlation(full_, w, sum_soft_);
   flip_rate_ = std::clamp(0.5 * (votes - corr) / votes, 0.002, 0.45);
   spread_ = flip_rate_ * (1 - flip_rate_) * frames_summed_ / votes;
   beam_.clear();
@@ -98,12 +98,12 @@ bool BeliefReceiver::try_lock() {
   return true;
 }
 
-void BeliefReceiver::weigh(const std::vector<int>& soft, int votes) {
+void BeliefReceiver::weigh(Code& code, const std::vector<int>& soft, int votes) {
   // log P(frame | h) = const + (lambda / 2) * correlation, lambda = ln((1 - p) / p).
   const double half_lambda = 0.5 * std::log((1 - flip_rate_) / flip_rate_);
   int best_corr = -votes - 1;
   for (auto& h : beam_) {
-    const int corr = correlation(h.world, soft);
+    const int corr = correlation(code, h.world, soft);
     h.log_weight += half_lambda * corr;
     best_corr = std::max(best_corr, corr);
   }
@@ -121,9 +121,15 @@ void BeliefReceiver::weigh(const std::vector<int>& soft, int votes) {
   const double deviation = mismatch - flip_rate_;
   bool contradicted = false, unexplained = false;
   if (deviation > params_.lost_sigmas * binomial) {
-    decoder_.decode(soft.data(), message_);
-    if (decode_compact(link_.layout(), message_, decoded_)) {
-      link_.codeword(decoded_.fields, decoded_.items_in_play, coded_);
+    code.decoder.decode(soft.data(), message_);
+    if (decode_compact(code.link.layout(), message_, decoded_)) {
+      if (code.link.layout().scouts_only) {  // the statics are the beam's: only the scouts can contradict it
+        beam_.front().world.observe(fields_);
+        for (int f = 0; f < 2; ++f) decoded_.fields[static_cast<size_t>(f)] = fields_[static_cast<size_t>(f)];
+        for (size_t f = static_cast<size_t>(2 + 2 * spec_.scouts); f < fields_.size(); ++f) decoded_.fields[f] = fields_[f];
+        decoded_.items_in_play = beam_.front().world.items_in_play();
+      }
+      code.link.codeword(decoded_.fields, decoded_.items_in_play, coded_);
       int corr = 0;
       for (int j = 0; j < coded_.size(); ++j) corr += coded_.bit(j) ? soft[static_cast<size_t>(j)] : -soft[static_cast<size_t>(j)];
       contradicted = corr > best_corr;
@@ -139,9 +145,11 @@ void BeliefReceiver::weigh(const std::vector<int>& soft, int votes) {
 
 bool BeliefReceiver::receive(const BitFrame* copies, const BitFrame* erased, int count) {
   locked_now_ = lost_now_ = false;
+  // While the whole team is locked the guide sends tracking frames (when it has them).
+  Code& code = tracking_ && team_locked() && tracking_code_ ? *tracking_code_ : full_;
   std::fill(frame_soft_.begin(), frame_soft_.end(), 0);
-  link_.gather(copies, erased, count, frame_soft_.data());
-  const int votes = count * link_.block_bits();
+  code.link.gather(copies, erased, count, frame_soft_.data());
+  const int votes = count * code.link.block_bits();
   if (!tracking_) {
     for (size_t j = 0; j < sum_soft_.size(); ++j) sum_soft_[j] += frame_soft_[j];
     ++frames_summed_;
@@ -153,14 +161,18 @@ bool BeliefReceiver::receive(const BitFrame* copies, const BitFrame* erased, int
     }
     return tracking_;
   }
-  weigh(frame_soft_, votes);
+  weigh(code, frame_soft_, votes);
   if (unexplained_ >= 2) {  // lost: sync again from this frame, with the team holding still
     tracking_ = false;
     lost_now_ = true;
     peer_locked_[static_cast<size_t>(index_)] = false;
-    sum_soft_ = frame_soft_;
-    frames_summed_ = 1;
-    votes_summed_ = votes;
+    // Sync again from this frame if it carried the full state; a tracking frame
+    // does not add to the sum (the next ones are full: the team hears of the loss).
+    const bool full = &code == &full_;
+    std::copy_n(frame_soft_.begin(), sum_soft_.size(), sum_soft_.begin());
+    if (!full) std::fill(sum_soft_.begin(), sum_soft_.end(), 0);
+    frames_summed_ = full ? 1 : 0;
+    votes_summed_ = full ? votes : 0;
     beam_.clear();
     return false;
   }

@@ -106,6 +106,7 @@ void read_coded(MapReader coded, CodedSpec& out) {
   coded.get("window", out.window, 1);
   if (out.floor > out.cap) coded.fail(coded.has("floor") ? "floor" : "cap", "floor (" + std::to_string(out.floor) + ") must not exceed cap (" + std::to_string(out.cap) + ")");
   coded.get("interleave", out.interleave);
+  coded.get("tracking_frames", out.tracking_frames);
   coded.get("beam", out.beam, 1, 4096);
   if (coded.get("deviation", out.deviation) && !(out.deviation > 0.0 && out.deviation < 1.0))
     coded.fail("deviation", "must be in (0, 1), got " + coded.value("deviation")->Scalar());

@@ -66,6 +66,7 @@ void write_link(std::ostream& out, const LinkSpec& link) {
       << "    floor: " << link.coded.floor << "\n"
       << "    window: " << link.coded.window << "\n"
       << "    interleave: " << (link.coded.interleave ? "true" : "false") << "\n"
+      << "    tracking_frames: " << (link.coded.tracking_frames ? "true" : "false") << "\n"
       << "    beam: " << link.coded.beam << "\n"
       << "    deviation: " << number(link.coded.deviation) << "\n";
 }

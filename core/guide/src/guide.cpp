@@ -4,14 +4,18 @@
 
 namespace gs {
 
-void PaperEncoder::encode(const GuideView& view, int copies, BitFrame* out) {
+void PaperEncoder::encode(const GuideView& view, int copies, bool, BitFrame* out) {
   encode_frame(layout_, view.observation, view.reward, out[0]);
   for (int c = 1; c < copies; ++c) out[c] = out[0];
 }
 
-void CodedEncoder::encode(const GuideView& view, int copies, BitFrame* out) {
-  link_.codeword(view.observation, view.items_in_play, coded_);
-  link_.spread(coded_, copies, out);
+CodedEncoder::CodedEncoder(const CodedLink& link, const CodedLink* tracking)
+    : link_(link), tracking_(tracking ? std::make_unique<CodedLink>(*tracking) : nullptr) {}
+
+void CodedEncoder::encode(const GuideView& view, int copies, bool team_locked, BitFrame* out) {
+  CodedLink& link = team_locked && tracking_ ? *tracking_ : link_;
+  link.codeword(view.observation, view.items_in_play, coded_);
+  link.spread(coded_, copies, out);
 }
 
 Guide::Guide(const FrameLayout& layout, std::unique_ptr<CopyPolicy> copies)
@@ -21,7 +25,7 @@ Guide::Guide(std::unique_ptr<FrameEncoder> encoder, std::unique_ptr<CopyPolicy> 
     : encoder_(std::move(encoder)), copies_(std::move(copies)), frames_(kMaxCopies) {}
 
 const BitFrame* Guide::frames(const GuideView& view) {
-  encoder_->encode(view, copies(), frames_.data());
+  encoder_->encode(view, copies(), copies_->team_locked(), frames_.data());
   return frames_.data();
 }
 

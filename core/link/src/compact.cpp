@@ -15,17 +15,18 @@ int CompactLayout::cell_bits() const {
 }
 
 void encode_compact(const CompactLayout& layout, const Fields& observation, int items_in_play, BitFrame& out) {
-  const int entities = layout.entities();
-  if (static_cast<int>(observation.size()) != 2 * entities)
+  const int all = 1 + layout.scouts + layout.items;
+  if (static_cast<int>(observation.size()) != 2 * all)
     throw std::invalid_argument("encode_compact: " + std::to_string(observation.size()) + " fields for " +
-                                std::to_string(entities) + " entities");
+                                std::to_string(all) + " entities");
   if (items_in_play < 0 || items_in_play > layout.items)
     throw std::invalid_argument("encode_compact: items_in_play " + std::to_string(items_in_play) + " outside [0, " +
                                 std::to_string(layout.items) + "]");
   const int in_play = 1 + layout.scouts + items_in_play;
   const int bits = layout.cell_bits();
+  const int first = layout.scouts_only ? 1 : 0, last = layout.scouts_only ? 1 + layout.scouts : all;
   out.clear();
-  for (int e = 0; e < entities; ++e) {
+  for (int e = first; e < last; ++e) {
     const auto row = observation[static_cast<size_t>(2 * e)], col = observation[static_cast<size_t>(2 * e + 1)];
     const int index = e < in_play ? row * layout.grid + col : layout.grid * layout.grid;
     out.append(static_cast<uint64_t>(index), bits);
@@ -41,10 +42,12 @@ bool decode_compact(const CompactLayout& layout, const BitFrame& frame, CompactS
   if (frame.read(payload, CompactLayout::kCheckBits) != crc16_bits(frame, 0, payload)) return false;
   const int bits = layout.cell_bits(), cells = layout.grid * layout.grid;
   const int agents = 1 + layout.scouts;
-  out.fields.assign(static_cast<size_t>(2 * layout.entities()), 0);
+  const int first = layout.scouts_only ? 1 : 0;  // the entity the frame's first index names
+  out.fields.assign(static_cast<size_t>(2 * (1 + layout.scouts + layout.items)), 0);
   out.items_in_play = 0;
-  for (int e = 0; e < layout.entities(); ++e) {
-    const auto index = static_cast<int>(frame.read(e * bits, bits));
+  for (int k = 0; k < layout.entities(); ++k) {
+    const int e = first + k;
+    const auto index = static_cast<int>(frame.read(k * bits, bits));
     if (index > cells) return false;
     if (index == cells) {
       if (e < agents) return false;  // every agent is always on the grid

@@ -64,8 +64,10 @@ ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& li
     case EvalMode::Belief: {
       const CodedSpec& c = link.coded;
       out.scout = ScoutLink{FrameLayout{world.field_count(), Check::None}, false, recoverer};
-      out.coded = std::make_unique<CodedLink>(CompactLayout::of(world), FrameLayout{world.field_count(), Check::Crc8}.frame_bits(),
-                                              c.cap, c.interleave);
+      const int block = FrameLayout{world.field_count(), Check::Crc8}.frame_bits();
+      out.coded = std::make_unique<CodedLink>(CompactLayout::of(world), block, c.cap, c.interleave);
+      if (c.tracking_frames)
+        out.tracking = std::make_unique<CodedLink>(CompactLayout::tracking(world), block, c.cap, c.interleave);
       AdaptiveCopiesParams tracking;
       tracking.start = tracking.cap = c.cap;
       tracking.step = 1;
@@ -81,7 +83,7 @@ ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& li
 }
 
 std::unique_ptr<FrameEncoder> make_encoder(const ModeLink& link) {
-  if (link.coded) return std::make_unique<CodedEncoder>(*link.coded);
+  if (link.coded) return std::make_unique<CodedEncoder>(*link.coded, link.tracking.get());
   return std::make_unique<PaperEncoder>(link.scout.layout);
 }
 
@@ -89,7 +91,7 @@ std::unique_ptr<Receiver> make_receiver(EvalMode mode, const ModeLink& link, con
                                         const LinkSpec& spec, int index,
                                         const std::vector<std::shared_ptr<const QNetwork>>& nets) {
   if (mode == EvalMode::Belief)
-    return std::make_unique<BeliefReceiver>(world, index, *link.coded, nets,
+    return std::make_unique<BeliefReceiver>(world, index, *link.coded, link.tracking.get(), nets,
                                             BeliefParams{spec.coded.beam, spec.coded.deviation});
   if (mode == EvalMode::Coded)
     return std::make_unique<CodedReceiver>(world, index, *link.coded,

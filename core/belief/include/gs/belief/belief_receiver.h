@@ -41,11 +41,13 @@ struct Hypothesis {
 class BeliefReceiver final : public Receiver {
  public:
   // nets: every scout's Q-network (a peer's predicted action comes from its own).
-  BeliefReceiver(const WorldSpec& world, int index, const CodedLink& link,
+  // tracking: the link of the frames the guide sends while the whole team is locked
+  // (the scouts' cells only), or null when every frame carries the full state.
+  BeliefReceiver(const WorldSpec& world, int index, const CodedLink& link, const CodedLink* tracking,
                  std::vector<std::shared_ptr<const QNetwork>> nets, const BeliefParams& params);
 
   void begin_episode() override;
-  int frame_bits() const override { return link_.block_bits(); }
+  int frame_bits() const override { return full_.link.block_bits(); }
   bool receive(const BitFrame* copies, const BitFrame* erased, int count) override;
   void receive_erasure() override;
   bool locked() const override { return tracking_; }
@@ -63,15 +65,21 @@ class BeliefReceiver final : public Receiver {
   int frames_to_lock() const { return frames_summed_; }
 
  private:
+  struct Code {  // one frame format: its link and its decoder
+    explicit Code(const CodedLink& l) : link(l), decoder(l.layout().frame_bits()) {}
+    CodedLink link;
+    ViterbiDecoder decoder;
+  };
+
   bool try_lock();
-  void weigh(const std::vector<int>& soft, int votes);
+  void weigh(Code& code, const std::vector<int>& soft, int votes);
   void branch(Action own);
-  int correlation(const World& w, const std::vector<int>& soft);
+  int correlation(Code& code, const World& w, const std::vector<int>& soft);
 
   WorldSpec spec_;
   int index_;
-  CodedLink link_;
-  ViterbiDecoder decoder_;
+  Code full_;
+  std::unique_ptr<Code> tracking_code_;
   std::vector<std::shared_ptr<const QNetwork>> nets_;
   BeliefParams params_;
 

@@ -34,6 +34,7 @@ struct CodedSpec {
   int floor = 1;            // the fewest blocks while tracking
   int window = 8;           // tracking frames judged together before V shrinks by one
   bool interleave = true;   // interleave the repeated codeword over the channel frame
+  bool tracking_frames = true;  // once every scout is locked, frames carry the scouts' cells only
   int beam = 32;            // belief: hypotheses kept
   double deviation = 0.05;  // belief: prior probability that a peer leaves its predicted action
 };

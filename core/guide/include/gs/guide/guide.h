@@ -22,12 +22,13 @@ struct GuideView {
 };
 
 // Writes a step's V copies (the paper's: one frame V times; the coded link's: V
-// blocks of one longer frame), each frame_bits() long.
+// blocks of one longer frame), each frame_bits() long. `team_locked`: every scout
+// knows the episode's state (the coded link then sends tracking frames).
 class FrameEncoder {
  public:
   virtual ~FrameEncoder() = default;
   virtual int frame_bits() const = 0;
-  virtual void encode(const GuideView& view, int copies, BitFrame* out) = 0;
+  virtual void encode(const GuideView& view, int copies, bool team_locked, BitFrame* out) = 0;
 };
 
 // The paper's frame: a byte per coordinate, the reward, the check (codec.h).
@@ -35,21 +36,23 @@ class PaperEncoder final : public FrameEncoder {
  public:
   explicit PaperEncoder(const FrameLayout& layout) : layout_(layout) {}
   int frame_bits() const override { return layout_.frame_bits(); }
-  void encode(const GuideView& view, int copies, BitFrame* out) override;
+  void encode(const GuideView& view, int copies, bool team_locked, BitFrame* out) override;
 
  private:
   FrameLayout layout_;
 };
 
-// The coded frame: compact state, convolutional code, spread over V blocks.
+// The coded frame: compact state, convolutional code, spread over V blocks; with a
+// tracking link, the scouts' cells only while the whole team is locked.
 class CodedEncoder final : public FrameEncoder {
  public:
-  explicit CodedEncoder(const CodedLink& link) : link_(link) {}
+  CodedEncoder(const CodedLink& link, const CodedLink* tracking);
   int frame_bits() const override { return link_.block_bits(); }
-  void encode(const GuideView& view, int copies, BitFrame* out) override;
+  void encode(const GuideView& view, int copies, bool team_locked, BitFrame* out) override;
 
  private:
   CodedLink link_;
+  std::unique_ptr<CodedLink> tracking_;
   BitFrame coded_;
 };
 

@@ -12,19 +12,25 @@ struct CompactLayout {
   int grid = 5;
   int scouts = 2;
   int items = 2;
+  // A tracking frame: the scouts' cells only. Once every scout knows the episode's
+  // state, the guide and the items (static, or eaten where the rules say) need not
+  // be sent again; the moving scouts are what a frame must tell apart.
+  bool scouts_only = false;
 
-  static CompactLayout of(const WorldSpec& w) { return {w.grid, w.scouts, w.items}; }
+  static CompactLayout of(const WorldSpec& w) { return {w.grid, w.scouts, w.items, false}; }
+  static CompactLayout tracking(const WorldSpec& w) { return {w.grid, w.scouts, w.items, true}; }
   // ceil(log2(K*K + 1)) bits per cell: index K*K says "no item here" (an eaten
   // treat's slot), so a frame also tells how many items are still in play.
   int cell_bits() const;
-  int entities() const { return 1 + scouts + items; }
+  int entities() const { return scouts_only ? scouts : 1 + scouts + items; }
   int payload_bits() const { return entities() * cell_bits(); }
   static constexpr int kCheckBits = 16;
   int frame_bits() const { return payload_bits() + kCheckBits; }
 };
 
 // What a compact frame says: the observation laid out as World::observe lays it
-// (eaten items' slots dropped, the tail zero-filled) and how many items remain.
+// (eaten items' slots dropped, the tail zero-filled) and how many items remain. A
+// tracking frame fills the scouts' fields only.
 struct CompactState {
   Fields fields;
   int items_in_play = 0;

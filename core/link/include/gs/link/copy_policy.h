@@ -19,6 +19,8 @@ class CopyPolicy {
   // that follow the team's lock (LockedCopies) hear them; the rest ignore them.
   virtual void begin_episode() {}
   virtual void on_lock(int /*scout*/, bool /*locked*/) {}
+  // Whether every scout is locked, as this policy has heard (LockedCopies only).
+  virtual bool team_locked() const { return false; }
   virtual std::unique_ptr<CopyPolicy> clone() const = 0;
 };
 
@@ -81,10 +83,10 @@ class LockedCopies final : public CopyPolicy {
   void on_adjust(int copies) override { tracking_.on_adjust(copies); }
   void begin_episode() override;
   void on_lock(int scout, bool locked) override;
+  bool team_locked() const override { return unlocked_ == 0; }
   std::unique_ptr<CopyPolicy> clone() const override { return std::make_unique<LockedCopies>(*this); }
 
  private:
-  bool team_locked() const { return unlocked_ == 0; }
   AdaptiveCopies tracking_;
   int cap_;
   std::vector<bool> locked_;

@@ -37,6 +37,7 @@ bool mode_locks(EvalMode m);  // scouts exchange locks before acting (belief)
 struct ModeLink {
   ScoutLink scout;                     // the paper's modes
   std::unique_ptr<CodedLink> coded;    // coded modes
+  std::unique_ptr<CodedLink> tracking; // belief: the scouts-only frames sent while the team is locked
   std::unique_ptr<CopyPolicy> copies;  // a prototype; clone it per party
   double p = 0;                        // the channel the mode runs over
   int frame_bits() const { return coded ? coded->block_bits() : scout.layout.frame_bits(); }  // per copy
