@@ -22,7 +22,10 @@ BitFrame random_message(Rng& rng, int bits) {
   return m;
 }
 
-std::vector<int> hard_votes(const BitFrame& coded) {
+// One vote per coded bit of the message's codeword, all of them right.
+std::vector<int> clean_votes(const BitFrame& message) {
+  BitFrame coded;
+  ConvolutionalCode::encode(message, coded);
   std::vector<int> soft(static_cast<size_t>(coded.size()));
   for (int i = 0; i < coded.size(); ++i) soft[static_cast<size_t>(i)] = coded.bit(i) ? 1 : -1;
   return soft;
@@ -55,9 +58,8 @@ TEST(ViterbiDecoder, CorrectsAny27ErrorsInAHardCodeword) {
   ViterbiDecoder decoder(41);
   for (int trial = 0; trial < 40; ++trial) {
     const BitFrame message = random_message(rng, 41);
-    BitFrame coded, decoded;
-    ConvolutionalCode::encode(message, coded);
-    std::vector<int> soft = hard_votes(coded);
+    BitFrame decoded;
+    std::vector<int> soft = clean_votes(message);
     std::vector<int> positions(soft.size());
     for (size_t i = 0; i < positions.size(); ++i) positions[i] = static_cast<int>(i);
     for (int e = 0; e < 27; ++e) {  // 27 distinct positions, clustered or not
@@ -73,9 +75,8 @@ TEST(ViterbiDecoder, CorrectsAny27ErrorsInAHardCodeword) {
 TEST(ViterbiDecoder, SoftVotesSummedOverFramesOutweighABadFrame) {
   Rng rng(3);
   const BitFrame message = random_message(rng, 36);
-  BitFrame coded, decoded;
-  ConvolutionalCode::encode(message, coded);
-  std::vector<int> soft = hard_votes(coded);
+  BitFrame decoded;
+  std::vector<int> soft = clean_votes(message);
   for (int& s : soft) s *= 3;  // three clean repetitions ...
   for (size_t i = 0; i < soft.size(); i += 2) soft[i] -= 2 * (soft[i] > 0 ? 1 : -1);  // ... and a frame half wrong
   ViterbiDecoder decoder(36);
@@ -96,9 +97,8 @@ TEST(ViterbiDecoder, VotesThatAgreeWithACodewordGiveItsMessageWhateverAbstains) 
   ViterbiDecoder decoder(41);
   for (int trial = 0; trial < 30; ++trial) {
     const BitFrame message = random_message(rng, 41);
-    BitFrame coded, decoded;
-    ConvolutionalCode::encode(message, coded);
-    std::vector<int> soft = hard_votes(coded);
+    BitFrame decoded;
+    std::vector<int> soft = clean_votes(message);
     for (size_t i = 0; i < soft.size(); ++i)
       if (i % 6 != 0 && rng.uniform(3) == 0) soft[i] = 0;
     decoder.decode(soft.data(), decoded);
