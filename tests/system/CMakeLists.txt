@@ -25,6 +25,22 @@ foreach(run SameEpisodesAsOneProcess:finding_treat:crc:0.2:71 BeliefScoutsGiveTh
   endforeach()
 endforeach()
 
+# The other channel models through the proxy: the same episodes as gs-eval, belief
+# over bursts and the paper's method over erasures (marks on the wire), mixed vendors.
+foreach(run bursts:belief:0.3:85 erasures:crc:0.4:86)
+  string(REPLACE ":" ";" parts ${run})
+  list(GET parts 0 channel)
+  list(GET parts 1 mode)
+  list(GET parts 2 p)
+  list(GET parts 3 domain)
+  add_test(NAME System.ChannelModelsGiveTheSameEpisodes.${channel}
+           COMMAND ${gs_launch} --config ${CMAKE_CURRENT_SOURCE_DIR}/configs/${channel}.yaml --mode ${mode}
+                   --episodes 30 --p ${p} --dds mixed --domain ${domain} --bin-dir ${gs_bin}
+                   --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_${channel} --timeout 90 --compare --fresh)
+  set_tests_properties(System.ChannelModelsGiveTheSameEpisodes.${channel} PROPERTIES LABELS integration TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "same episodes as gs-eval in one process: yes")
+endforeach()
+
 # A short evaluation of the shipped Spread model through launch/run, noise-free.
 add_test(NAME System.ShortSpreadEvaluation
          COMMAND ${gs_launch} --scenario spread --mode norm --episodes 20 --dds cyclonedds --domain 74
