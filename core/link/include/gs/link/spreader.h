@@ -16,7 +16,6 @@ class Spreader {
  public:
   // Throws std::invalid_argument unless coded_bits >= 1 and 1 <= channel_bits <= kMaxBits.
   Spreader(int coded_bits, int channel_bits, bool interleave = true);
-  int stride() const { return stride_; }  // s (1 without interleaving)
 
   int coded_bits() const { return coded_bits_; }
   int channel_bits() const { return static_cast<int>(source_.size()); }
