@@ -149,7 +149,11 @@ bool BeliefReceiver::receive(const BitFrame* copies, const BitFrame* erased, int
   Code& code = tracking_ && team_locked() && tracking_code_ ? *tracking_code_ : full_;
   std::fill(frame_soft_.begin(), frame_soft_.end(), 0);
   code.link.gather(copies, erased, count, frame_soft_.data());
-  const int votes = count * code.link.block_bits();
+  int votes = count * code.link.block_bits();  // the bits that voted: erased ones abstain
+  if (erased)
+    for (int c = 0; c < count; ++c)
+      for (int w = 0; w < erased[c].word_count(); ++w) votes -= __builtin_popcountll(erased[c].word(w));
+  votes = std::max(votes, 1);
   if (!tracking_) {
     for (size_t j = 0; j < sum_soft_.size(); ++j) sum_soft_[j] += frame_soft_[j];
     ++frames_summed_;
