@@ -106,5 +106,38 @@ TEST(CodedReceiver, ActsOnAFrameThatDecodesAndRecoversOneThatDoesNot) {
   EXPECT_EQ((*recovered)[3], kState[3]);
 }
 
+// Why interleaving matters: one burst of errors in a frame of 4 blocks (384 channel
+// bits, about one vote per coded bit). In order, the burst inverts a run of
+// neighbouring coded bits, a few trellis steps' worth, and the decode fails;
+// interleaved, the same burst lands on coded bits far apart and the decode holds.
+bool survives_burst(bool interleave, int start, int length) {
+  CodedLink link(kFindingTreat, 96, 10, interleave);
+  BitFrame coded, message;
+  link.codeword(kState, 2, coded);
+  std::vector<BitFrame> blocks(4);
+  link.spread(coded, 4, blocks.data());
+  for (int i = start; i < start + length; ++i) blocks[static_cast<size_t>(i / 96)].flip(i % 96);
+  std::vector<int> soft(static_cast<size_t>(link.coded_bits()), 0);
+  link.gather(blocks.data(), nullptr, 4, soft.data());
+  ViterbiDecoder decoder(kFindingTreat.frame_bits());
+  decoder.decode(soft.data(), message);
+  CompactState state;
+  return decode_compact(kFindingTreat, message, state) && state.fields == kState;
+}
+
+TEST(CodedLink, InterleavingIsWhatSavesAFrameFromABurst) {
+  // Bursts of 60 to 100 bits anywhere in the frame: interleaved, every one is
+  // corrected; in order, at most a quarter (at 60) and then almost none.
+  for (int length : {60, 80, 100}) {
+    int plain = 0, interleaved = 0, n = 0;
+    for (int start = 0; start + length <= 384; start += 8, ++n) {
+      plain += survives_burst(false, start, length) ? 1 : 0;
+      interleaved += survives_burst(true, start, length) ? 1 : 0;
+    }
+    EXPECT_EQ(interleaved, n) << "burst of " << length;
+    EXPECT_LE(4 * plain, n) << "burst of " << length;
+  }
+}
+
 }  // namespace
 }  // namespace gs
