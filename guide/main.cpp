@@ -11,6 +11,7 @@
 #include "drop_log.h"
 #include "link_wire.h"
 #include "node.h"
+#include "roll.h"
 
 namespace {
 
@@ -56,7 +57,9 @@ int run(int argc, char** argv) {
 
   std::optional<Step> last_sent;           // the frame whose adjust signals we await
   std::set<uint16_t> adjusted;             // the scouts whose signal for it has come
-  std::set<uint16_t> silent;               // scouts that missed a signal: not waited for until heard again
+  std::vector<uint16_t> scout_ids;
+  for (int id = 1; id <= scouts; ++id) scout_ids.push_back(static_cast<uint16_t>(id));
+  node::Roll roll(scout_ids);              // whose signal a frame waits for
   node::DropLog drops;
   std::optional<wire::WorldState> pending;  // a state waiting for those signals
   Clock::time_point pending_since;
@@ -115,14 +118,12 @@ int run(int argc, char** argv) {
     // when the env server has gone past it (those signals will never come).
     const bool follows = last_sent && ((pending->episode == last_sent->episode && pending->step == last_sent->step + 1) ||
                                        (pending->episode == last_sent->episode + 1 && pending->step == 0));
-    int awaited = 0;
-    for (uint16_t id = 1; id <= scouts; ++id) awaited += follows && !adjusted.count(id) && !silent.count(id) ? 1 : 0;
-    if (awaited > 0 && !timed_out) return;
+    auto signalled = [&](uint16_t id) { return adjusted.count(id) > 0; };
+    if (follows && roll.waiting(signalled) && !timed_out) return;
     if (timed_out && follows)
-      for (uint16_t id = 1; id <= scouts; ++id)
-        if (!adjusted.count(id) && silent.insert(id).second)
-          node::log("episode %u step %u: no copy-adjust signal from scout %u in %lld ms; not waiting for it until it "
-                    "signals again", pending->episode, pending->step, id, static_cast<long long>(adjust_timeout.count()));
+      for (uint16_t id : roll.time_out(signalled))
+        node::log("episode %u step %u: no copy-adjust signal from scout %u in %lld ms; not waiting for it until it "
+                  "signals again", pending->episode, pending->step, id, static_cast<long long>(adjust_timeout.count()));
     send(*pending);
     pending.reset();
   };
@@ -136,7 +137,7 @@ int run(int argc, char** argv) {
       if (const std::string bad = check_adjust(*a); !bad.empty()) return drops.drop(topics::kCopyAdjust, bad);
       guide.on_feedback(a->scout - 1, {a->copies, a->locked});
       adjusted.insert(a->scout);
-      silent.erase(a->scout);
+      roll.heard(a->scout);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
       if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) inbox.close();
     }

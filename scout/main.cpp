@@ -3,7 +3,6 @@
 // actions: it holds a gs::Scout, which cannot see the world by construction.
 #include <deque>
 #include <map>
-#include <set>
 #include <optional>
 
 #include "cli/main_guard.h"
@@ -13,6 +12,7 @@
 #include "drop_log.h"
 #include "link_wire.h"
 #include "node.h"
+#include "roll.h"
 
 namespace {
 
@@ -103,7 +103,10 @@ int run(int argc, char** argv) {
   bool erasing = false;
   std::map<StepKey, std::map<uint16_t, Feedback>> peer_feedback;  // what peers said, by step and scout
   std::optional<StepKey> awaiting;  // the step taken in, whose decision waits for the peers
-  std::set<uint16_t> silent;        // peers that missed a step: not waited for until heard again
+  std::vector<uint16_t> peer_ids;
+  for (int peer = 1; peer <= scouts; ++peer)
+    if (peer != id) peer_ids.push_back(static_cast<uint16_t>(peer));
+  node::Roll roll(peer_ids);        // whose feedback a decision waits for
   auto awaiting_since = std::chrono::steady_clock::now();
   auto act_now = [&](StepKey at) {
     const Action a = scout.decide();
@@ -125,16 +128,13 @@ int run(int argc, char** argv) {
   auto try_decide = [&](bool timed_out) {
     if (!awaiting) return;
     auto& heard = peer_feedback[*awaiting];
-    int awaited = 0;
-    for (uint16_t peer = 1; peer <= scouts; ++peer)
-      awaited += peer != id && !heard.count(peer) && !silent.count(peer) ? 1 : 0;
-    if (awaited > 0 && !timed_out) return;
+    auto spoke = [&](uint16_t peer) { return heard.count(peer) > 0; };
+    if (roll.waiting(spoke) && !timed_out) return;
     if (timed_out)
-      for (uint16_t peer = 1; peer <= scouts; ++peer)
-        if (peer != id && !heard.count(peer) && silent.insert(peer).second)
-          node::log("episode %u step %u: no feedback from scout %u in %lld ms; acting on its last lock, not waiting "
-                    "for it until it is heard again", awaiting->first, awaiting->second, peer,
-                    static_cast<long long>(peer_timeout.count()));
+      for (uint16_t peer : roll.time_out(spoke))
+        node::log("episode %u step %u: no feedback from scout %u in %lld ms; acting on its last lock, not waiting "
+                  "for it until it is heard again", awaiting->first, awaiting->second, peer,
+                  static_cast<long long>(peer_timeout.count()));
     for (const auto& [peer, f] : heard) scout.on_peer_feedback(peer - 1, f);  // V comes in the frame header
     const StepKey at = *awaiting;
     awaiting.reset();
@@ -189,7 +189,7 @@ int run(int argc, char** argv) {
         return drops.drop(topic, "scout: " + std::to_string(a->scout) + ", not a peer (1 to " + std::to_string(scouts) +
                                      ", not " + std::to_string(id) + ")");
       const StepKey at{a->episode, a->step};
-      silent.erase(a->scout);  // heard, even if late: wait for it again from the next step
+      roll.heard(a->scout);  // heard, even if late: wait for it again from the next step
       const bool past = episode && (a->episode < *episode ||
                                     (a->episode == *episode && next_step &&
                                      a->step < (awaiting ? awaiting->second : *next_step)));

@@ -22,8 +22,8 @@ struct Team {
   explicit Team(const std::string& scenario)
       : spec(load_config(kModels + scenario + "/config.yaml").world),
         nets(load_model(kModels + scenario, spec.scouts)),
-        link(CompactLayout::of(spec), paper_budget_bits(spec) / 10, 10),
-        tracking(CompactLayout::tracking(spec), paper_budget_bits(spec) / 10, 10) {}
+        link(CompactLayout::of(spec), paper_frame_bits(spec), kPaperCopyCap),
+        tracking(CompactLayout::tracking(spec), paper_frame_bits(spec), kPaperCopyCap) {}
   std::vector<std::unique_ptr<BeliefReceiver>> receivers(bool tracking_frames = false) const {
     std::vector<std::unique_ptr<BeliefReceiver>> out;
     for (int i = 0; i < spec.scouts; ++i)

@@ -62,7 +62,10 @@ void BeliefReceiver::begin_episode() {
 }
 
 bool BeliefReceiver::team_locked() const {
-  return std::all_of(peer_locked_.begin(), peer_locked_.end(), [](bool b) { return b; });
+  // Its own lock is tracking_; its entry in peer_locked_ stays false and is skipped.
+  for (int j = 0; j < spec_.scouts; ++j)
+    if (j != index_ && !peer_locked_[static_cast<size_t>(j)]) return false;
+  return tracking_;
 }
 
 void BeliefReceiver::on_peer_lock(int scout, bool locked) {
@@ -146,7 +149,7 @@ void BeliefReceiver::weigh(Code& code, const std::vector<int>& soft, int votes) 
 bool BeliefReceiver::receive(const BitFrame* copies, const BitFrame* erased, int count) {
   locked_now_ = lost_now_ = false;
   // While the whole team is locked the guide sends tracking frames (when it has them).
-  Code& code = tracking_ && team_locked() && tracking_code_ ? *tracking_code_ : full_;
+  Code& code = team_locked() && tracking_code_ ? *tracking_code_ : full_;
   std::fill(frame_soft_.begin(), frame_soft_.end(), 0);
   code.link.gather(copies, erased, count, frame_soft_.data());
   int votes = count * code.link.block_bits();  // the bits that voted: erased ones abstain
@@ -160,7 +163,6 @@ bool BeliefReceiver::receive(const BitFrame* copies, const BitFrame* erased, int
     votes_summed_ += votes;
     if (try_lock()) {
       tracking_ = locked_now_ = true;
-      peer_locked_[static_cast<size_t>(index_)] = true;
       unexplained_ = 0;
     }
     return tracking_;
@@ -169,7 +171,6 @@ bool BeliefReceiver::receive(const BitFrame* copies, const BitFrame* erased, int
   if (unexplained_ >= 2) {  // lost: sync again from this frame, with the team holding still
     tracking_ = false;
     lost_now_ = true;
-    peer_locked_[static_cast<size_t>(index_)] = false;
     // Sync again from this frame if it carried the full state; a tracking frame
     // does not add to the sum (the next ones are full: the team hears of the loss).
     const bool full = &code == &full_;
@@ -186,14 +187,14 @@ bool BeliefReceiver::receive(const BitFrame* copies, const BitFrame* erased, int
 void BeliefReceiver::receive_erasure() { locked_now_ = lost_now_ = false; }
 
 const Fields* BeliefReceiver::observation() {
-  if (!tracking_ || !team_locked()) return nullptr;
+  if (!team_locked()) return nullptr;
   beam_.front().world.observe(fields_);
   return &fields_;
 }
 
 void BeliefReceiver::acted(Action taken) {
   // Until the whole team is locked every scout holds still: nothing changes.
-  if (tracking_ && team_locked()) branch(taken);
+  if (team_locked()) branch(taken);
 }
 
 void BeliefReceiver::branch(Action own) {

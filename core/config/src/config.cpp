@@ -100,9 +100,9 @@ void read_recoverer(MapReader recoverer, RecovererSpec& out) {
 }
 
 void read_coded(MapReader coded, CodedSpec& out) {
-  coded.get("cap", out.cap, 1, 10);
+  coded.get("cap", out.cap, 1, kPaperCopyCap);
   coded.get("adapt", out.adapt);
-  coded.get("floor", out.floor, 1, 10);
+  coded.get("floor", out.floor, 1, kPaperCopyCap);
   coded.get("window", out.window, 1);
   if (out.floor > out.cap) coded.fail(coded.has("floor") ? "floor" : "cap", "floor (" + std::to_string(out.floor) + ") must not exceed cap (" + std::to_string(out.cap) + ")");
   coded.get("interleave", out.interleave);
@@ -320,10 +320,7 @@ Config load_config(const std::string& path) {
   return parse_config(text, path);
 }
 
-int paper_budget_bits(const WorldSpec& world) {
-  constexpr int kPaperCap = 10;  // the report's bandwidth cap
-  return kPaperCap * FrameLayout{world.field_count(), Check::Crc8}.frame_bits();
-}
+int paper_frame_bits(const WorldSpec& world) { return FrameLayout{world.field_count(), Check::Crc8}.frame_bits(); }
 
 std::unique_ptr<CopyPolicy> make_copy_policy(const LinkSpec& link) {
   if (link.adaptive) return std::make_unique<AdaptiveCopies>(link.adaptive_params);

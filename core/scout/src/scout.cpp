@@ -21,17 +21,20 @@ void Scout::receive(const BitFrame* copies, int count, const BitFrame* erased) {
   last_passed_ = receiver_->receive(copies, erased, count);
   ++counters_.frames;
   counters_.failures += last_passed_ ? 0 : 1;
-  feedback_ = {copies_->on_voted(last_passed_), receiver_->locked()};
-  copies_->on_lock(index_, feedback_.locked);
-  counters_.losses += receiver_->lost_now() ? 1 : 0;
+  take_feedback(copies_->on_voted(last_passed_));
 }
 
 void Scout::receive_erasure() {
   ++counters_.erasures;
   receiver_->receive_erasure();
   last_passed_ = false;
-  feedback_ = {0, receiver_->locked()};
-  copies_->on_lock(index_, feedback_.locked);
+  take_feedback(0);
+}
+
+void Scout::take_feedback(int copies) {
+  feedback_ = {copies, receiver_->locked()};
+  copies_->on_lock(index_, feedback_.locked);  // as every other party hears it
+  counters_.losses += receiver_->lost_now() ? 1 : 0;
 }
 
 void Scout::on_peer_feedback(int scout, const Feedback& f) {

@@ -58,13 +58,13 @@ ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& li
     case EvalMode::Random: handled(link.check); break;
     case EvalMode::Coded:  // the paper's adaptive V, counting blocks of the coded frame
       handled(Check::Crc8);
-      out.coded = std::make_unique<CodedLink>(CompactLayout::of(world), FrameLayout{world.field_count(), Check::Crc8}.frame_bits(),
+      out.coded = std::make_unique<CodedLink>(CompactLayout::of(world), paper_frame_bits(world),
                                               link.adaptive_params.cap, link.coded.interleave);
       break;
     case EvalMode::Belief: {
       const CodedSpec& c = link.coded;
       out.scout = ScoutLink{FrameLayout{world.field_count(), Check::None}, false, recoverer};
-      const int block = FrameLayout{world.field_count(), Check::Crc8}.frame_bits();
+      const int block = paper_frame_bits(world);
       out.coded = std::make_unique<CodedLink>(CompactLayout::of(world), block, c.cap, c.interleave);
       if (c.tracking_frames)
         out.tracking = std::make_unique<CodedLink>(CompactLayout::tracking(world), block, c.cap, c.interleave);

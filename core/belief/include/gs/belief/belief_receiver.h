@@ -85,7 +85,7 @@ class BeliefReceiver final : public Receiver {
 
   bool tracking_ = false;
   bool locked_now_ = false, lost_now_ = false;
-  std::vector<bool> peer_locked_;
+  std::vector<bool> peer_locked_;  // each peer's last broadcast lock
   std::vector<int> frame_soft_, sum_soft_;
   int frames_summed_ = 0;
   int votes_summed_ = 0;  // channel bits behind sum_soft_

@@ -39,9 +39,12 @@ struct CodedSpec {
   double deviation = 0.05;  // belief: prior probability that a peer leaves its predicted action
 };
 
-// What the paper's method spends per step and scout at most: its bandwidth cap (10
-// copies) of its frame (96 bits for FindingTreat). Our coded modes stay within it.
-int paper_budget_bits(const WorldSpec& world);
+// The paper's frame (96 bits for both shipped scenarios), the coded link's block,
+// and what the paper's method spends per step and scout at most: its bandwidth cap
+// (10 copies) of that frame. Our coded modes stay within it.
+constexpr int kPaperCopyCap = 10;
+int paper_frame_bits(const WorldSpec& world);
+inline int paper_budget_bits(const WorldSpec& world) { return kPaperCopyCap * paper_frame_bits(world); }
 
 struct LinkSpec {
   Check check = Check::Crc8;

@@ -58,6 +58,8 @@ class Scout {
   const ScoutCounters& counters() const { return counters_; }
 
  private:
+  void take_feedback(int copies);  // what this step's broadcast says, after the frame or its absence
+
   int index_;
   std::unique_ptr<Receiver> receiver_;
   std::unique_ptr<CopyPolicy> copies_;

@@ -1,0 +1,18 @@
+#include "roll.h"
+
+namespace gs::node {
+
+bool Roll::waiting(const std::function<bool(uint16_t)>& heard_this_step) const {
+  for (uint16_t p : parties_)
+    if (!heard_this_step(p) && !silent_.count(p)) return true;
+  return false;
+}
+
+std::vector<uint16_t> Roll::time_out(const std::function<bool(uint16_t)>& heard_this_step) {
+  std::vector<uint16_t> newly;
+  for (uint16_t p : parties_)
+    if (!heard_this_step(p) && silent_.insert(p).second) newly.push_back(p);
+  return newly;
+}
+
+}  // namespace gs::node
