@@ -133,31 +133,31 @@ double viterbi_decodes(bool clean) {
 int main(int argc, char** argv) {
   const std::string out = argc > 1 ? argv[1] : "bench/results/core.json";
   std::vector<bench::Result> results;
-  results.push_back({"env step, FindingTreat, random actions", "step", world_steps(), 194000,
+  bench::record(results, {"env step, FindingTreat, random actions", "step", world_steps(), 194000,
                      "seed env.step alone, random actions"});
-  results.push_back({"link path, 2 scouts, V=9, BSC p=0.1", "step", link_steps(), 65,
+  bench::record(results, {"link path, 2 scouts, V=9, BSC p=0.1", "step", link_steps(), 65,
                      "seed full evaluation step, noise handling on, p=0.1 (89% of it is voting and noise)"});
-  results.push_back({"evaluation step, crc mode, p=0.1, random policy", "step", session_steps(0.1), 65,
+  bench::record(results, {"evaluation step, crc mode, p=0.1, random policy", "step", session_steps(0.1), 65,
                      "seed full evaluation step, noise handling on, p=0.1"});
-  results.push_back({"evaluation step, crc mode, p=0, random policy", "step", session_steps(0.0), 192,
+  bench::record(results, {"evaluation step, crc mode, p=0, random policy", "step", session_steps(0.0), 192,
                      "seed full evaluation step, noise handling on, p=0"});
-  results.push_back({"gs-eval norm mode (p=0), shipped model, 1 thread", "step", evaluation_steps(EvalMode::Norm, 0),
+  bench::record(results, {"gs-eval norm mode (p=0), shipped model, 1 thread", "step", evaluation_steps(EvalMode::Norm, 0),
                      3357, "seed full evaluation step, no handling, p=0"});
-  results.push_back({"gs-eval noised mode, p=0.1, shipped model, 1 thread", "step",
+  bench::record(results, {"gs-eval noised mode, p=0.1, shipped model, 1 thread", "step",
                      evaluation_steps(EvalMode::Noised, 0.1), 3357, "seed full evaluation step, no handling, p=0"});
-  results.push_back({"gs-eval crc mode, p=0.1, shipped model, 1 thread", "step", evaluation_steps(EvalMode::Crc, 0.1),
+  bench::record(results, {"gs-eval crc mode, p=0.1, shipped model, 1 thread", "step", evaluation_steps(EvalMode::Crc, 0.1),
                      65, "seed full evaluation step, noise handling on, p=0.1"});
-  results.push_back({"gs-eval checksum mode, p=0.1, shipped model, 1 thread", "step",
+  bench::record(results, {"gs-eval checksum mode, p=0.1, shipped model, 1 thread", "step",
                      evaluation_steps(EvalMode::Checksum, 0.1), 65, "seed full evaluation step, noise handling on, p=0.1"});
-  results.push_back({"Viterbi decode through the trellis, K=15 r=1/6, 41 bits (libfec)", "decode",
+  bench::record(results, {"Viterbi decode through the trellis, K=15 r=1/6, 41 bits (libfec)", "decode",
                      viterbi_decodes(false), 0, "no counterpart in the seed"});
-  results.push_back({"decode of a clean coded frame (votes agree with a codeword)", "decode", viterbi_decodes(true), 0,
+  bench::record(results, {"decode of a clean coded frame (votes agree with a codeword)", "decode", viterbi_decodes(true), 0,
                      "no counterpart in the seed"});
-  results.push_back({"gs-eval belief mode, p=0, shipped model, 1 thread", "step",
+  bench::record(results, {"gs-eval belief mode, p=0, shipped model, 1 thread", "step",
                      evaluation_steps(EvalMode::Belief, 0, 300), 192, "seed full evaluation step, noise handling on, p=0"});
-  results.push_back({"gs-eval belief mode, p=0.1, shipped model, 1 thread", "step",
+  bench::record(results, {"gs-eval belief mode, p=0.1, shipped model, 1 thread", "step",
                      evaluation_steps(EvalMode::Belief, 0.1, 300), 65, "seed full evaluation step, noise handling on, p=0.1"});
-  results.push_back({"gs-eval belief mode, p=0.4, shipped model, 1 thread", "step",
+  bench::record(results, {"gs-eval belief mode, p=0.4, shipped model, 1 thread", "step",
                      evaluation_steps(EvalMode::Belief, 0.4, 300), 65, "seed full evaluation step, noise handling on, p=0.1"});
   bench::report("core (FindingTreat 5x5, 2 scouts, 2 treats)", results, out);
   return 0;

@@ -30,6 +30,12 @@ std::string json_string(const std::string& s) {
 
 }  // namespace
 
+void record(std::vector<Result>& results, Result r) {
+  std::fprintf(stderr, "bench: %zu measured, last: %s (%.0f per second)\n", results.size() + 1, r.name.c_str(),
+               r.per_second);
+  results.push_back(std::move(r));
+}
+
 void report(const std::string& suite, const std::vector<Result>& results, const std::string& path) {
   std::printf("%-44s %14s %14s %10s\n", suite.c_str(), "ours /s", "seed /s", "ratio");
   std::ostringstream j;

@@ -42,4 +42,7 @@ double rate(Body body, double min_seconds = 0.3, int repeats = 3) {
 // Prints a table and writes {"machine": ..., "results": [...]} to path.
 void report(const std::string& suite, const std::vector<Result>& results, const std::string& path);
 
+// Appends a measurement and says so on stderr, so a long suite shows its progress.
+void record(std::vector<Result>& results, Result r);
+
 }  // namespace gs::bench

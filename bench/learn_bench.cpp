@@ -72,21 +72,21 @@ int main(int argc, char** argv) {
   const bool full = argc > 2 && std::string(argv[2]) == "--full";
   const double seed_optimize = 1.0 / 1.8e-3;  // "one optimize ≈ 1.6–2.0 ms"
   std::vector<bench::Result> r;
-  r.push_back({"optimize, FindingTreat net 10-128-128-5, B=32", "optimize", optimize_rate({128, 128}, 32),
+  bench::record(r, {"optimize, FindingTreat net 10-128-128-5, B=32", "optimize", optimize_rate({128, 128}, 32),
                seed_optimize, "seed one optimize, B=32 (1.6-2.0 ms)"});
-  r.push_back({"optimize, FindingTreat net 10-128-128-5, B=128", "optimize", optimize_rate({128, 128}, 128),
+  bench::record(r, {"optimize, FindingTreat net 10-128-128-5, B=128", "optimize", optimize_rate({128, 128}, 128),
                seed_optimize, "seed one optimize, B=32 (no B=128 figure)"});
-  r.push_back({"optimize, Spread net 10-256-128-128-5, B=32", "optimize", optimize_rate({256, 128, 128}, 32),
+  bench::record(r, {"optimize, Spread net 10-256-128-128-5, B=32", "optimize", optimize_rate({256, 128, 128}, 32),
                seed_optimize, "seed one optimize, B=32, FindingTreat net"});
-  r.push_back({"optimize, Spread net 10-256-128-128-5, B=128", "optimize", optimize_rate({256, 128, 128}, 128),
+  bench::record(r, {"optimize, Spread net 10-256-128-128-5, B=128", "optimize", optimize_rate({256, 128, 128}, 128),
                seed_optimize, "seed one optimize, B=32, FindingTreat net"});
-  r.push_back({"training, FindingTreat, B=32, 2 learners, 1 thread", "env step",
+  bench::record(r, {"training, FindingTreat, B=32, 2 learners, 1 thread", "env step",
                training_rate(WorldSpec::finding_treat(), {128, 128}, 32, 1), 203,
                "seed training (DQN optimize every step, B=32)"});
   if (full) {
     double seconds = 0;
     const double rate = full_run_episodes_per_second(seconds);
-    r.push_back({"the report's FindingTreat run: 100,000 episodes in " + std::to_string(static_cast<int>(seconds)) +
+    bench::record(r, {"the report's FindingTreat run: 100,000 episodes in " + std::to_string(static_cast<int>(seconds)) +
                      " s",
                  "episode", rate, 100000.0 / (0.8 * 3600), "seed: the same run in 0.8-5 hours (best case used)"});
   }
