@@ -144,7 +144,9 @@ TEST(GilbertElliottChannel, FlipsAtTheMeanRateInBursts) {
     auto long_runs = [](const std::vector<int>& runs) {
       return std::count_if(runs.begin(), runs.end(), [](int r) { return r >= 6; });
     };
-    if (p < 0.3) EXPECT_GT(long_runs(ge_runs), 4 * long_runs(bsc_runs) + 10) << p;
+    if (p < 0.3) {
+      EXPECT_GT(long_runs(ge_runs), 4 * long_runs(bsc_runs) + 10) << p;
+    }
   }
 }
 
@@ -179,7 +181,11 @@ TEST(FadingChannel, PDriftsSlowlyAroundItsMeanWithinTheDepth) {
   EXPECT_NEAR(lowest, 0.1, 0.002);
   EXPECT_NEAR(highest, 0.3, 0.002);
   EXPECT_NE(fading.p_at(1, 0, 0), fading.p_at(1, 1, 0));  // each episode its own phase
-  EXPECT_EQ(FadingChannel(0.45, 0.1, 10).p_at(1, 0, 0) <= 0.5, true);
+  // Near the top, the swing is clipped at 0.5: reached, never passed.
+  const FadingChannel deep(0.45, 0.1, 10);
+  double top = 0;
+  for (uint64_t t = 0; t < 10; ++t) top = std::max(top, deep.p_at(1, 0, t));
+  EXPECT_EQ(top, 0.5);
 }
 
 TEST(FadingChannel, FlipsAtTheRateOfItsMoment) {
