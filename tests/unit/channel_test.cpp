@@ -175,7 +175,9 @@ TEST(FadingChannel, PDriftsSlowlyAroundItsMeanWithinTheDepth) {
       sum += p;
       lowest = std::min(lowest, p);
       highest = std::max(highest, p);
-      if (t) EXPECT_LE(std::abs(p - fading.p_at(1, e, t - 1)), 0.1 * 2 * M_PI / 50 + 1e-12);  // slow
+      if (t) {
+        EXPECT_LE(std::abs(p - fading.p_at(1, e, t - 1)), 0.1 * 2 * M_PI / 50 + 1e-12);  // slow
+      }
     }
   EXPECT_NEAR(sum / 2000, 0.2, 0.005);
   EXPECT_NEAR(lowest, 0.1, 0.002);
