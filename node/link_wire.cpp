@@ -47,8 +47,6 @@ std::string unpack_copies(const wire::LinkFrame& frame, int expected_bits, std::
                           std::vector<BitFrame>* erased) {
   if (frame.copies < 1 || frame.copies > kMaxCopies)
     return "copies " + std::to_string(frame.copies) + ", expected 1 to " + std::to_string(kMaxCopies);
-  if (frame.bit_length > BitFrame::kMaxBits)
-    return "bit_length " + std::to_string(frame.bit_length) + ", at most " + std::to_string(BitFrame::kMaxBits);
   if (frame.bit_length != expected_bits)
     return "bit_length " + std::to_string(frame.bit_length) + ", expected " + std::to_string(expected_bits);
   const size_t total = static_cast<size_t>(frame.copies) * frame.bit_length;

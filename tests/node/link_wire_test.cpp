@@ -26,7 +26,7 @@ TEST(LinkWire, PacksCopiesBackToBackMsbFirst) {
 }
 
 TEST(LinkWire, UnpackRestoresEveryCopy) {
-  for (int bits : {96, 88, 7, 130}) {
+  for (int bits : {96, 88, 7, 130, 528, 1500}) {  // 528: the largest paper frame the config allows; 1500: past a frame's inline words
     const auto copies = random_copies(9, bits, static_cast<uint64_t>(bits));
     wire::LinkFrame f;
     pack_copies(copies.data(), 9, f);
@@ -49,8 +49,8 @@ TEST(LinkWire, UnpackNamesTheFieldThatIsWrong) {
   many.copies = 200;
   EXPECT_EQ(unpack_copies(many, 96, out), "copies 200, expected 1 to 63");
   wire::LinkFrame huge = f;
-  huge.bit_length = 11777;  // found by the fuzzer: past what a BitFrame holds
-  EXPECT_EQ(unpack_copies(huge, 11777, out), "bit_length 11777, at most 1024");
+  huge.bit_length = 11777;  // found by the fuzzer: a length the bytes do not back
+  EXPECT_EQ(unpack_copies(huge, 11777, out), "bits holds 36 bytes, 3 copies of 11777 bits need 4417");
   wire::LinkFrame short_bits = f;
   short_bits.bits.pop_back();
   EXPECT_EQ(unpack_copies(short_bits, 96, out), "bits holds 35 bytes, 3 copies of 96 bits need 36");

@@ -39,11 +39,34 @@ TEST(BitFrame, ParseNamesTheBadCharacter) {
   }
 }
 
-TEST(BitFrame, RefusesToGrowPastCapacity) {
+TEST(BitFrame, GrowsPastItsInlineWordsAndKeepsEveryBit) {
+  // 3,000 bits: past the inline words, onto the heap, through copies and a clear.
   BitFrame f;
+  for (int i = 0; i < 3000; ++i) f.append((i % 7 == 0 || i % 11 == 0) ? 1U : 0U, 1);
+  ASSERT_EQ(f.size(), 3000);
+  EXPECT_EQ(f.word_count(), 47);
+  for (int i = 0; i < 3000; ++i) ASSERT_EQ(f.bit(i), i % 7 == 0 || i % 11 == 0) << i;
+  EXPECT_EQ(f.read(BitFrame::kInlineBits - 3, 6), 0b011000U);  // 1021..1026: 1022 = 7 * 146, 1023 = 11 * 93
+  BitFrame copy = f;
+  EXPECT_EQ(copy, f);
+  copy.flip(2999);
+  EXPECT_NE(copy, f);
+  EXPECT_EQ(popcount_diff(copy, f), 1);
+  EXPECT_EQ(copy.word(46) & ~copy.word_mask(46), 0U);  // past size() stays zero
+  copy.clear();
+  EXPECT_EQ(copy.size(), 0);
+  copy.append(0b101, 3);
+  EXPECT_EQ(copy.to_string(), "101");
+  EXPECT_EQ(copy.word(1), 0U);  // the heap words a clear left behind are zero
+  copy.reset(2000);
+  for (int w = 0; w < copy.word_count(); ++w) EXPECT_EQ(copy.word(w), 0U);
+}
+
+TEST(BitFrame, RefusesALengthPastItsGuard) {
+  BitFrame f;
+  EXPECT_THROW(f.reset(BitFrame::kMaxBits + 1), std::length_error);
+  EXPECT_THROW(f.reset(-1), std::length_error);
   f.append(0, 64);
-  for (int i = 1; i < BitFrame::kMaxWords; ++i) f.append(0, 64);
-  EXPECT_THROW(f.append(1, 1), std::length_error);
   EXPECT_THROW(f.read(1000, 30), std::out_of_range);
 }
 

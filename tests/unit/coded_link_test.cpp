@@ -77,7 +77,33 @@ TEST(CodedLink, RefusesBlocksOfTheWrongSizeOrCount) {
   EXPECT_THROW(link.gather(blocks.data(), nullptr, 11, soft.data()), std::invalid_argument);
   blocks[0].reset(95);
   EXPECT_THROW(link.gather(blocks.data(), nullptr, 1, soft.data()), std::invalid_argument);
-  EXPECT_THROW(CodedLink(kFindingTreat, 96, 11), std::invalid_argument);  // 1056 bits: past a frame
+  EXPECT_THROW(CodedLink(kFindingTreat, 0, 10), std::invalid_argument);
+  EXPECT_THROW(CodedLink(kFindingTreat, 96, 0), std::invalid_argument);
+}
+
+TEST(CodedLink, ABigWorldsBudgetCrossesInOneStep) {
+  // 7x7, 3 scouts, 3 treats: 7 cells of 6 bits and the CRC, 58 bits, coded to 432;
+  // its paper frame is 16 bytes, so the budget is 10 blocks of 128 bits (1,280:
+  // past a BitFrame's inline words). Ten blocks, each with 30 flips, still decode.
+  const WorldSpec world{Scenario::FindingTreat, 7, 3, 3, {}};
+  const CompactLayout layout = CompactLayout::of(world);
+  const Fields state{3, 3, 0, 0, 6, 6, 2, 5, 1, 1, 4, 0, 6, 2};
+  CodedLink link(layout, 128, 10);
+  EXPECT_EQ(link.coded_bits(), 432);
+  BitFrame coded, message;
+  link.codeword(state, 3, coded);
+  std::vector<BitFrame> blocks(10);
+  link.spread(coded, 10, blocks.data());
+  for (int c = 0; c < 10; ++c)
+    for (int i = 0; i < 30; ++i) blocks[static_cast<size_t>(c)].flip((i * 37 + c * 11) % 128);
+  std::vector<int> soft(432, 0);
+  link.gather(blocks.data(), nullptr, 10, soft.data());
+  ViterbiDecoder decoder(layout.frame_bits());
+  decoder.decode(soft.data(), message);
+  CompactState decoded;
+  ASSERT_TRUE(decode_compact(layout, message, decoded));
+  EXPECT_EQ(decoded.fields, state);
+  EXPECT_EQ(decoded.items_in_play, 3);
 }
 
 TEST(CodedReceiver, ActsOnAFrameThatDecodesAndRecoversOneThatDoesNot) {

@@ -7,12 +7,8 @@ namespace gs {
 
 CodedLink::CodedLink(const CompactLayout& layout, int block_bits, int max_copies, bool interleave)
     : layout_(layout), coded_bits_(ConvolutionalCode::coded_bits(layout.frame_bits())), block_bits_(block_bits) {
-  if (block_bits < 1 || block_bits > BitFrame::kMaxBits)
-    throw std::invalid_argument("coded link: block_bits " + std::to_string(block_bits) + " outside [1, " +
-                                std::to_string(BitFrame::kMaxBits) + "]");
-  if (max_copies < 1 || max_copies * block_bits > BitFrame::kMaxBits)
-    throw std::invalid_argument("coded link: " + std::to_string(max_copies) + " blocks of " + std::to_string(block_bits) +
-                                " bits exceed a frame's " + std::to_string(BitFrame::kMaxBits));
+  if (block_bits < 1) throw std::invalid_argument("coded link: block_bits " + std::to_string(block_bits) + ", must be at least 1");
+  if (max_copies < 1) throw std::invalid_argument("coded link: max_copies " + std::to_string(max_copies) + ", must be at least 1");
   for (int v = 1; v <= max_copies; ++v) spreaders_.emplace_back(coded_bits_, v * block_bits, interleave);
 }
 

@@ -10,14 +10,14 @@ Spreader::Spreader(int coded_bits, int channel_bits, bool interleave) : coded_bi
   if (coded_bits < 1 || channel_bits < 1 || channel_bits > BitFrame::kMaxBits)
     throw std::invalid_argument("Spreader: " + std::to_string(coded_bits) + " coded bits in " +
                                 std::to_string(channel_bits) + " channel bits (need coded >= 1 and 1 <= channel <= " +
-                                std::to_string(BitFrame::kMaxBits) + ")");
+                                std::to_string(BitFrame::kMaxBits) + ", a frame's guard)");
   if (interleave && coded_bits > 2) {
     stride_ = static_cast<int>(coded_bits * 0.6180339887 + 0.5);
     while (std::gcd(stride_, coded_bits) != 1) ++stride_;
   }
   source_.resize(static_cast<size_t>(channel_bits));
   for (int i = 0; i < channel_bits; ++i)
-    source_[static_cast<size_t>(i)] = static_cast<uint16_t>((static_cast<long>(i) * stride_) % coded_bits);
+    source_[static_cast<size_t>(i)] = static_cast<int>((static_cast<long>(i) * stride_) % coded_bits);
 }
 
 void Spreader::spread(const BitFrame& coded, BitFrame& channel) const {

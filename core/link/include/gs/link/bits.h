@@ -1,31 +1,36 @@
 #pragma once
-// A frame on the link: a short sequence of bits, packed MSB-first into 64-bit
-// words so that voting and noise work on 64 bits at a time. Fixed capacity: no
-// allocation on the per-step path.
+// A frame on the link: a sequence of bits, packed MSB-first into 64-bit words so
+// that voting and noise work on 64 bits at a time. Frames of up to kInlineBits live
+// inside the object (every frame of the report's worlds: no allocation on their
+// per-step path); longer ones, which bigger worlds and budgets need, on the heap.
 #include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace gs {
 
 class BitFrame {
  public:
-  static constexpr int kMaxWords = 16;
-  static constexpr int kMaxBits = 64 * kMaxWords;
+  static constexpr int kInlineWords = 16;
+  static constexpr int kInlineBits = 64 * kInlineWords;
+  // Not a ceiling any world reaches (the largest the config accepts needs 63 copies
+  // of a 528-bit frame, 33,264 bits): a guard against a length read from bad input.
+  static constexpr int kMaxBits = 1 << 24;
 
   BitFrame() = default;
 
   int size() const { return size_; }
   int word_count() const { return (size_ + 63) / 64; }
   // Bits past size() are always zero, so whole words can be compared and counted.
-  uint64_t word(int w) const { return words_[w]; }
+  uint64_t word(int w) const { return words()[w]; }
   // The mask of the bits of word w that belong to the frame.
   uint64_t word_mask(int w) const;
 
   // Bit i is bit (63 - i % 64) of word i / 64: bit 0 is the most significant.
-  bool bit(int i) const { return (words_[i >> 6] >> (63 - (i & 63))) & 1U; }
-  void flip(int i) { words_[i >> 6] ^= 1ULL << (63 - (i & 63)); }
+  bool bit(int i) const { return (words()[i >> 6] >> (63 - (i & 63))) & 1U; }
+  void flip(int i) { words()[i >> 6] ^= 1ULL << (63 - (i & 63)); }
 
   // Appends the low `nbits` of value, most significant first. Throws
   // std::length_error past kMaxBits.
@@ -37,7 +42,7 @@ class BitFrame {
   // Makes this a frame of nbits zeros.
   void reset(int nbits);
   // Sets word w, keeping the invariant that bits past size() are zero.
-  void set_word(int w, uint64_t value) { words_[w] = value & word_mask(w); }
+  void set_word(int w, uint64_t value) { words()[w] = value & word_mask(w); }
   std::string to_string() const;  // "0101..."
   // Parses '0'/'1' characters; spaces, '_' and '|' are ignored as separators.
   // Throws std::invalid_argument naming the offending character and position.
@@ -47,7 +52,13 @@ class BitFrame {
   friend bool operator!=(const BitFrame& a, const BitFrame& b) { return !(a == b); }
 
  private:
-  std::array<uint64_t, kMaxWords> words_{};
+  const uint64_t* words() const { return heap_.empty() ? inline_.data() : heap_.data(); }
+  uint64_t* words() { return heap_.empty() ? inline_.data() : heap_.data(); }
+  // Makes room for nbits (zero beyond size()); moves inline bits to the heap once.
+  void reserve(int nbits);
+
+  std::array<uint64_t, kInlineWords> inline_{};
+  std::vector<uint64_t> heap_;  // in use when not empty
   int size_ = 0;
 };
 

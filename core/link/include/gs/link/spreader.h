@@ -28,7 +28,7 @@ class Spreader {
  private:
   int coded_bits_;
   int stride_ = 1;
-  std::vector<uint16_t> source_;  // channel bit i carries coded bit source_[i]
+  std::vector<int> source_;  // channel bit i carries coded bit source_[i]
 };
 
 }  // namespace gs
