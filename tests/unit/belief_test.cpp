@@ -15,13 +15,38 @@ namespace {
 
 const std::string kModels = std::string(GS_SOURCE_DIR) + "/models/";
 
+// An untrained network of the world's shape, seeded: peers' predicted actions for
+// worlds without a shipped model (its play is poor, which is what a beam must
+// follow all the same: collisions, loops, scouts that never finish).
+std::shared_ptr<const QNetwork> seeded_network(const WorldSpec& spec, uint64_t seed) {
+  Rng rng(seed);
+  std::vector<DenseLayer> layers;
+  int inputs = spec.field_count();
+  for (int outputs : {32, kActionCount}) {
+    DenseLayer l{inputs, outputs, {}, {}};
+    for (int i = 0; i < inputs * outputs; ++i) l.weight.push_back(static_cast<float>(rng.uniform01() - 0.5));
+    for (int i = 0; i < outputs; ++i) l.bias.push_back(static_cast<float>(rng.uniform01() - 0.5));
+    layers.push_back(std::move(l));
+    inputs = outputs;
+  }
+  return std::make_shared<const QNetwork>(std::move(layers));
+}
+
+std::vector<std::shared_ptr<const QNetwork>> seeded_team(const WorldSpec& spec) {
+  std::vector<std::shared_ptr<const QNetwork>> nets;
+  for (int i = 0; i < spec.scouts; ++i) nets.push_back(seeded_network(spec, 100 + static_cast<uint64_t>(i)));
+  return nets;
+}
+
 struct Team {
   WorldSpec spec;
   std::vector<std::shared_ptr<const QNetwork>> nets;
   CodedLink link, tracking;
   explicit Team(const std::string& scenario)
-      : spec(load_config(kModels + scenario + "/config.yaml").world),
-        nets(load_model(kModels + scenario, spec.scouts)),
+      : Team(load_config(kModels + scenario + "/config.yaml").world, scenario) {}
+  Team(const WorldSpec& world, const std::string& scenario)
+      : spec(world),
+        nets(scenario.empty() ? seeded_team(spec) : load_model(kModels + scenario, spec.scouts)),
         link(CompactLayout::of(spec), paper_frame_bits(spec), kPaperCopyCap),
         tracking(CompactLayout::tracking(spec), paper_frame_bits(spec), kPaperCopyCap) {}
   std::vector<std::unique_ptr<BeliefReceiver>> receivers(bool tracking_frames = false) const {
@@ -95,9 +120,7 @@ TEST(BeliefReceiver, NeverLocksOnFramesNoGuideSends) {
 // step each scout's beam contains the world as it is.
 // With tracking frames, the guide sends the scouts' cells only while every scout
 // is locked (as the guide's LockedCopies would hear it).
-void play(const std::string& scenario, double p, int episodes, bool tracking_frames, int& tracked, int& held,
-          int& relocks) {
-  const Team team(scenario);
+void play(const Team& team, double p, int episodes, bool tracking_frames, int& tracked, int& held, int& relocks) {
   auto rx = team.receivers(tracking_frames);
   World world(team.spec);
   CodedEncoder encoder(team.link, tracking_frames ? &team.tracking : nullptr);
@@ -137,14 +160,31 @@ TEST(BeliefReceiver, BeamHoldsTheTrueStateOnNoisyRunsWithFullOrTrackingFrames) {
   for (const char* scenario : {"finding_treat", "spread"})
     for (bool tracking_frames : {false, true}) {
       int tracked = 0, held = 0, relocks = 0;
-      play(scenario, 0.3, 60, tracking_frames, tracked, held, relocks);
+      const Team team(scenario);
+      play(team, 0.3, 60, tracking_frames, tracked, held, relocks);
       EXPECT_GT(tracked, 100) << scenario;
       EXPECT_EQ(held, tracked) << scenario << " p 0.3, tracking frames " << tracking_frames;
       tracked = held = relocks = 0;
-      play(scenario, 0.4, 60, tracking_frames, tracked, held, relocks);
+      play(team, 0.4, 60, tracking_frames, tracked, held, relocks);
       EXPECT_GT(tracked, 100) << scenario;
       EXPECT_GE(held, 0.97 * tracked) << scenario << " p 0.4, " << relocks << " relocks, tracking frames "
                                       << tracking_frames;
+    }
+}
+
+TEST(BeliefReceiver, BeamHoldsTheTrueStateWithThreeFourAndEightScouts) {
+  // Bigger worlds, more peers to predict, every lock to hear: 7x7 with 3 scouts,
+  // Spread 5x5 with 4, 10x10 with 8 (untrained networks: collisions and loops).
+  const WorldSpec worlds[] = {{Scenario::FindingTreat, 7, 3, 3, {}},
+                              {Scenario::Spread, 5, 4, 4, {}},
+                              {Scenario::FindingTreat, 10, 8, 8, {}}};
+  for (const WorldSpec& spec : worlds)
+    for (double p : {0.2, 0.35}) {
+      const Team team(spec, "");
+      int tracked = 0, held = 0, relocks = 0;
+      play(team, p, 6, true, tracked, held, relocks);
+      EXPECT_GT(tracked, 6 * 20 * spec.scouts) << spec.scouts << " scouts, p " << p;
+      EXPECT_EQ(held, tracked) << spec.scouts << " scouts, p " << p << ", " << relocks << " relocks";
     }
 }
 
