@@ -183,11 +183,33 @@ TEST(FadingChannel, PDriftsSlowlyAroundItsMeanWithinTheDepth) {
   EXPECT_NEAR(lowest, 0.1, 0.002);
   EXPECT_NEAR(highest, 0.3, 0.002);
   EXPECT_NE(fading.p_at(1, 0, 0), fading.p_at(1, 1, 0));  // each episode its own phase
-  // Near the top, the swing is clipped at 0.5: reached, never passed.
-  const FadingChannel deep(0.45, 0.1, 10);
-  double top = 0;
-  for (uint64_t t = 0; t < 10; ++t) top = std::max(top, deep.p_at(1, 0, t));
-  EXPECT_EQ(top, 0.5);
+}
+
+// Near 0 and 0.5 the swing narrows: p stays the mean flip rate, and p = 0 is noise-free.
+TEST(FadingChannel, PIsTheMeanFlipRateEvenNearTheEdges) {
+  for (double p : {0.0, 0.01, 0.45, 0.5}) {
+    const FadingChannel fading(p, 0.1, 10);
+    EXPECT_DOUBLE_EQ(fading.swing(), std::min(0.1, std::min(p, 0.5 - p))) << p;
+    double sum = 0, lowest = 1, highest = 0;
+    for (uint64_t e = 0; e < 100; ++e)
+      for (uint64_t t = 0; t < 10; ++t) {
+        const double at = fading.p_at(1, e, t);
+        sum += at;
+        lowest = std::min(lowest, at);
+        highest = std::max(highest, at);
+      }
+    EXPECT_NEAR(sum / 1000, p, 1e-9) << p;  // ten steps a period: the sine's samples sum to zero
+    EXPECT_GE(lowest, 0.0);
+    EXPECT_LE(highest, 0.5);
+  }
+  const FadingChannel silent(0.0, 0.3, 64);
+  int flips = 0;
+  for (uint32_t c = 0; c < 100; ++c) {
+    BitFrame f;
+    f.reset(960);
+    flips += silent.apply({8, 3, c, 1, c}, f);
+  }
+  EXPECT_EQ(flips, 0);
 }
 
 TEST(FadingChannel, FlipsAtTheRateOfItsMoment) {

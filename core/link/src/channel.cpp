@@ -122,7 +122,8 @@ std::string GilbertElliottChannel::describe() const {
   return s.str();
 }
 
-FadingChannel::FadingChannel(double p, double depth, int period) : p_(p), depth_(depth), period_(period) {
+FadingChannel::FadingChannel(double p, double depth, int period)
+    : p_(p), depth_(depth), swing_(std::min({depth, p, 0.5 - p})), period_(period) {
   check_p("fading", p);
   if (!(depth >= 0.0 && depth <= 0.5)) throw std::invalid_argument("depth: must be in [0, 0.5], got " + std::to_string(depth));
   if (period < 1) throw std::invalid_argument("period: must be at least 1 step, got " + std::to_string(period));
@@ -131,7 +132,8 @@ FadingChannel::FadingChannel(double p, double depth, int period) : p_(p), depth_
 double FadingChannel::p_at(uint64_t seed, uint64_t episode, uint64_t step) const {
   const double phase = static_cast<double>(draw(hash_combine(hash_combine(0x66616465ULL, seed), episode), 0) >> 11) * 0x1.0p-53;
   const double t = static_cast<double>(step) / period_ + phase;
-  return std::clamp(p_ + depth_ * std::sin(2 * M_PI * t), 0.0, 0.5);
+  // Within [0, 0.5] by the swing's choice; the clamp only absorbs rounding.
+  return std::clamp(p_ + swing_ * std::sin(2 * M_PI * t), 0.0, 0.5);
 }
 
 int FadingChannel::corrupt(const NoiseKey& key, BitFrame& frame, BitFrame*) const {

@@ -45,7 +45,7 @@ struct ChannelSpec {
   std::string model = "bsc";  // bsc, gilbert_elliott, fading, erasure
   double p = 0.0;             // mean bit-flip probability (erasure: erasure probability), in [0, 0.5]
   double burst = 32;          // gilbert_elliott: mean length of a bad spell, in bits (>= 1)
-  double depth = 0.1;         // fading: p swings between p - depth and p + depth (clipped to [0, 0.5])
+  double depth = 0.1;         // fading: p swings between p - depth and p + depth (narrower near 0 and 0.5)
   int period = 64;            // fading: steps per fade cycle (>= 1)
 };
 extern const char* const kChannelModelNames[4];
@@ -84,17 +84,20 @@ class GilbertElliottChannel final : public ChannelModel {
 };
 
 // Slow fading: a binary symmetric channel whose p drifts with time,
-// p_t = p + depth * sin(2 pi (t / period + phase)), t the step and the phase drawn
-// per episode, clipped to [0, 0.5]. Within a frame p is constant.
+// p_t = p + swing * sin(2 pi (t / period + phase)), t the step and the phase drawn
+// per episode. swing = min(depth, p, 0.5 - p): the swing narrows near 0 and 0.5
+// instead of being clipped there, so p is the mean flip rate whatever the depth,
+// and p = 0 is a noise-free link. Within a frame p is constant.
 class FadingChannel final : public ChannelModel {
  public:
   FadingChannel(double p, double depth, int period);
   std::string describe() const override;
   double p_at(uint64_t seed, uint64_t episode, uint64_t step) const;
+  double swing() const { return swing_; }
 
  private:
   int corrupt(const NoiseKey& key, BitFrame& frame, BitFrame* erased) const override;
-  double p_, depth_;
+  double p_, depth_, swing_;
   int period_;
 };
 
