@@ -17,3 +17,6 @@ target_link_libraries(gs-eval PRIVATE gs_sim gs_config gs_cli gs_plot gs_warning
 
 add_executable(gs-sweep gs-sweep/main.cpp)
 target_link_libraries(gs-sweep PRIVATE gs_sim gs_config gs_cli gs_plot gs_warnings)
+
+add_executable(gs-floor gs-floor/main.cpp)
+target_link_libraries(gs-floor PRIVATE gs_plan gs_config gs_cli gs_warnings)

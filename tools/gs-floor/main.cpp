@@ -1,0 +1,145 @@
+// gs-floor: the best any policy can do. The expected minimal episode length with
+// full information and central planning, over the evaluation's start placements:
+// exact over every placement where the world is small, exact per placement on a
+// sample where joint moves allow, else proven lower and upper bounds (never called
+// the optimum). Prints the result and writes it as JSON.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "cli/cli.h"
+#include "cli/main_guard.h"
+#include "gs/base/atomic_file.h"
+#include "gs/config/config.h"
+#include "gs/plan/floor.h"
+
+namespace {
+
+using namespace gs;
+
+constexpr const char* kUsage =
+    "usage: gs-floor --config FILE [--placements N] [--seed S] [--method M] [--json OUT]\n"
+    "  The expected minimal episode length of the config's world (scenario, grid, scouts,\n"
+    "  items) under full information and central planning.\n"
+    "  --method: exact-enumeration (every placement, exact probabilities), exact-sampled\n"
+    "  (N evaluation placements of seed S, each solved exactly by A*) or bounds (the same\n"
+    "  placements, each between the relaxation and a constructed plan run through World);\n"
+    "  default: the most exact one the world's size allows.\n"
+    "  Defaults: 2000 placements; seed = seeds.eval (the placements gs-eval plays).\n";
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+// {"mean": .., "ci95": .., "distribution": {"length": fraction, ...}}
+std::string lengths_json(const LengthCounts& lengths, bool sampled) {
+  std::ostringstream j;
+  j << "{\"mean\": " << json_number(lengths.mean()) << ", \"ci95\": " << json_number(sampled ? lengths.ci95() : 0.0)
+    << ", \"distribution\": {";
+  const auto total = static_cast<double>(lengths.total());
+  bool first = true;
+  for (const auto& [length, times] : lengths.count) {
+    j << (first ? "" : ", ") << "\"" << length << "\": " << json_number(static_cast<double>(times) / total);
+    first = false;
+  }
+  j << "}}";
+  return j.str();
+}
+
+std::string to_json(const Config& config, const FloorSpec& floor, const FloorResult& r) {
+  const bool exact = r.method != FloorMethod::Bounds;
+  const bool sampled = r.method != FloorMethod::ExactEnumeration;
+  const std::string optimum = exact ? lengths_json(r.optimum, sampled) : "";
+  std::ostringstream j;
+  j << "{\n  \"config\": \"" << config.source << "\",\n  \"scenario\": \"" << scenario_name(config.world.scenario)
+    << "\",\n  \"grid\": " << config.world.grid << ",\n  \"scouts\": " << config.world.scouts
+    << ",\n  \"items\": " << config.world.items << ",\n  \"method\": \"" << floor_method_name(r.method) << "\",\n";
+  if (sampled) j << "  \"seed\": " << floor.seed << ",\n";
+  j << "  \"placements\": " << r.placements << ",\n  \"seconds\": " << json_number(r.seconds) << ",\n";
+  if (exact) {
+    // The optimum's fields, unwrapped: mean, ci95, distribution.
+    j << "  " << optimum.substr(1, optimum.size() - 2) << ",\n";
+  } else {
+    j << "  \"mean\": null,\n  \"ci95\": null,\n  \"distribution\": null,\n"
+      << "  \"note\": \"bounds only: the optimum lies between lower and upper; it is known only for the "
+         "placements where they meet\",\n";
+  }
+  if (sampled) {
+    j << "  \"lower\": " << lengths_json(r.lower, true) << ",\n  \"upper\": " << lengths_json(r.upper, true)
+      << ",\n  \"meet\": " << r.meet << ",\n  \"unplanned\": " << r.unplanned << ",\n"
+      << "  \"lower_is\": \"the relaxation (no blocking among scouts): a proven lower bound\",\n"
+      << "  \"upper_is\": \"a prioritised collision-free joint plan run through World: a proven upper bound\",\n";
+  }
+  j << "  \"optimum_is\": \"" << (exact ? "exact" : "unknown: bounded") << "\"\n}\n";
+  return j.str();
+}
+
+void print_lengths(const char* what, const LengthCounts& lengths, bool sampled) {
+  std::printf("%s %.3f", what, lengths.mean());
+  if (sampled) std::printf(" ± %.3f (95%% CI)", lengths.ci95());
+  std::printf("; distribution:");
+  for (const auto& [length, times] : lengths.count)
+    std::printf(" %d: %.1f%%", length, 100.0 * static_cast<double>(times) / static_cast<double>(lengths.total()));
+  std::printf("\n");
+}
+
+void print_result(const Config& config, const FloorResult& r) {
+  const bool sampled = r.method != FloorMethod::ExactEnumeration;
+  std::printf("%s %dx%d, %d scouts, %d items: %s over %llu placements in %.1f s\n",
+              scenario_name(config.world.scenario), config.world.grid, config.world.grid, config.world.scouts,
+              config.world.items, floor_method_name(r.method), static_cast<unsigned long long>(r.placements),
+              r.seconds);
+  if (r.method != FloorMethod::Bounds) print_lengths("minimal episode length:", r.optimum, sampled);
+  if (!sampled) return;
+  print_lengths("lower bound (relaxation):", r.lower, true);
+  print_lengths("upper bound (constructed plan):", r.upper, true);
+  std::printf("bounds meet on %llu of %llu placements; no plan for %llu\n", static_cast<unsigned long long>(r.meet),
+              static_cast<unsigned long long>(r.placements), static_cast<unsigned long long>(r.unplanned));
+  if (r.method == FloorMethod::Bounds) std::printf("(bounds only: the optimum lies between them)\n");
+}
+
+void show_progress(const FloorProgress& p) {
+  static double shown = -1;
+  if (p.done != p.total && p.seconds - shown < 1.0) return;
+  shown = p.seconds;
+  const double rate = p.seconds > 0 ? static_cast<double>(p.done) / p.seconds : 0;
+  const double eta = rate > 0 ? static_cast<double>(p.total - p.done) / rate : 0;
+  std::fprintf(stderr, "\rgs-floor: %llu/%llu, %.1f/s, ETA %.0fs   ", static_cast<unsigned long long>(p.done),
+               static_cast<unsigned long long>(p.total), rate, eta);
+}
+
+int run(int argc, char** argv) {
+  const cli::Args args(argc, argv, 1, {"config", "placements", "seed", "method", "json"}, {"help"});
+  if (args.flag("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
+  const Config config = load_config(args.required("config"));
+  FloorSpec floor;
+  floor.method = default_floor_method(config.world);
+  if (const auto method = args.value("method"))
+    if (!parse_floor_method(*method, floor.method))
+      throw cli::UsageError("--method: '" + *method + "' is not one of exact-enumeration, exact-sampled, bounds");
+  floor.placements = static_cast<uint64_t>(args.integer("placements", 2000, 1, 100000000));
+  floor.seed = static_cast<uint64_t>(args.integer("seed", static_cast<long>(config.seeds.eval), 0, INT64_MAX));
+  const FloorResult result = compute_floor(config.world, floor, show_progress);
+  std::fprintf(stderr, "\n");
+  print_result(config, result);
+  if (const auto json = args.value("json")) {
+    write_file_atomic(*json, to_json(config, floor, result));
+    std::printf("wrote %s\n", json->c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  return gs::cli::main_guard("gs-floor", argc, argv, run);
+}
