@@ -9,34 +9,12 @@
 #include "gs/guide/guide.h"
 #include "gs/link/channel.h"
 #include "gs/world/world.h"
+#include "seeded_network.h"
 
 namespace gs {
 namespace {
 
 const std::string kModels = std::string(GS_SOURCE_DIR) + "/models/";
-
-// An untrained network of the world's shape, seeded: peers' predicted actions for
-// worlds without a shipped model (its play is poor, which is what a beam must
-// follow all the same: collisions, loops, scouts that never finish).
-std::shared_ptr<const QNetwork> seeded_network(const WorldSpec& spec, uint64_t seed) {
-  Rng rng(seed);
-  std::vector<DenseLayer> layers;
-  int inputs = spec.field_count();
-  for (int outputs : {32, kActionCount}) {
-    DenseLayer l{inputs, outputs, {}, {}};
-    for (int i = 0; i < inputs * outputs; ++i) l.weight.push_back(static_cast<float>(rng.uniform01() - 0.5));
-    for (int i = 0; i < outputs; ++i) l.bias.push_back(static_cast<float>(rng.uniform01() - 0.5));
-    layers.push_back(std::move(l));
-    inputs = outputs;
-  }
-  return std::make_shared<const QNetwork>(std::move(layers));
-}
-
-std::vector<std::shared_ptr<const QNetwork>> seeded_team(const WorldSpec& spec) {
-  std::vector<std::shared_ptr<const QNetwork>> nets;
-  for (int i = 0; i < spec.scouts; ++i) nets.push_back(seeded_network(spec, 100 + static_cast<uint64_t>(i)));
-  return nets;
-}
 
 struct Team {
   WorldSpec spec;

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "seeded_network.h"
+
 namespace gs {
 namespace {
 
@@ -115,6 +117,28 @@ TEST(Evaluation, RandomActionsAreFarWorseThanTheModel) {
   const auto rows = evaluate(m.config.world, m.config.link, m.nets,
                              spec_for({EvalMode::Norm, EvalMode::Random}, {0}, 200, 2), [](const EvalProgress&) {});
   EXPECT_GT(rows[1].mean_steps, 5 * rows[0].mean_steps);
+}
+
+// The largest worlds the config accepts (a 255x255 grid, 64 coordinates) run in
+// every mode: frames of 528 bits, ten of them a step, a 528-bit Viterbi message.
+TEST(Evaluation, TheLargestWorldsRunAnEpisodeInEveryMode) {
+  const WorldSpec worlds[] = {{Scenario::FindingTreat, 255, 15, 16, {}}, {Scenario::Spread, 255, 16, 15, {}}};
+  for (const WorldSpec& world : worlds) {
+    ASSERT_TRUE(validate(world).empty());
+    auto spec = spec_for({EvalMode::Norm, EvalMode::Noised, EvalMode::Crc, EvalMode::Checksum, EvalMode::Random,
+                          EvalMode::Coded, EvalMode::Belief},
+                         {0.1}, 1, 2);
+    spec.max_steps = 3;
+    const auto rows = evaluate(world, LinkSpec{}, seeded_team(world), spec, [](const EvalProgress&) {});
+    ASSERT_EQ(rows.size(), 7U);
+    for (const EvalRow& r : rows) {
+      EXPECT_EQ(r.episodes, 1) << mode_name(r.mode);
+      EXPECT_EQ(r.episode_steps, std::vector<int>{3}) << mode_name(r.mode);  // nobody finishes a 255x255 world in 3 steps
+      const bool checked = r.mode != EvalMode::Norm && r.mode != EvalMode::Noised;
+      EXPECT_EQ(r.frame_bits, checked ? 528 : 520) << mode_name(r.mode);  // 64 bytes, the reward, the CRC
+      EXPECT_LE(r.max_bits_per_step, 10 * 528) << mode_name(r.mode);
+    }
+  }
 }
 
 TEST(MeanCi95, MatchesAHandComputedInterval) {

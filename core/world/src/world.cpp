@@ -23,8 +23,7 @@ World::World(const WorldSpec& spec)
     : spec_(checked(spec)),
       scouts_(static_cast<size_t>(spec.scouts)),
       items_(static_cast<size_t>(spec.items)),
-      alive_(static_cast<size_t>(spec.items), 1),
-      occupied_(static_cast<size_t>(spec.grid) * static_cast<size_t>(spec.grid), 0) {}
+      alive_(static_cast<size_t>(spec.items), 1) {}
 
 void World::reset(uint64_t seed) {
   Rng rng(seed);
@@ -40,7 +39,7 @@ void World::reset(uint64_t seed) {
   for (auto& item : items_) item = free_cell();
   guide_ = free_cell();
   for (auto& scout : scouts_) scout = free_cell();
-  rebuild_index();
+  begin_episode();
 }
 
 void World::place(Cell guide, const std::vector<Cell>& scouts, const std::vector<Cell>& items) {
@@ -72,7 +71,7 @@ void World::place(Cell guide, const std::vector<Cell>& scouts, const std::vector
   guide_ = guide;
   scouts_ = scouts;
   std::copy(items.begin(), items.end(), items_.begin());
-  rebuild_index();
+  begin_episode();
   for (size_t i = items.size(); i < items_.size(); ++i) {
     items_[i] = Cell{};
     alive_[i] = 0;
@@ -80,14 +79,15 @@ void World::place(Cell guide, const std::vector<Cell>& scouts, const std::vector
   remaining_ = n;
 }
 
-void World::rebuild_index() {
-  std::fill(occupied_.begin(), occupied_.end(), 0);
-  occupied_[index(guide_)] = 1;
-  for (Cell s : scouts_) occupied_[index(s)] = 1;
+void World::begin_episode() {
   std::fill(alive_.begin(), alive_.end(), 1);
   remaining_ = spec_.items;
   steps_ = 0;
   done_ = false;
+}
+
+bool World::agent_at(Cell c) const {
+  return c == guide_ || std::find(scouts_.begin(), scouts_.end(), c) != scouts_.end();
 }
 
 int World::item_at(Cell c) const {
@@ -110,8 +110,6 @@ StepOutcome World::step(const std::vector<Action>& scout_actions) {
       ++out.collisions;
       continue;
     }
-    occupied_[index(scouts_[i])] = 0;
-    occupied_[index(*target)] = 1;
     scouts_[i] = *target;
     if (spec_.scenario == Scenario::FindingTreat) {
       const int item = item_at(*target);
@@ -179,6 +177,7 @@ std::vector<Cell> World::items() const {
 std::string World::render() const {
   const auto k = static_cast<size_t>(spec_.grid);
   std::vector<std::string> cell(k * k, ".");
+  auto index = [k](Cell c) { return static_cast<size_t>(c.row) * k + c.col; };
   for (size_t i = 0; i < items_.size(); ++i)
     if (alive_[i]) cell[index(items_[i])] = spec_.scenario == Scenario::Spread ? "O" : "T";
   cell[index(guide_)] = "G";

@@ -52,10 +52,11 @@ class World {
   std::string render() const;
 
  private:
-  bool agent_at(Cell c) const { return occupied_[index(c)] != 0; }
-  size_t index(Cell c) const { return static_cast<size_t>(c.row) * static_cast<size_t>(spec_.grid) + c.col; }
+  // A scan of the agents, not a per-cell index: a World is copied per hypothesis in
+  // a belief scout's beam, and a K x K index would make each copy cost the grid.
+  bool agent_at(Cell c) const;
   int item_at(Cell c) const;
-  void rebuild_index();
+  void begin_episode();
   int finding_treat_reward(int eaten) const;
   int spread_reward(int collisions, bool done) const;
   bool all_goals_held() const;
@@ -66,7 +67,6 @@ class World {
   std::vector<Cell> items_;       // every item, eaten or not
   std::vector<uint8_t> alive_;    // FindingTreat: 1 while the treat is uneaten
   int remaining_ = 0;
-  std::vector<uint8_t> occupied_;  // per cell: 1 if an agent stands there
   int steps_ = 0;
   bool done_ = false;
 };
