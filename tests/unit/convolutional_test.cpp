@@ -86,7 +86,7 @@ TEST(ViterbiDecoder, SoftVotesSummedOverFramesOutweighABadFrame) {
 
 TEST(ViterbiDecoder, RefusesAnAbsurdLength) {
   EXPECT_THROW(ViterbiDecoder(0), std::invalid_argument);
-  EXPECT_THROW(ViterbiDecoder(513), std::invalid_argument);
+  EXPECT_THROW(ViterbiDecoder(-1), std::invalid_argument);
 }
 
 TEST(ViterbiDecoder, VotesThatAgreeWithACodewordGiveItsMessageWhateverAbstains) {

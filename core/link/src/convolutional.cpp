@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <mutex>
+#include <new>
 #include <stdexcept>
 #include <string>
+
+#include "viterbi_avx2.h"
 
 extern "C" {
 #include <fec.h>
@@ -19,6 +24,7 @@ namespace {
 // convention as its decoder, so the pair is consistent by construction.
 constexpr int kPolynomials[ConvolutionalCode::kRate] = {V615POLYA, V615POLYB, V615POLYC,
                                                         V615POLYD, V615POLYE, V615POLYF};
+constexpr size_t kAlignment = 32;  // one AVX2 vector
 
 int parity_of(unsigned x) { return __builtin_parity(x); }
 
@@ -31,7 +37,51 @@ void init_libfec() {
   });
 }
 
+bool cpu_has_avx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+
+ViterbiTrellis chosen_trellis() {
+  const char* forced = std::getenv("GS_VITERBI");
+  if (!forced || !*forced) return cpu_has_avx2() ? ViterbiTrellis::Avx2 : ViterbiTrellis::Portable;
+  const std::string name = forced;
+  if (name == "portable") return ViterbiTrellis::Portable;
+  if (name == "avx2") {
+    if (!cpu_has_avx2()) throw std::runtime_error("GS_VITERBI=avx2, but this CPU has no AVX2");
+    return ViterbiTrellis::Avx2;
+  }
+  throw std::invalid_argument("GS_VITERBI=" + name + ": expected portable or avx2");
+}
+
+// A buffer of T aligned for AVX2 loads and stores.
+template <typename T>
+class AlignedBuffer {
+ public:
+  explicit AlignedBuffer(size_t count) : storage_(count * sizeof(T) + kAlignment) {
+    void* start = storage_.data();
+    size_t space = storage_.size();
+    data_ = static_cast<T*>(std::align(kAlignment, count * sizeof(T), start, space));
+  }
+  T* data() { return data_; }
+
+ private:
+  std::vector<unsigned char> storage_;
+  T* data_;
+};
+
 }  // namespace
+
+struct ViterbiDecoder::Avx2Workspace {
+  explicit Avx2Workspace(int message_bits)
+      : metrics(2 * viterbi615::kStates),
+        decisions(viterbi615::decision_words(message_bits)),
+        tail_decisions(viterbi615::kTailDecisionWords),
+        bits(static_cast<size_t>(message_bits)) {}
+  AlignedBuffer<uint16_t> metrics;
+  std::vector<uint32_t> decisions, tail_decisions;
+  std::vector<uint8_t> bits;
+};
 
 void ConvolutionalCode::encode(const BitFrame& message, BitFrame& coded) {
   coded.clear();
@@ -46,58 +96,74 @@ void ConvolutionalCode::encode(const BitFrame& message, BitFrame& coded) {
   }
 }
 
-ViterbiDecoder::ViterbiDecoder(int message_bits) : message_bits_(message_bits), fec_(nullptr) {
-  if (message_bits < 1 || message_bits > 512)
-    throw std::invalid_argument("ViterbiDecoder: message of " + std::to_string(message_bits) + " bits, not 1 to 512");
-  init_libfec();
-  fec_ = create_viterbi615(message_bits);
-  if (!fec_) throw std::runtime_error("ViterbiDecoder: libfec could not allocate a decoder");
-  symbols_.resize(static_cast<size_t>(ConvolutionalCode::coded_bits(message_bits)));
-  decoded_.resize(static_cast<size_t>((message_bits + 7) / 8 + 1));
+ViterbiDecoder::ViterbiDecoder(int message_bits) : message_bits_(message_bits), trellis_(chosen_trellis()) {
+  // Past this, the coded length no longer fits an int.
+  const int longest = std::numeric_limits<int>::max() / ConvolutionalCode::kRate - ConvolutionalCode::kConstraint;
+  if (message_bits < 1 || message_bits > longest)
+    throw std::invalid_argument("ViterbiDecoder: message of " + std::to_string(message_bits) + " bits, not 1 to " +
+                                std::to_string(longest));
+  try {
+    symbols_.resize(static_cast<size_t>(ConvolutionalCode::coded_bits(message_bits)));
+    decoded_.resize(static_cast<size_t>((message_bits + 7) / 8 + 1));
+    if (trellis_ == ViterbiTrellis::Avx2)
+      avx2_ = std::make_unique<Avx2Workspace>(message_bits);
+    else
+      libfec();
+  } catch (const std::bad_alloc&) {
+    throw std::invalid_argument("ViterbiDecoder: no memory for a message of " + std::to_string(message_bits) + " bits");
+  }
 }
 
-ViterbiDecoder::~ViterbiDecoder() { delete_viterbi615(fec_); }
+ViterbiDecoder::~ViterbiDecoder() {
+  if (fec_) delete_viterbi615(fec_);
+}
 
-// The encoder run backwards on the first polynomial's outputs (its newest tap is 1,
-// so each output gives its input bit). When every coded bit's votes agree with the
-// codeword found (a zero vote abstains), that codeword reaches the largest
-// correlation any can, sum |soft|, so it is the maximum-likelihood answer the trellis
-// would give, found in microseconds instead of milliseconds.
-bool ViterbiDecoder::read_agreeing(const int* soft, BitFrame& message) const {
-  static_assert(kPolynomials[0] & 1, "the first polynomial must tap the newest bit");
-  const unsigned mask = (1U << ConvolutionalCode::kConstraint) - 1;
-  unsigned reg = 0;
-  message.clear();
-  for (int t = 0; t < message_bits_ + ConvolutionalCode::kConstraint - 1; ++t) {
-    const int* votes = soft + static_cast<ptrdiff_t>(t) * ConvolutionalCode::kRate;
-    if (votes[0] == 0) return false;
-    const unsigned older = (reg << 1) & mask;
-    const unsigned bit = (votes[0] > 0 ? 1U : 0U) ^ static_cast<unsigned>(parity_of(older & static_cast<unsigned>(kPolynomials[0])));
-    if (t >= message_bits_ && bit) return false;  // the tail is zeros
-    reg = older | bit;
-    for (int k = 1; k < ConvolutionalCode::kRate; ++k) {
-      const bool one = parity_of(reg & static_cast<unsigned>(kPolynomials[k])) != 0;
-      if (votes[k] != 0 && (votes[k] > 0) != one) return false;
-    }
-    if (t < message_bits_) message.append(bit, 1);
+bool ViterbiDecoder::available(ViterbiTrellis trellis) { return trellis == ViterbiTrellis::Portable || cpu_has_avx2(); }
+
+void* ViterbiDecoder::libfec() {
+  if (!fec_) {
+    init_libfec();
+    fec_ = create_viterbi615(message_bits_);
+    if (!fec_)
+      throw std::invalid_argument("ViterbiDecoder: libfec has no memory for a message of " + std::to_string(message_bits_) +
+                                  " bits");
   }
-  return true;
+  return fec_;
+}
+
+// libfec takes 8-bit soft symbols, 0 a sure 0 and 255 a sure 1, and its branch
+// metric is linear in them: scaling the votes linearly keeps the decision
+// maximum-likelihood (up to rounding) however many frames were summed.
+void ViterbiDecoder::quantise(const int* soft, int count, unsigned char* symbols) {
+  int largest = 1;
+  for (int i = 0; i < count; ++i) largest = std::max(largest, std::abs(soft[i]));
+  const double scale = 127.0 / largest;
+  for (int i = 0; i < count; ++i)
+    symbols[i] = static_cast<unsigned char>(std::clamp(128 + static_cast<int>(soft[i] * scale + (soft[i] >= 0 ? 0.5 : -0.5)), 0, 255));
 }
 
 void ViterbiDecoder::decode(const int* soft, BitFrame& message) {
-  if (read_agreeing(soft, message)) return;
-  // libfec takes 8-bit soft symbols, 0 a sure 0 and 255 a sure 1, and its branch
-  // metric is linear in them: scaling the votes linearly keeps the decision
-  // maximum-likelihood (up to rounding) however many frames were summed.
-  int largest = 1;
-  for (size_t i = 0; i < symbols_.size(); ++i) largest = std::max(largest, std::abs(soft[i]));
-  const double scale = 127.0 / largest;
-  for (size_t i = 0; i < symbols_.size(); ++i)
-    symbols_[i] = static_cast<unsigned char>(std::clamp(128 + static_cast<int>(soft[i] * scale + (soft[i] >= 0 ? 0.5 : -0.5)), 0, 255));
-  init_viterbi615(fec_, 0);
-  update_viterbi615_blk(fec_, symbols_.data(), message_bits_ + ConvolutionalCode::kConstraint - 1);
-  chainback_viterbi615(fec_, decoded_.data(), static_cast<unsigned>(message_bits_), 0);
+  quantise(soft, static_cast<int>(symbols_.size()), symbols_.data());
+  if (decode_certified(symbols_.data(), message)) return;
+  decode_trellis(symbols_.data(), trellis_, message);
+}
+
+void ViterbiDecoder::decode_trellis(const unsigned char* symbols, ViterbiTrellis trellis, BitFrame& message) {
   message.clear();
+  if (trellis == ViterbiTrellis::Avx2) {
+    if (!cpu_has_avx2()) throw std::runtime_error("ViterbiDecoder: the AVX2 trellis asked for on a CPU without AVX2");
+    if (!avx2_) avx2_ = std::make_unique<Avx2Workspace>(message_bits_);
+    viterbi615::decode_avx2(symbols, message_bits_, avx2_->metrics.data(), avx2_->decisions.data(),
+                            avx2_->tail_decisions.data(), avx2_->bits.data());
+    for (int i = 0; i < message_bits_; ++i) message.append(avx2_->bits[static_cast<size_t>(i)], 1);
+    return;
+  }
+  void* fec = libfec();
+  // libfec's API takes mutable symbols, and reads them only.
+  unsigned char* readable = const_cast<unsigned char*>(symbols);
+  init_viterbi615(fec, 0);
+  update_viterbi615_blk(fec, readable, message_bits_ + ConvolutionalCode::kConstraint - 1);
+  chainback_viterbi615(fec, decoded_.data(), static_cast<unsigned>(message_bits_), 0);
   for (int i = 0; i < message_bits_; ++i)
     message.append((decoded_[static_cast<size_t>(i / 8)] >> (7 - i % 8)) & 1U, 1);
 }

@@ -1,7 +1,9 @@
 #pragma once
 // A real channel code: the rate-1/6, constraint-length-15 convolutional code of
 // Cassini (free distance 56), encoded here and decoded by maximum-likelihood
-// (Viterbi) with soft inputs in libfec, Debian's libfec-dev. libfec stays in the .cpp.
+// (Viterbi) with soft inputs, giving bit for bit the message Debian's libfec gives.
+// libfec and the SIMD code stay in the .cpp files.
+#include <memory>
 #include <vector>
 
 #include "gs/link/bits.h"
@@ -19,23 +21,44 @@ struct ConvolutionalCode {
   static void encode(const BitFrame& message, BitFrame& coded);
 };
 
+// Which implementation runs the full trellis: libfec's portable C, or the AVX2 one
+// (same metrics, same ties, so the same message). Chosen at run time from the CPU;
+// GS_VITERBI=portable or GS_VITERBI=avx2 forces one (tests, benchmarks).
+enum class ViterbiTrellis { Portable, Avx2 };
+
 class ViterbiDecoder {
  public:
-  explicit ViterbiDecoder(int message_bits);  // throws std::invalid_argument outside [1, 512]
+  // Throws std::invalid_argument below 1 bit, or when the decoder's memory (about
+  // 2 KiB of decisions per message bit) cannot be had.
+  explicit ViterbiDecoder(int message_bits);
   ~ViterbiDecoder();
   ViterbiDecoder(const ViterbiDecoder&) = delete;
   ViterbiDecoder& operator=(const ViterbiDecoder&) = delete;
 
   int message_bits() const { return message_bits_; }
+  ViterbiTrellis trellis() const { return trellis_; }
+  static bool available(ViterbiTrellis trellis);
+
   // soft[i] is the evidence that coded bit i is a 1: received ones minus received
   // zeros over its repetitions (sums of such votes across frames are fine). Writes
-  // the most likely message.
+  // the most likely message: a certified shortcut when it holds, else the trellis.
   void decode(const int* soft, BitFrame& message);
 
+  // The pieces decode() is made of, for tests and benchmarks. Soft votes become
+  // libfec's 8-bit symbols (0 a sure 0, 255 a sure 1), scaled to the largest vote.
+  static void quantise(const int* soft, int count, unsigned char* symbols);
+  // A greedy codeword, returned only when a bound proves it is the trellis's answer.
+  bool decode_certified(const unsigned char* symbols, BitFrame& message) const;
+  void decode_trellis(const unsigned char* symbols, ViterbiTrellis trellis, BitFrame& message);
+
  private:
-  bool read_agreeing(const int* soft, BitFrame& message) const;
+  struct Avx2Workspace;
+  void* libfec();  // created on first use: only the portable trellis needs it
+
   int message_bits_;
-  void* fec_;
+  ViterbiTrellis trellis_;
+  void* fec_ = nullptr;
+  std::unique_ptr<Avx2Workspace> avx2_;
   std::vector<unsigned char> symbols_, decoded_;
 };
 
