@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "cli/cli.h"
 #include "cli/main_guard.h"
@@ -99,6 +100,9 @@ void print_result(const Config& config, const FloorResult& r) {
   print_lengths("upper bound (constructed plan):", r.upper, true);
   std::printf("bounds meet on %llu of %llu placements; no plan for %llu\n", static_cast<unsigned long long>(r.meet),
               static_cast<unsigned long long>(r.placements), static_cast<unsigned long long>(r.unplanned));
+  if (r.unplanned > 0)
+    std::printf("(the upper bound's mean leaves out the %llu placements with no plan: it bounds only the others)\n",
+                static_cast<unsigned long long>(r.unplanned));
   if (r.method == FloorMethod::Bounds) std::printf("(bounds only: the optimum lies between them)\n");
 }
 
@@ -127,7 +131,12 @@ int run(int argc, char** argv) {
       throw cli::UsageError("--method: '" + *method + "' is not one of exact-enumeration, exact-sampled, bounds");
   floor.placements = static_cast<uint64_t>(args.integer("placements", 2000, 1, 100000000));
   floor.seed = static_cast<uint64_t>(args.integer("seed", static_cast<long>(config.seeds.eval), 0, INT64_MAX));
-  const FloorResult result = compute_floor(config.world, floor, show_progress);
+  FloorResult result;
+  try {
+    result = compute_floor(config.world, floor, show_progress);
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(config.source + ": " + e.what());
+  }
   std::fprintf(stderr, "\n");
   print_result(config, result);
   if (const auto json = args.value("json")) {

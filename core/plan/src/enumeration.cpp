@@ -2,6 +2,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <string>
 
 #include "gs/plan/optimal.h"
 
@@ -10,6 +11,7 @@ namespace gs {
 namespace {
 
 constexpr int kUnsolved = -1;
+constexpr double kMaxTransitionsPerConfiguration = 1 << 26;  // the successor table's entries
 constexpr int kEnds = -2;  // a successor marker: this joint action ends the episode
 
 // Where cell `index` goes under symmetry `s` of the square (bit 0: transpose,
@@ -176,7 +178,10 @@ double enumeration_work(const WorldSpec& spec) {
 
 LengthCounts enumerate_optimal_lengths(const WorldSpec& spec, const std::function<void(uint64_t, uint64_t)>& progress) {
   const int cells = spec.grid * spec.grid;
-  if (spec.items > kMaxPlanItems) throw std::invalid_argument("enumeration: too many items");
+  const double states = std::pow(cells, spec.scouts) * (spec.scenario == Scenario::FindingTreat ? std::pow(2.0, spec.items) : 1.0);
+  if (states * std::pow(kActionCount, spec.scouts) > kMaxTransitionsPerConfiguration)
+    throw std::invalid_argument("enumeration: " + std::to_string(static_cast<long long>(states)) +
+                                " states per item set and guide cell are too many; sample instead");
   const auto total = static_cast<uint64_t>(choose(cells, spec.items) * (cells - spec.items));
   LengthCounts counts;
   uint64_t done = 0;

@@ -1,6 +1,8 @@
 #include "gs/plan/floor.h"
 
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 #include "gs/base/rng.h"
 #include "gs/plan/prioritised.h"
@@ -70,6 +72,10 @@ FloorMethod default_floor_method(const WorldSpec& spec) {
 
 FloorResult compute_floor(const WorldSpec& spec, const FloorSpec& floor,
                           const std::function<void(const FloorProgress&)>& progress) {
+  if (spec.scenario == Scenario::Spread && spec.items > spec.scouts)
+    throw std::invalid_argument("Spread with " + std::to_string(spec.items) + " goals and " +
+                                std::to_string(spec.scouts) +
+                                " scouts never ends (every goal must be held at once, each by its own scout)");
   const Clock::time_point began = Clock::now();
   FloorResult result;
   result.method = floor.method;

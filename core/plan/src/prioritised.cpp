@@ -125,15 +125,19 @@ Action action_between(Cell from, Cell to) {
   return Action::Stay;
 }
 
-// Plans every scout in `order`; nothing if one of them finds no path.
+// Plans every scout in `order`; nothing if one of them finds no path. With
+// `wait_for_unplanned`, the scouts not planned yet are walls on their start cells
+// (they can always keep still there); without, those planned first pass through
+// them and the later ones must get out of the way in time.
 std::optional<std::vector<Trajectory>> plan_in_order(const WorldSpec& spec, const Placement& start,
                                                      const std::vector<std::vector<int>>& waypoints,
-                                                     const std::vector<int>& order) {
+                                                     const std::vector<int>& order, bool wait_for_unplanned) {
   const int grid = spec.grid;
   std::vector<PlannedScout> planned;
   std::vector<char> walls(static_cast<size_t>(grid * grid), 0);
   walls[static_cast<size_t>(cell_index(start.guide, grid))] = 1;
-  for (Cell s : start.scouts) walls[static_cast<size_t>(cell_index(s, grid))] = 1;
+  if (wait_for_unplanned)
+    for (Cell s : start.scouts) walls[static_cast<size_t>(cell_index(s, grid))] = 1;
   for (int id : order) {
     const int from = cell_index(start.scouts[static_cast<size_t>(id)], grid);
     walls[static_cast<size_t>(from)] = 0;  // planned now: the others see it through its reservations
@@ -198,12 +202,13 @@ std::optional<ConstructedPlan> constructed_plan(const WorldSpec& spec, const Pla
   for (size_t s = 0; s < heading.size(); ++s)
     for (int item : heading[s]) waypoints[s].push_back(cell_index(start.items[static_cast<size_t>(item)], spec.grid));
   std::optional<ConstructedPlan> best;
-  for (const std::vector<int>& order : priority_orders(start, relaxation, heading)) {
-    const auto paths = plan_in_order(spec, start, waypoints, order);
-    if (!paths) continue;
-    auto plan = run_through_world(spec, start, *paths);
-    if (plan && (!best || plan->steps.size() < best->steps.size())) best = std::move(plan);
-  }
+  for (const std::vector<int>& order : priority_orders(start, relaxation, heading))
+    for (bool wait_for_unplanned : {true, false}) {
+      const auto paths = plan_in_order(spec, start, waypoints, order, wait_for_unplanned);
+      if (!paths) continue;
+      auto plan = run_through_world(spec, start, *paths);
+      if (plan && (!best || plan->steps.size() < best->steps.size())) best = std::move(plan);
+    }
   return best;
 }
 

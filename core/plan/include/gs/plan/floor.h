@@ -44,6 +44,8 @@ struct FloorResult {
   double seconds = 0;
 };
 
+// Throws std::invalid_argument for a world whose episodes can never end, or one
+// too large for the method asked for.
 FloorResult compute_floor(const WorldSpec& spec, const FloorSpec& floor,
                           const std::function<void(const FloorProgress&)>& progress = {});
 

@@ -1,8 +1,9 @@
 #pragma once
 // A proven upper bound: a collision-free joint plan, built by prioritised planning
 // along the relaxation's assignment, then run through World. Scouts are planned one
-// at a time in space and time around those planned before them (the guide and the
-// not-yet-planned scouts, at their start cells, are walls); the id-order rules are
+// at a time in space and time around those planned before them (the guide is a
+// wall; the not-yet-planned scouts are walls at their start cells, or, tried too,
+// must get out of the way in time); the id-order rules are
 // part of the search: a scout may enter a cell a lower-id scout leaves in the same
 // step, never one a higher-id scout leaves. Several priority orders are tried and
 // the shortest plan kept. Whatever the planner's reasoning, the length returned is
