@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "gs/base/rng.h"
@@ -107,8 +109,8 @@ double evaluation_steps(EvalMode mode, double p, int episodes = 2000) {
 }
 
 // One decode of FindingTreat's coded frame (41 bits, K = 15: 16,384 states): with a
-// vote against the codeword (through libfec's trellis), or clean (the votes agree
-// with a codeword, which the decoder reads off without the trellis).
+// vote against the codeword (through the trellis), or clean (the votes agree with a
+// codeword, which the certified shortcut answers without the trellis).
 double viterbi_decodes(bool clean) {
   const CompactLayout layout = CompactLayout::of(WorldSpec::finding_treat());
   CodedLink link(layout, 96, 10);
@@ -126,6 +128,54 @@ double viterbi_decodes(bool clean) {
     }
     g_sink = ones;
   });
+}
+
+// FindingTreat frames as a scout receives them: V blocks of 96 bits over BSC(p)
+// (V near what the guide sends there: ~4 blocks at p = 0.1, 10 at p = 0.4), as
+// libfec's symbols; decoded by one path (the trellis alone) or by decode().
+enum class DecodePath { Portable, Avx2, Decode };
+double typical_frame_decodes(double p, int copies, DecodePath path) {
+  const CompactLayout layout = CompactLayout::of(WorldSpec::finding_treat());
+  CodedLink link(layout, 96, 10);
+  const BinarySymmetricChannel bsc(p);
+  std::vector<std::vector<int>> frames(64, std::vector<int>(static_cast<size_t>(link.coded_bits()), 0));
+  std::vector<std::vector<unsigned char>> symbols(frames.size(), std::vector<unsigned char>(frames[0].size()));
+  std::vector<BitFrame> blocks(static_cast<size_t>(copies));
+  BitFrame coded, message;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    link.codeword({static_cast<uint8_t>(f % 5), static_cast<uint8_t>(f / 5 % 5), 1, 2, 3, 4, 2, 2, 4, 4}, 2, coded);
+    link.spread(coded, copies, blocks.data());
+    for (int c = 0; c < copies; ++c) bsc.apply({1, f, 0, 1, static_cast<uint32_t>(c)}, blocks[static_cast<size_t>(c)]);
+    link.gather(blocks.data(), nullptr, copies, frames[f].data());
+    ViterbiDecoder::quantise(frames[f].data(), link.coded_bits(), symbols[f].data());
+  }
+  ViterbiDecoder decoder(layout.frame_bits());
+  return bench::rate([&](long n) {
+    long ones = 0;
+    for (long i = 0; i < n; ++i) {
+      const size_t f = static_cast<size_t>(i) % frames.size();
+      if (path == DecodePath::Decode)
+        decoder.decode(frames[f].data(), message);
+      else
+        decoder.decode_trellis(symbols[f].data(), path == DecodePath::Avx2 ? ViterbiTrellis::Avx2 : ViterbiTrellis::Portable,
+                               message);
+      ones += message.bit(0);
+    }
+    g_sink = ones;
+  });
+}
+
+void record_decodes(std::vector<bench::Result>& results) {
+  for (const auto& [p, copies] : {std::pair{0.1, 4}, std::pair{0.4, 10}}) {
+    const std::string frame = "FindingTreat frame, " + std::to_string(copies) + " blocks over BSC(p=" + (p < 0.2 ? "0.1" : "0.4") + ")";
+    bench::record(results, {"Viterbi trellis, libfec portable C: " + frame, "decode",
+                            typical_frame_decodes(p, copies, DecodePath::Portable), 0, "no counterpart in the seed"});
+    if (ViterbiDecoder::available(ViterbiTrellis::Avx2))
+      bench::record(results, {"Viterbi trellis, AVX2: " + frame, "decode", typical_frame_decodes(p, copies, DecodePath::Avx2), 0,
+                              "no counterpart in the seed"});
+    bench::record(results, {"ViterbiDecoder::decode (certified shortcut, else the trellis): " + frame, "decode",
+                            typical_frame_decodes(p, copies, DecodePath::Decode), 0, "no counterpart in the seed"});
+  }
 }
 
 }  // namespace
@@ -149,7 +199,8 @@ int main(int argc, char** argv) {
                      65, "seed full evaluation step, noise handling on, p=0.1"});
   bench::record(results, {"gs-eval checksum mode, p=0.1, shipped model, 1 thread", "step",
                      evaluation_steps(EvalMode::Checksum, 0.1), 65, "seed full evaluation step, noise handling on, p=0.1"});
-  bench::record(results, {"Viterbi decode through the trellis, K=15 r=1/6, 41 bits (libfec)", "decode",
+  record_decodes(results);
+  bench::record(results, {"Viterbi decode through the trellis, K=15 r=1/6, 41 bits (the CPU's trellis)", "decode",
                      viterbi_decodes(false), 0, "no counterpart in the seed"});
   bench::record(results, {"decode of a clean coded frame (votes agree with a codeword)", "decode", viterbi_decodes(true), 0,
                      "no counterpart in the seed"});

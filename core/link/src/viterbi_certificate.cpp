@@ -45,7 +45,10 @@ class DeltaBound {
       ++positives_by_size_[static_cast<size_t>(delta / 2)];
     }
   }
-  bool proves_unique() const { return kLibfecStartMetric + negative_sum_ > 0 && other_codewords_bound() > 0; }
+  // Negative deltas only accumulate: once they outweigh libfec's start metric, no
+  // later position can save the proof.
+  bool hopeless() const { return kLibfecStartMetric + negative_sum_ <= 0; }
+  bool proves_unique() const { return !hopeless() && other_codewords_bound() > 0; }
 
  private:
   int other_codewords_bound() const {
@@ -85,6 +88,7 @@ bool ViterbiDecoder::decode_certified(const unsigned char* symbols, BitFrame& me
     if (bit) outputs ^= (1U << ConvolutionalCode::kRate) - 1;
     for (int k = 0; k < ConvolutionalCode::kRate; ++k)
       bound.add((outputs >> k) & 1U ? 2 * y[k] - kSymbolMax : kSymbolMax - 2 * y[k]);
+    if (bound.hopeless()) return false;
     state = ((state << 1) | bit) & state_mask;
     if (t < message_bits_) message.append(bit, 1);
   }
