@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -299,6 +300,18 @@ TEST(Viterbi, TheCertificateHoldsOnCleanFramesAndTheAvx2TrellisIsChosenWhereItCa
   }
   if (!avx2_or_skip()) GTEST_SKIP() << "this CPU has no AVX2";
   EXPECT_EQ(ViterbiDecoder(41).trellis(), ViterbiTrellis::Avx2);
+}
+
+TEST(Viterbi, GsViterbiForcesATrellis) {
+  setenv("GS_VITERBI", "portable", 1);
+  EXPECT_EQ(ViterbiDecoder(41).trellis(), ViterbiTrellis::Portable);
+  setenv("GS_VITERBI", "fastest", 1);
+  EXPECT_THROW(ViterbiDecoder(41), std::invalid_argument);
+  setenv("GS_VITERBI", "avx2", 1);
+  if (avx2_or_skip()) {
+    EXPECT_EQ(ViterbiDecoder(41).trellis(), ViterbiTrellis::Avx2);
+  }
+  unsetenv("GS_VITERBI");
 }
 
 TEST(Viterbi, AnyLengthThatFitsIsAccepted) {
