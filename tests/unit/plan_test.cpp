@@ -100,6 +100,20 @@ TEST(Bounds, RelaxationAtMostExactAtMostConstructedPlanSpread) {
   expect_bounds_hold({Scenario::Spread, 4, 3, 2, {}}, 10);
 }
 
+TEST(Bounds, RelaxationAtMostExactAtMostConstructedPlanOnBiggerWorlds) {
+  expect_bounds_hold({Scenario::FindingTreat, 7, 3, 3, {}}, 30);
+  expect_bounds_hold({Scenario::Spread, 5, 3, 3, {}}, 30);
+}
+
+TEST(Bounds, ASpreadScoutRestsOnItsGoalNotPastIt) {
+  // Evaluation placement 6094 of seed 1: a scout passes its goal early and must come
+  // back to hold it once the others have gone by.
+  const WorldSpec spec{Scenario::Spread, 5, 3, 3, {}};
+  const auto plan = constructed_plan(spec, drawn_placement(spec, episode_seed(SeedStream::Eval, 1, 6094)));
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->collisions, 0);
+}
+
 TEST(Bounds, TheConstructedPlanEndsTheEpisodeThroughWorld) {
   const WorldSpec spec{Scenario::FindingTreat, 10, 8, 8, {}};
   for (uint64_t i = 0; i < 5; ++i) {

@@ -66,8 +66,9 @@ class Reservations {
 };
 
 // The earliest space-time path for scout `id` from `start` through `waypoints` in
-// order, to a cell it may rest on; walls: the guide and the unplanned scouts.
-std::optional<Trajectory> plan_scout(int grid, int id, int start, const std::vector<int>& waypoints,
+// order, to a cell it may rest on: the last waypoint itself when `hold_last` (a
+// Spread goal must be held), else any; walls: the guide and the unplanned scouts.
+std::optional<Trajectory> plan_scout(int grid, int id, int start, const std::vector<int>& waypoints, bool hold_last,
                                      const std::vector<char>& walls, const std::vector<PlannedScout>& planned) {
   const int cells = grid * grid;
   size_t longest = 1;
@@ -81,12 +82,17 @@ std::optional<Trajectory> plan_scout(int grid, int id, int start, const std::vec
   };
   // parent[t][code]: the state at t - 1 it was reached from; -1: not reached.
   std::vector<std::vector<int>> parent(1, std::vector<int>(static_cast<size_t>(cells * stages), -1));
+  if (!reserved.may_stand(0, start)) return std::nullopt;  // one planned earlier steps in at once
+  auto may_finish = [&](size_t t, int state) {
+    const int cell = state / stages;
+    return state % stages == stages - 1 && (!hold_last || waypoints.empty() || cell == waypoints.back()) &&
+           reserved.may_rest(t, cell);
+  };
   std::vector<int> layer{code(start, next_stage(start, 0))};
   parent[0][static_cast<size_t>(layer[0])] = layer[0];
   for (size_t t = 0; t <= horizon && !layer.empty(); ++t) {
     for (int state : layer) {
-      const int cell = state / stages;
-      if (state % stages != stages - 1 || !reserved.may_rest(t, cell)) continue;
+      if (!may_finish(t, state)) continue;
       Trajectory path(t + 1);
       for (size_t back = t + 1; back-- > 0;) {
         path[back] = state / stages;
@@ -141,7 +147,8 @@ std::optional<std::vector<Trajectory>> plan_in_order(const WorldSpec& spec, cons
   for (int id : order) {
     const int from = cell_index(start.scouts[static_cast<size_t>(id)], grid);
     walls[static_cast<size_t>(from)] = 0;  // planned now: the others see it through its reservations
-    auto path = plan_scout(grid, id, from, waypoints[static_cast<size_t>(id)], walls, planned);
+    auto path = plan_scout(grid, id, from, waypoints[static_cast<size_t>(id)], spec.scenario == Scenario::Spread,
+                           walls, planned);
     if (!path) return std::nullopt;
     planned.push_back({id, std::move(*path)});
   }
