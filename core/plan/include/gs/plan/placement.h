@@ -46,8 +46,6 @@ class Stepper {
   // The scout moves World blocked in the last step (walls or agents).
   int last_collisions() const { return last_collisions_; }
 
-  const Placement& start() const { return start_; }
-
  private:
   World world_;
   Placement start_;
