@@ -29,7 +29,7 @@ void BitFrame::reserve(int nbits) {
 void BitFrame::append(uint64_t value, int nbits) {
   if (nbits < 0 || nbits > 64) throw std::invalid_argument("BitFrame::append: nbits must be in [0, 64]");
   if (nbits == 0) return;
-  reserve(size_ + nbits);
+  if (size_ + nbits > capacity_bits()) reserve(size_ + nbits);
   uint64_t* data = words();
   if (nbits < 64) value &= (1ULL << nbits) - 1;
   const int w = size_ >> 6;

@@ -54,6 +54,7 @@ class BitFrame {
  private:
   const uint64_t* words() const { return heap_.empty() ? inline_.data() : heap_.data(); }
   uint64_t* words() { return heap_.empty() ? inline_.data() : heap_.data(); }
+  int capacity_bits() const { return 64 * (heap_.empty() ? kInlineWords : static_cast<int>(heap_.size())); }
   // Makes room for nbits (zero beyond size()); moves inline bits to the heap once.
   void reserve(int nbits);
 
