@@ -1,0 +1,108 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "gs/base/rng.h"
+#include "gs/plan/expert.h"
+#include "gs/plan/optimal.h"
+
+namespace gs {
+namespace {
+
+using A = Action;
+
+TEST(Expert, EatsBothTreatsWhenEachScoutStandsBesideOne) {
+  const Placement now{{4, 4}, {{0, 0}, {2, 2}}, {{0, 1}, {2, 3}}};
+  Expert expert(WorldSpec::finding_treat());
+  EXPECT_EQ(expert.joint_action(now), (std::vector<A>{A::Right, A::Right}));
+}
+
+// Spread on the 3x3 ring round the guide, goals (0,2) and (1,2). With the front
+// scout moving first, both walk right at once: 2 steps.
+TEST(Expert, TheScoutBehindFollowsIntoTheCellTheFrontOneLeaves) {
+  const Placement now{{1, 1}, {{0, 1}, {0, 0}}, {{0, 2}, {1, 2}}};
+  Expert expert(WorldSpec::spread());
+  EXPECT_EQ(expert.joint_action(now), (std::vector<A>{A::Right, A::Right}));
+}
+
+// The ids swapped: scout 1 behind moves first, so walking right would be blocked by
+// scout 2 (the relaxation's 2 steps are out of reach; the optimum is 3). The
+// expert lets scout 2 go first: scout 1's "up" is a blocked move, a wait.
+TEST(Expert, WaitsWhereMovingWouldBeBlocked) {
+  const Placement now{{1, 1}, {{0, 0}, {0, 1}}, {{0, 2}, {1, 2}}};
+  Expert expert(WorldSpec::spread());
+  EXPECT_EQ(expert.remaining_length(now), 3);
+  EXPECT_EQ(expert.joint_action(now), (std::vector<A>{A::Up, A::Right}));
+}
+
+// Mid-episode states: a drawn placement walked a few random joint steps.
+std::vector<Placement> random_states(const WorldSpec& spec, int count, uint64_t seed) {
+  std::vector<Placement> states;
+  Rng rng(seed);
+  World world(spec);
+  for (uint64_t episode = 0; static_cast<int>(states.size()) < count; ++episode) {
+    world.reset(episode_seed(SeedStream::Train, seed, episode));
+    const uint32_t walk = rng.uniform(4);
+    std::vector<Action> joint(static_cast<size_t>(spec.scouts));
+    for (uint32_t t = 0; t < walk && !world.done(); ++t) {
+      for (Action& a : joint) a = action_from_index(static_cast<int>(rng.uniform(kActionCount)));
+      world.step(joint);
+    }
+    if (!world.done()) states.push_back({world.guide(), world.scouts(), world.items()});
+  }
+  return states;
+}
+
+// The label starts an optimal plan: its successor needs one step fewer (checked by
+// exact A* alone, not the expert's shortcuts), or it ends a one-step episode.
+void expect_labels_optimal(const WorldSpec& spec, int count) {
+  Expert expert(spec);
+  World world(spec);
+  for (const Placement& now : random_states(spec, count, 7)) {
+    const int optimum = optimal_length(spec, now);
+    world.place(now.guide, now.scouts, now.items);
+    const StepOutcome out = world.step(expert.joint_action(now));
+    if (optimum == 1) {
+      EXPECT_TRUE(out.done);
+      continue;
+    }
+    ASSERT_FALSE(out.done);
+    EXPECT_EQ(optimal_length(spec, {world.guide(), world.scouts(), world.items()}), optimum - 1);
+  }
+}
+
+TEST(Expert, LabelsAreOptimalFindingTreat5x5) { expect_labels_optimal(WorldSpec::finding_treat(), 300); }
+TEST(Expert, LabelsAreOptimalSpread3x3) { expect_labels_optimal(WorldSpec::spread(), 300); }
+
+WorldSpec bigger(WorldSpec spec, int grid, int scouts, int items) {
+  spec.grid = grid;
+  spec.scouts = scouts;
+  spec.items = items;
+  return spec;
+}
+
+TEST(Expert, LabelsAreOptimalOnTheBiggerWorlds) {
+  expect_labels_optimal(bigger(WorldSpec::finding_treat(), 7, 3, 3), 60);
+  expect_labels_optimal(bigger(WorldSpec::spread(), 5, 3, 3), 60);
+}
+
+// Not a check: the labelling rate, for docs/TRAINING.md.
+TEST(Expert, LabelsPerSecond) {
+  for (const WorldSpec& spec : {bigger(WorldSpec::finding_treat(), 7, 3, 3), bigger(WorldSpec::spread(), 5, 3, 3)}) {
+    const auto states = random_states(spec, 2000, 11);
+    Expert expert(spec);
+    const auto start = std::chrono::steady_clock::now();
+    for (const Placement& now : states) expert.joint_action(now);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const ExpertStats& s = expert.stats();
+    std::printf("%s %dx%d/%d: %.0f labels/s; per label %.1f successors, %.2f plans, %.3f A* searches\n",
+                scenario_name(spec.scenario), spec.grid, spec.grid, spec.scouts, static_cast<double>(states.size()) / seconds,
+                static_cast<double>(s.successors) / static_cast<double>(s.labels),
+                static_cast<double>(s.plans) / static_cast<double>(s.labels),
+                static_cast<double>(s.searches) / static_cast<double>(s.labels));
+  }
+}
+
+}  // namespace
+}  // namespace gs
