@@ -1,6 +1,9 @@
 # System tests, labelled `integration`: the real processes over real DDS on
 # localhost, started by launch/run, each run on its own domain id.
 set(gs_launch ${PROJECT_SOURCE_DIR}/launch/run)
+# Judges a run by its exit status and by what it must print (see expect_run.py).
+set(gs_expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.py)
+set(gs_same "same episodes as gs-eval in one process: yes")
 set(gs_bin ${PROJECT_BINARY_DIR}/bin)
 set(gs_programs gs-env-server gs-guide gs-channel-proxy gs-scout gs-eval gsctl)
 
@@ -16,11 +19,10 @@ foreach(run SameEpisodesAsOneProcess:finding_treat:crc:0.2:71 BeliefScoutsGiveTh
   list(GET parts 4 first_domain)
   foreach(dds cyclonedds fastdds mixed)
     add_test(NAME System.${name}.${dds}
-             COMMAND ${gs_launch} --scenario ${scenario} --mode ${mode} --episodes 30 --p ${p} --dds ${dds}
+             COMMAND ${gs_expect} ${gs_same} -- ${gs_launch} --scenario ${scenario} --mode ${mode} --episodes 30 --p ${p} --dds ${dds}
                      --domain ${first_domain} --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_${mode}_${dds}
                      --timeout 90 --compare --fresh)
-    set_tests_properties(System.${name}.${dds} PROPERTIES LABELS integration TIMEOUT 120
-                         PASS_REGULAR_EXPRESSION "same episodes as gs-eval in one process: yes")
+    set_tests_properties(System.${name}.${dds} PROPERTIES LABELS integration TIMEOUT 120)
     math(EXPR first_domain "${first_domain} + 1")
   endforeach()
 endforeach()
@@ -34,19 +36,17 @@ foreach(run bursts:belief:0.3:85 erasures:crc:0.4:86)
   list(GET parts 2 p)
   list(GET parts 3 domain)
   add_test(NAME System.ChannelModelsGiveTheSameEpisodes.${channel}
-           COMMAND ${gs_launch} --config ${CMAKE_CURRENT_SOURCE_DIR}/configs/${channel}.yaml --mode ${mode}
+           COMMAND ${gs_expect} ${gs_same} -- ${gs_launch} --config ${CMAKE_CURRENT_SOURCE_DIR}/configs/${channel}.yaml --mode ${mode}
                    --episodes 30 --p ${p} --dds mixed --domain ${domain} --bin-dir ${gs_bin}
                    --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_${channel} --timeout 90 --compare --fresh)
-  set_tests_properties(System.ChannelModelsGiveTheSameEpisodes.${channel} PROPERTIES LABELS integration TIMEOUT 120
-                       PASS_REGULAR_EXPRESSION "same episodes as gs-eval in one process: yes")
+  set_tests_properties(System.ChannelModelsGiveTheSameEpisodes.${channel} PROPERTIES LABELS integration TIMEOUT 120)
 endforeach()
 
 # A short evaluation of the shipped Spread model through launch/run, noise-free.
 add_test(NAME System.ShortSpreadEvaluation
-         COMMAND ${gs_launch} --scenario spread --mode norm --episodes 20 --dds cyclonedds --domain 74
+         COMMAND ${gs_expect} "missed actions +0$" ${gs_same} -- ${gs_launch} --scenario spread --mode norm --episodes 20 --dds cyclonedds --domain 74
                  --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_spread --timeout 90 --compare --fresh)
-set_tests_properties(System.ShortSpreadEvaluation PROPERTIES LABELS integration TIMEOUT 120
-                     PASS_REGULAR_EXPRESSION "missed actions          0")
+set_tests_properties(System.ShortSpreadEvaluation PROPERTIES LABELS integration TIMEOUT 120)
 
 # gsctl noise mid-run: p 0 -> 0.3 -> 0 shows in the bit error rate and CRC failures.
 add_test(NAME System.NoiseChangesAtRuntime
@@ -93,11 +93,10 @@ endforeach()
 
 # Load: 8 scouts on FindingTreat 10x10 (random actions) hold lockstep, no action missed.
 add_test(NAME System.EightScoutsHoldLockstep
-         COMMAND ${gs_launch} --config ${PROJECT_SOURCE_DIR}/configs/finding_treat_10x10_8.yaml --mode random
+         COMMAND ${gs_expect} "missed actions +0$" ${gs_same} -- ${gs_launch} --config ${PROJECT_SOURCE_DIR}/configs/finding_treat_10x10_8.yaml --mode random
                  --episodes 10 --p 0.1 --dds cyclonedds --domain 70 --bin-dir ${gs_bin}
                  --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_load --timeout 120 --compare --fresh)
-set_tests_properties(System.EightScoutsHoldLockstep PROPERTIES LABELS integration TIMEOUT 180
-                     PASS_REGULAR_EXPRESSION "missed actions          0\n.*same episodes as gs-eval in one process: yes")
+set_tests_properties(System.EightScoutsHoldLockstep PROPERTIES LABELS integration TIMEOUT 180)
 
 # A scout, the channel proxy and the guide killed and restarted mid-run: the run goes on.
 add_test(NAME System.KilledProcessesComeBackAndTheRunGoesOn
