@@ -19,10 +19,14 @@ gs_core_library(base SOURCES base/src/geometry.cpp base/src/spec.cpp base/src/at
 gs_core_library(link DEPS gs_base fec::fec SOURCES
   link/src/bits.cpp link/src/crc.cpp link/src/checksum.cpp link/src/codec.cpp
   link/src/vote.cpp link/src/copy_policy.cpp link/src/channel.cpp
-  link/src/compact.cpp link/src/convolutional.cpp link/src/viterbi_certificate.cpp link/src/viterbi_avx2.cpp
+  link/src/compact.cpp link/src/convolutional.cpp link/src/viterbi_certificate.cpp
+  link/src/viterbi_simd.cpp link/src/viterbi_avx2.cpp link/src/viterbi_avx512.cpp
   link/src/spreader.cpp link/src/coded_link.cpp)
-# The one file built for AVX2: the decoder calls into it only where the CPU has it.
+# The one file built for AVX2 and the one built for AVX-512BW: the decoder calls into
+# each only where the CPU has it (what they share is templates on file-local types,
+# or plain code in viterbi_simd.cpp, so no symbol built with these flags is shared).
 set_source_files_properties(link/src/viterbi_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+set_source_files_properties(link/src/viterbi_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw")
 gs_core_library(world DEPS gs_base SOURCES world/src/world.cpp)
 gs_core_library(scout DEPS gs_link SOURCES scout/src/recoverer.cpp scout/src/voting_receiver.cpp scout/src/coded_receiver.cpp scout/src/scout.cpp)
 gs_core_library(agent DEPS gs_scout Eigen3::Eigen SOURCES agent/src/tensor_file.cpp agent/src/q_network.cpp)

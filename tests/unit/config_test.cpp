@@ -470,3 +470,31 @@ TEST(ConfigErrors, RejectsLowerAtNotBelowThreshold) {
 
 }  // namespace
 }  // namespace gs
+
+TEST(ConfigTrainMethod, DefaultsToDqnAndReadsImitation) {
+  EXPECT_EQ(gs::parse_config("scenario: spread\n", "cfg.yaml").train.method, gs::TrainMethod::Dqn);
+  const gs::Config c = gs::parse_config(
+      "scenario: spread\ntrain:\n  method: imitation\n  imitation: {rounds: 3, episodes_per_round: 50, epochs: 2,"
+      " batch: 64, lr: 0.01, expert_mix: 0.5}\n",
+      "cfg.yaml");
+  EXPECT_EQ(c.train.method, gs::TrainMethod::Imitation);
+  EXPECT_EQ(c.train.imitation.rounds, 3);
+  EXPECT_EQ(c.train.imitation.episodes_per_round, 50);
+  EXPECT_EQ(c.train.imitation.epochs, 2);
+  EXPECT_EQ(c.train.imitation.batch, 64);
+  EXPECT_EQ(c.train.imitation.lr, 0.01);
+  EXPECT_EQ(c.train.imitation.expert_mix, 0.5);
+}
+
+TEST(ConfigTrainMethod, ErrorsNameTheKeyAndItsLine) {
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  method: ppo\n"),
+            "cfg.yaml:3:11: train.method: unknown training method 'ppo' (expected one of: dqn, imitation)");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    expert_mix: 1.5\n"),
+            "cfg.yaml:4:17: train.imitation.expert_mix: must be in [0, 1], got 1.5");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    lr: 0\n"),
+            "cfg.yaml:4:9: train.imitation.lr: must be positive, got 0");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    rounds: 0\n"),
+            "cfg.yaml:4:13: train.imitation.rounds: must be in [1, 1000], got 0");
+  EXPECT_NE(error_of("scenario: spread\ntrain:\n  imitation:\n    epoch: 3\n").find("cfg.yaml:4:5: train.imitation.epoch: unknown key"),
+            std::string::npos);
+}

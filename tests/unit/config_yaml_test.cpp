@@ -50,6 +50,13 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.seeds.noise, b.seeds.noise);
 
   const gs::TrainSpec &t = a.train, &u = b.train;
+  EXPECT_EQ(t.method, u.method);
+  EXPECT_EQ(t.imitation.rounds, u.imitation.rounds);
+  EXPECT_EQ(t.imitation.episodes_per_round, u.imitation.episodes_per_round);
+  EXPECT_EQ(t.imitation.epochs, u.imitation.epochs);
+  EXPECT_EQ(t.imitation.batch, u.imitation.batch);
+  EXPECT_EQ(t.imitation.lr, u.imitation.lr);
+  EXPECT_EQ(t.imitation.expert_mix, u.imitation.expert_mix);
   EXPECT_EQ(t.episodes, u.episodes);
   EXPECT_EQ(t.max_steps, u.max_steps);
   EXPECT_EQ(t.threads, u.threads);
@@ -112,6 +119,8 @@ Config everything_changed() {
   c.train.dqn.grad_clip = 0.1;
   c.train.dqn.input_scale = 1.0 / 7.0;
   c.train.dqn.reward_scale = 0.01;
+  c.train.method = gs::TrainMethod::Imitation;
+  c.train.imitation = {17, 12345, 3, 48, 1.0 / 3e3, 0.1 + 0.2};
   return c;
 }
 
@@ -144,7 +153,7 @@ TEST(ConfigYaml, WritesEveryKeyTheLoaderReads) {
     const char* indent;  // of its keys
   } sections[] = {{"", ""},           {"rewards:\n", "  "},       {"link:\n", "  "},  {"  adaptive:\n", "    "},
                   {"  recoverer:\n", "    "}, {"channel:\n", "  "}, {"seeds:\n", "  "}, {"train:\n", "  "},
-                  {"  epsilon:\n", "    "}};
+                  {"  imitation:\n", "    "}, {"  epsilon:\n", "    "}};
   for (const auto& section : sections) {
     SCOPED_TRACE(section.header);
     std::string with_unknown = yaml;

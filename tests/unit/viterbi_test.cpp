@@ -1,12 +1,15 @@
 // The decoder's every path against raw libfec (init, update_blk, chainback: no
-// shortcut): the AVX2 trellis, the portable one, the certified shortcut and the
-// whole decode() must give the very same message on every vector, ties included.
+// shortcut): the AVX-512 and AVX2 trellises (each where the CPU has it), the portable
+// one, the certified shortcut and the whole decode() must give the very same message
+// on every vector, ties included.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gs/base/rng.h"
@@ -23,6 +26,12 @@ namespace {
 
 constexpr int kTail = ConvolutionalCode::kConstraint - 1;
 const int kLengths[] = {1, 2, 13, 14, 15, 26, 41, 200, 528};
+
+struct SimdTrellis {
+  ViterbiTrellis trellis;
+  const char* name;
+};
+const SimdTrellis kSimdTrellises[] = {{ViterbiTrellis::Avx2, "AVX2"}, {ViterbiTrellis::Avx512, "AVX-512"}};
 
 BitFrame libfec_message(const std::vector<unsigned char>& symbols, int message_bits) {
   void* fec = create_viterbi615(message_bits);
@@ -44,10 +53,12 @@ class Agreement {
     BitFrame got;
     decoder.decode_trellis(y.data(), ViterbiTrellis::Portable, got);
     EXPECT_EQ(got, expected) << "portable trellis, " << what;
-    if (ViterbiDecoder::available(ViterbiTrellis::Avx2)) {
-      decoder.decode_trellis(y.data(), ViterbiTrellis::Avx2, got);
-      EXPECT_EQ(got, expected) << "AVX2 trellis, " << what;
-    }
+    for (const auto& simd : kSimdTrellises)
+      if (ViterbiDecoder::available(simd.trellis)) {
+        decoder.decode_trellis(y.data(), simd.trellis, got);
+        EXPECT_EQ(got, expected) << simd.name << " trellis, " << what;
+        ++on_simd[static_cast<int>(simd.trellis)];
+      }
     if (decoder.decode_certified(y.data(), got)) {
       EXPECT_EQ(got, expected) << "certified shortcut, " << what;
       ++certified;
@@ -64,6 +75,7 @@ class Agreement {
     EXPECT_EQ(got, expected) << "decode(), " << what;
   }
   int vectors = 0, certified = 0;
+  int on_simd[3] = {0, 0, 0};  // vectors checked on each SIMD trellis, by ViterbiTrellis
 };
 
 BitFrame random_message(Rng& rng, int bits) {
@@ -90,7 +102,6 @@ std::vector<int> noisy_votes(Rng& rng, const BitFrame& coded, double p, int copi
   return soft;
 }
 
-bool avx2_or_skip() { return ViterbiDecoder::available(ViterbiTrellis::Avx2); }
 
 TEST(Viterbi, EveryPathIsLibfecOnNoisyVotesOfEveryLength) {
   Rng rng(101);
@@ -111,7 +122,8 @@ TEST(Viterbi, EveryPathIsLibfecOnNoisyVotesOfEveryLength) {
   }
   EXPECT_GT(agree.certified, 0);
   EXPECT_LT(agree.certified, agree.vectors);
-  std::printf("noisy votes: %d vectors, %d certified\n", agree.vectors, agree.certified);
+  std::printf("noisy votes: %d vectors, %d certified, %d on AVX2, %d on AVX-512\n", agree.vectors, agree.certified,
+              agree.on_simd[static_cast<int>(ViterbiTrellis::Avx2)], agree.on_simd[static_cast<int>(ViterbiTrellis::Avx512)]);
 }
 
 // FindingTreat's frames as the link carries them: 1 to 10 blocks (punctured to
@@ -144,7 +156,8 @@ TEST(Viterbi, EveryPathIsLibfecOnTheLinksFrames) {
                          std::to_string(frames) + " frames");
         }
     }
-  std::printf("link frames: %d vectors, %d certified\n", agree.vectors, agree.certified);
+  std::printf("link frames: %d vectors, %d certified, %d on AVX2, %d on AVX-512\n", agree.vectors, agree.certified,
+              agree.on_simd[static_cast<int>(ViterbiTrellis::Avx2)], agree.on_simd[static_cast<int>(ViterbiTrellis::Avx512)]);
 }
 
 // The existing tests' abstentions: zero votes on any bit but the first of each step.
@@ -286,7 +299,7 @@ TEST(Viterbi, EveryPathIsLibfecWhenAnotherStartStateWins) {
   }
 }
 
-TEST(Viterbi, TheCertificateHoldsOnCleanFramesAndTheAvx2TrellisIsChosenWhereItCan) {
+TEST(Viterbi, TheCertificateHoldsOnCleanFramesAndTheWidestTrellisIsChosen) {
   Rng rng(17);
   for (int bits : kLengths) {
     ViterbiDecoder decoder(bits);
@@ -298,8 +311,32 @@ TEST(Viterbi, TheCertificateHoldsOnCleanFramesAndTheAvx2TrellisIsChosenWhereItCa
     EXPECT_TRUE(decoder.decode_certified(y.data(), got)) << bits;
     EXPECT_EQ(got, message) << bits;
   }
-  if (!avx2_or_skip()) GTEST_SKIP() << "this CPU has no AVX2";
-  EXPECT_EQ(ViterbiDecoder(41).trellis(), ViterbiTrellis::Avx2);
+  const ViterbiTrellis widest = ViterbiDecoder::available(ViterbiTrellis::Avx512) ? ViterbiTrellis::Avx512
+                                : ViterbiDecoder::available(ViterbiTrellis::Avx2)   ? ViterbiTrellis::Avx2
+                                                                                    : ViterbiTrellis::Portable;
+  EXPECT_EQ(ViterbiDecoder(41).trellis(), widest);
+}
+
+// Every test above checks each vector on every SIMD trellis the CPU has; this says
+// whether the AVX-512 one is among them here, and that it is counted.
+TEST(Viterbi, EveryVectorIsCheckedOnTheAvx512TrellisWhereTheCpuHasIt) {
+  if (!ViterbiDecoder::available(ViterbiTrellis::Avx512))
+    GTEST_SKIP() << "this CPU lacks AVX-512F or AVX-512BW: the AVX-512 trellis is not run, the other paths are checked";
+  Rng rng(23);
+  Agreement agree;
+  ViterbiDecoder decoder(41);
+  for (int n = 0; n < 8; ++n)
+    agree.soft(decoder, noisy_votes(rng, codeword(random_message(rng, 41)), 0.3, 2, 0.1), "trial " + std::to_string(n));
+  EXPECT_EQ(agree.on_simd[static_cast<int>(ViterbiTrellis::Avx512)], agree.vectors);
+  // A decoder made for the portable trellis has no SIMD memory yet: it makes it.
+  setenv("GS_VITERBI", "portable", 1);
+  ViterbiDecoder portable(41);
+  unsetenv("GS_VITERBI");
+  BitFrame expected, got;
+  std::vector<unsigned char> y(static_cast<size_t>(ConvolutionalCode::coded_bits(41)), 127);
+  portable.decode_trellis(y.data(), ViterbiTrellis::Portable, expected);
+  portable.decode_trellis(y.data(), ViterbiTrellis::Avx512, got);
+  EXPECT_EQ(got, expected);
 }
 
 TEST(Viterbi, GsViterbiForcesATrellis) {
@@ -307,9 +344,12 @@ TEST(Viterbi, GsViterbiForcesATrellis) {
   EXPECT_EQ(ViterbiDecoder(41).trellis(), ViterbiTrellis::Portable);
   setenv("GS_VITERBI", "fastest", 1);
   EXPECT_THROW(ViterbiDecoder(41), std::invalid_argument);
-  setenv("GS_VITERBI", "avx2", 1);
-  if (avx2_or_skip()) {
-    EXPECT_EQ(ViterbiDecoder(41).trellis(), ViterbiTrellis::Avx2);
+  for (const auto& [name, trellis] : {std::pair{"avx2", ViterbiTrellis::Avx2}, std::pair{"avx512", ViterbiTrellis::Avx512}}) {
+    setenv("GS_VITERBI", name, 1);
+    if (ViterbiDecoder::available(trellis))
+      EXPECT_EQ(ViterbiDecoder(41).trellis(), trellis) << name;
+    else
+      EXPECT_THROW(ViterbiDecoder(41), std::runtime_error) << name << " on a CPU without it";
   }
   unsetenv("GS_VITERBI");
 }

@@ -196,9 +196,30 @@ void read_epsilon(MapReader epsilon, TrainSpec& spec) {
   epsilon.finish();
 }
 
+TrainMethod read_method(MapReader& train) {
+  std::string name = train_method_name(TrainMethod::Dqn);
+  train.get("method", name);
+  for (TrainMethod m : {TrainMethod::Dqn, TrainMethod::Imitation})
+    if (name == train_method_name(m)) return m;
+  train.fail("method", "unknown training method '" + name + "' (expected one of: dqn, imitation)");
+}
+
+void read_imitation(MapReader imitation, ImitationParams& spec) {
+  imitation.get("rounds", spec.rounds, 1, 1000);
+  imitation.get("episodes_per_round", spec.episodes_per_round, 1, 100000000L);
+  imitation.get("epochs", spec.epochs, 1, 100000);
+  imitation.get("batch", spec.batch, 1, 65536);
+  if (imitation.get("lr", spec.lr) && !(spec.lr > 0))
+    imitation.fail("lr", "must be positive, got " + imitation.value("lr")->Scalar());
+  imitation.get("expert_mix", spec.expert_mix, 0.0, 1.0);
+  imitation.finish();
+}
+
 TrainSpec read_train(MapReader train) {
   TrainSpec spec;
   DqnParams& dqn = spec.dqn;
+  spec.method = read_method(train);
+  read_imitation(train.section("imitation"), spec.imitation);
   train.get("episodes", spec.episodes, 1, 1000000000L);
   train.get("max_steps", spec.max_steps, 1, 1000000);
   train.get("threads", spec.threads, 1, 64);

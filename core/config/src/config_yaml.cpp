@@ -93,8 +93,18 @@ void write_seeds(std::ostream& out, const SeedSpec& seeds) {
 
 void write_train(std::ostream& out, const TrainSpec& train) {
   const DqnParams& dqn = train.dqn;
-  out << "\n# The DQN learner: episodes, network, optimiser and the epsilon-greedy schedule.\n"
+  const ImitationParams& imitation = train.imitation;
+  out << "\n# Training: the method (dqn | imitation); the DQN learner's episodes, network, optimiser and\n"
+      << "# epsilon-greedy schedule; imitation's DAgger rounds (it uses hidden, input_scale and max_steps too).\n"
       << "train:\n"
+      << "  method: " << train_method_name(train.method) << "\n"
+      << "  imitation:\n"
+      << "    rounds: " << imitation.rounds << "\n"
+      << "    episodes_per_round: " << imitation.episodes_per_round << "\n"
+      << "    epochs: " << imitation.epochs << "\n"
+      << "    batch: " << imitation.batch << "\n"
+      << "    lr: " << number(imitation.lr) << "\n"
+      << "    expert_mix: " << number(imitation.expert_mix) << "\n"
       << "  episodes: " << train.episodes << "\n"
       << "  max_steps: " << train.max_steps << "\n"
       << "  threads: " << train.threads << "\n"

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "viterbi_avx2.h"
+#include "viterbi_simd.h"
 
 extern "C" {
 #include <fec.h>
@@ -24,7 +24,7 @@ namespace {
 // convention as its decoder, so the pair is consistent by construction.
 constexpr int kPolynomials[ConvolutionalCode::kRate] = {V615POLYA, V615POLYB, V615POLYC,
                                                         V615POLYD, V615POLYE, V615POLYF};
-constexpr size_t kAlignment = 32;  // one AVX2 vector
+constexpr size_t kAlignment = viterbi615::kMetricAlignment;
 
 int parity_of(unsigned x) { return __builtin_parity(x); }
 
@@ -42,19 +42,42 @@ bool cpu_has_avx2() {
   return __builtin_cpu_supports("avx2");
 }
 
+// viterbi_avx512.cpp is built with -mavx512f -mavx512bw: the CPU needs both.
+bool cpu_has_avx512() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
+}
+
+bool cpu_has(ViterbiTrellis trellis) {
+  switch (trellis) {
+    case ViterbiTrellis::Portable: return true;
+    case ViterbiTrellis::Avx2: return cpu_has_avx2();
+    case ViterbiTrellis::Avx512: return cpu_has_avx512();
+  }
+  return false;
+}
+
+bool is_simd(ViterbiTrellis trellis) { return trellis != ViterbiTrellis::Portable; }
+
+// The widest trellis the CPU runs; all give the same message.
 ViterbiTrellis chosen_trellis() {
   const char* forced = std::getenv("GS_VITERBI");
-  if (!forced || !*forced) return cpu_has_avx2() ? ViterbiTrellis::Avx2 : ViterbiTrellis::Portable;
+  if (!forced || !*forced)
+    return cpu_has_avx512() ? ViterbiTrellis::Avx512 : cpu_has_avx2() ? ViterbiTrellis::Avx2 : ViterbiTrellis::Portable;
   const std::string name = forced;
   if (name == "portable") return ViterbiTrellis::Portable;
   if (name == "avx2") {
     if (!cpu_has_avx2()) throw std::runtime_error("GS_VITERBI=avx2, but this CPU has no AVX2");
     return ViterbiTrellis::Avx2;
   }
-  throw std::invalid_argument("GS_VITERBI=" + name + ": expected portable or avx2");
+  if (name == "avx512") {
+    if (!cpu_has_avx512()) throw std::runtime_error("GS_VITERBI=avx512, but this CPU has no AVX-512F and AVX-512BW");
+    return ViterbiTrellis::Avx512;
+  }
+  throw std::invalid_argument("GS_VITERBI=" + name + ": expected portable, avx2 or avx512");
 }
 
-// A buffer of T aligned for AVX2 loads and stores.
+// A buffer of T aligned for the SIMD trellises' loads and stores.
 template <typename T>
 class AlignedBuffer {
  public:
@@ -72,8 +95,9 @@ class AlignedBuffer {
 
 }  // namespace
 
-struct ViterbiDecoder::Avx2Workspace {
-  explicit Avx2Workspace(int message_bits)
+// The SIMD trellises' memory: the same for either width.
+struct ViterbiDecoder::SimdWorkspace {
+  explicit SimdWorkspace(int message_bits)
       : metrics(2 * viterbi615::kStates),
         decisions(viterbi615::decision_words(message_bits)),
         tail_decisions(viterbi615::kTailDecisionWords),
@@ -105,8 +129,8 @@ ViterbiDecoder::ViterbiDecoder(int message_bits) : message_bits_(message_bits), 
   try {
     symbols_.resize(static_cast<size_t>(ConvolutionalCode::coded_bits(message_bits)));
     decoded_.resize(static_cast<size_t>((message_bits + 7) / 8 + 1));
-    if (trellis_ == ViterbiTrellis::Avx2)
-      avx2_ = std::make_unique<Avx2Workspace>(message_bits);
+    if (is_simd(trellis_))
+      simd_ = std::make_unique<SimdWorkspace>(message_bits);
     else
       libfec();
   } catch (const std::bad_alloc&) {
@@ -118,7 +142,7 @@ ViterbiDecoder::~ViterbiDecoder() {
   if (fec_) delete_viterbi615(fec_);
 }
 
-bool ViterbiDecoder::available(ViterbiTrellis trellis) { return trellis == ViterbiTrellis::Portable || cpu_has_avx2(); }
+bool ViterbiDecoder::available(ViterbiTrellis trellis) { return cpu_has(trellis); }
 
 void* ViterbiDecoder::libfec() {
   if (!fec_) {
@@ -150,12 +174,16 @@ void ViterbiDecoder::decode(const int* soft, BitFrame& message) {
 
 void ViterbiDecoder::decode_trellis(const unsigned char* symbols, ViterbiTrellis trellis, BitFrame& message) {
   message.clear();
-  if (trellis == ViterbiTrellis::Avx2) {
-    if (!cpu_has_avx2()) throw std::runtime_error("ViterbiDecoder: the AVX2 trellis asked for on a CPU without AVX2");
-    if (!avx2_) avx2_ = std::make_unique<Avx2Workspace>(message_bits_);
-    viterbi615::decode_avx2(symbols, message_bits_, avx2_->metrics.data(), avx2_->decisions.data(),
-                            avx2_->tail_decisions.data(), avx2_->bits.data());
-    for (int i = 0; i < message_bits_; ++i) message.append(avx2_->bits[static_cast<size_t>(i)], 1);
+  if (is_simd(trellis)) {
+    if (!cpu_has(trellis))
+      throw std::runtime_error(trellis == ViterbiTrellis::Avx2
+                                   ? "ViterbiDecoder: the AVX2 trellis asked for on a CPU without AVX2"
+                                   : "ViterbiDecoder: the AVX-512 trellis asked for on a CPU without AVX-512F and AVX-512BW");
+    if (!simd_) simd_ = std::make_unique<SimdWorkspace>(message_bits_);
+    const auto decode = trellis == ViterbiTrellis::Avx2 ? viterbi615::decode_avx2 : viterbi615::decode_avx512;
+    decode(symbols, message_bits_, simd_->metrics.data(), simd_->decisions.data(), simd_->tail_decisions.data(),
+           simd_->bits.data());
+    for (int i = 0; i < message_bits_; ++i) message.append(simd_->bits[static_cast<size_t>(i)], 1);
     return;
   }
   void* fec = libfec();

@@ -1,6 +1,7 @@
 #pragma once
 // The learner's hyper-parameters, as a config file gives them. Torch-free, so the
 // config reader and the tools that only evaluate never pull in LibTorch.
+#include <cstdint>
 #include <vector>
 
 namespace gs {
@@ -18,7 +19,29 @@ struct DqnParams {
                                          // policy is the same; smaller Q-values keep the MSE tame)
 };
 
+// How the scouts' networks are trained: the report's independent DQN, or imitation
+// of the exact planner (DAgger, see docs/TRAINING.md).
+enum class TrainMethod : uint8_t { Dqn, Imitation };
+
+inline const char* train_method_name(TrainMethod m) { return m == TrainMethod::Imitation ? "imitation" : "dqn"; }
+
+// DAgger: round 0 rolls out the expert, each later round the current networks (the
+// expert's joint action executed instead with probability expert_mix per step);
+// every state visited is labelled by the expert and kept, and after each round every
+// network is fitted to all of them. The networks' widths and input scale are the
+// DQN's keys (hidden, input_scale); a rollout ends at max_steps.
+struct ImitationParams {
+  int rounds = 6;
+  long episodes_per_round = 4000;
+  int epochs = 8;            // passes over the labelled states after each round
+  int batch = 256;           // minibatch of the softmax cross-entropy fit
+  double lr = 1e-3;          // Adam step size
+  double expert_mix = 0.2;   // rounds >= 1: probability a step executes the expert's action
+};
+
 struct TrainSpec {
+  TrainMethod method = TrainMethod::Dqn;
+  ImitationParams imitation;
   DqnParams dqn;
   long episodes = 100000;
   int max_steps = 500;  // a training episode ends here even unsolved

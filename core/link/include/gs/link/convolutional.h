@@ -21,10 +21,11 @@ struct ConvolutionalCode {
   static void encode(const BitFrame& message, BitFrame& coded);
 };
 
-// Which implementation runs the full trellis: libfec's portable C, or the AVX2 one
-// (same metrics, same ties, so the same message). Chosen at run time from the CPU;
-// GS_VITERBI=portable or GS_VITERBI=avx2 forces one (tests, benchmarks).
-enum class ViterbiTrellis { Portable, Avx2 };
+// Which implementation runs the full trellis: libfec's portable C, the AVX2 one or
+// the AVX-512BW one (same metrics, same ties, so the same message). Chosen at run
+// time from the CPU, the widest it has; GS_VITERBI=portable, avx2 or avx512 forces
+// one (tests, benchmarks), and refuses one the CPU lacks.
+enum class ViterbiTrellis { Portable, Avx2, Avx512 };
 
 class ViterbiDecoder {
  public:
@@ -52,13 +53,13 @@ class ViterbiDecoder {
   void decode_trellis(const unsigned char* symbols, ViterbiTrellis trellis, BitFrame& message);
 
  private:
-  struct Avx2Workspace;
+  struct SimdWorkspace;
   void* libfec();  // created on first use: only the portable trellis needs it
 
   int message_bits_;
   ViterbiTrellis trellis_;
   void* fec_ = nullptr;
-  std::unique_ptr<Avx2Workspace> avx2_;
+  std::unique_ptr<SimdWorkspace> simd_;
   std::vector<unsigned char> symbols_, decoded_;
 };
 
