@@ -133,7 +133,7 @@ double viterbi_decodes(bool clean) {
 // FindingTreat frames as a scout receives them: V blocks of 96 bits over BSC(p)
 // (V near what the guide sends there: ~4 blocks at p = 0.1, 10 at p = 0.4), as
 // libfec's symbols; decoded by one path (the trellis alone) or by decode().
-enum class DecodePath { Portable, Avx2, Decode };
+enum class DecodePath { Portable, Avx2, Avx512, Decode };
 double typical_frame_decodes(double p, int copies, DecodePath path) {
   const CompactLayout layout = CompactLayout::of(WorldSpec::finding_treat());
   CodedLink link(layout, 96, 10);
@@ -150,6 +150,9 @@ double typical_frame_decodes(double p, int copies, DecodePath path) {
     ViterbiDecoder::quantise(frames[f].data(), link.coded_bits(), symbols[f].data());
   }
   ViterbiDecoder decoder(layout.frame_bits());
+  const ViterbiTrellis trellis = path == DecodePath::Avx512 ? ViterbiTrellis::Avx512
+                                 : path == DecodePath::Avx2 ? ViterbiTrellis::Avx2
+                                                            : ViterbiTrellis::Portable;
   return bench::rate([&](long n) {
     long ones = 0;
     for (long i = 0; i < n; ++i) {
@@ -157,8 +160,7 @@ double typical_frame_decodes(double p, int copies, DecodePath path) {
       if (path == DecodePath::Decode)
         decoder.decode(frames[f].data(), message);
       else
-        decoder.decode_trellis(symbols[f].data(), path == DecodePath::Avx2 ? ViterbiTrellis::Avx2 : ViterbiTrellis::Portable,
-                               message);
+        decoder.decode_trellis(symbols[f].data(), trellis, message);
       ones += message.bit(0);
     }
     g_sink = ones;
@@ -173,6 +175,9 @@ void record_decodes(std::vector<bench::Result>& results) {
     if (ViterbiDecoder::available(ViterbiTrellis::Avx2))
       bench::record(results, {"Viterbi trellis, AVX2: " + frame, "decode", typical_frame_decodes(p, copies, DecodePath::Avx2), 0,
                               "no counterpart in the seed"});
+    if (ViterbiDecoder::available(ViterbiTrellis::Avx512))
+      bench::record(results, {"Viterbi trellis, AVX-512: " + frame, "decode", typical_frame_decodes(p, copies, DecodePath::Avx512),
+                              0, "no counterpart in the seed"});
     bench::record(results, {"ViterbiDecoder::decode (certified shortcut, else the trellis): " + frame, "decode",
                             typical_frame_decodes(p, copies, DecodePath::Decode), 0, "no counterpart in the seed"});
   }
