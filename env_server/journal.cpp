@@ -12,25 +12,28 @@ namespace gs {
 namespace {
 
 std::string line_of(const EpisodeRecord& r) {
-  char buf[192];
+  char buf[224];
   std::snprintf(buf, sizeof buf,
                 "{\"episode\": %u, \"steps\": %d, \"capped\": %s, \"team_return\": %ld, \"missed\": %d, "
-                "\"aborted\": %s}",
-                r.episode, r.steps, r.capped ? "true" : "false", r.team_return, r.missed, r.aborted ? "true" : "false");
+                "\"aborted\": %s, \"play\": \"%016llx\"}",
+                r.episode, r.steps, r.capped ? "true" : "false", r.team_return, r.missed, r.aborted ? "true" : "false",
+                static_cast<unsigned long long>(r.play_digest));
   return buf;
 }
 
 bool parse(const std::string& line, EpisodeRecord& r) {
   char capped[8] = {}, aborted[8] = {};
+  unsigned long long play = 0;
   const int n = std::sscanf(line.c_str(),
                             "{\"episode\": %u, \"steps\": %d, \"capped\": %5[a-z], \"team_return\": %ld, "
-                            "\"missed\": %d, \"aborted\": %5[a-z]}",
-                            &r.episode, &r.steps, capped, &r.team_return, &r.missed, aborted);
+                            "\"missed\": %d, \"aborted\": %5[a-z], \"play\": \"%16llx\"}",
+                            &r.episode, &r.steps, capped, &r.team_return, &r.missed, aborted, &play);
+  r.play_digest = play;
   auto boolean = [](const char* text, bool& out) {
     out = std::strcmp(text, "true") == 0;
     return out || std::strcmp(text, "false") == 0;
   };
-  return n == 6 && line.back() == '}' && boolean(capped, r.capped) && boolean(aborted, r.aborted);
+  return n == 7 && line.back() == '}' && boolean(capped, r.capped) && boolean(aborted, r.aborted);
 }
 
 }  // namespace

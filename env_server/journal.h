@@ -15,6 +15,7 @@ struct EpisodeRecord {
   bool capped = false;
   long team_return = 0;
   int missed = 0;
+  uint64_t play_digest = 0;  // World::play_digest of the episode
   bool aborted = false;  // a scout was missing and the policy is to abort
 };
 

@@ -45,6 +45,13 @@ std::string results_json(const node::Options& o, const std::string& vendor, cons
     << (seconds > 0 ? static_cast<double>(steps_this_run) / seconds : 0)
     << ",\n  \"episode_steps\": [";
   for (size_t i = 0; i < steps.size(); ++i) j << (i ? "," : "") << steps[i];
+  // Each episode's play as well as its length: launch/run --compare checks all of it.
+  j << "],\n  \"episode_returns\": [";
+  for (size_t i = 0; i < runs.size(); ++i) j << (i ? "," : "") << runs[i].team_return;
+  j << "],\n  \"episode_missed\": [";
+  for (size_t i = 0; i < runs.size(); ++i) j << (i ? "," : "") << runs[i].missed;
+  j << "],\n  \"episode_digests\": [";
+  for (size_t i = 0; i < runs.size(); ++i) j << (i ? "," : "") << '"' << digest_hex(runs[i].play_digest) << '"';
   j << "]\n}\n";
   return j.str();
 }
@@ -122,7 +129,7 @@ int run(int argc, char** argv) {
   if (journal_path) {
     char run_line[512];
     std::snprintf(run_line, sizeof run_line,
-                  "{\"journal\": 1, \"config\": \"%s\", \"mode\": \"%s\", \"p\": %g, \"seed\": %llu, \"episodes\": %ld, "
+                  "{\"journal\": 2, \"config\": \"%s\", \"mode\": \"%s\", \"p\": %g, \"seed\": %llu, \"episodes\": %ld, "
                   "\"max_steps\": %d}",
                   o.config.source.c_str(), mode_name(o.mode), o.p, static_cast<unsigned long long>(o.seed), episodes,
                   max_steps);
@@ -227,6 +234,7 @@ int run(int argc, char** argv) {
     reward = out.reward;
     rec.team_return += out.reward;
     rec.steps = t + 1;
+    rec.play_digest = world.play_digest();
     if (out.done || t + 1 >= max_steps) return end_episode();
     ++t;
     publish_state();

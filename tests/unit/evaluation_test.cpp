@@ -40,6 +40,8 @@ TEST(Evaluation, GivesTheSameEpisodesWhateverTheThreadCount) {
   ASSERT_EQ(a.size(), 8U);
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].episode_steps, b[i].episode_steps) << mode_name(a[i].mode) << " p " << a[i].p;
+    EXPECT_EQ(a[i].episode_digests, b[i].episode_digests) << mode_name(a[i].mode) << " p " << a[i].p;
+    EXPECT_EQ(a[i].episode_returns, b[i].episode_returns) << mode_name(a[i].mode) << " p " << a[i].p;
     EXPECT_EQ(a[i].check_failure_rate, b[i].check_failure_rate);
   }
 }

@@ -24,6 +24,33 @@ World spread(Cell guide, std::vector<Cell> scouts, std::vector<Cell> goals) {
   return w;
 }
 
+// The play digest tells apart runs whose states, lengths and returns agree: a move
+// blocked by the grid's edge leaves the world as STAY would, but it is another play.
+TEST(World, PlayDigestFollowsTheJointActionsNotTheStates) {
+  World a = finding_treat({0, 0}, {{2, 2}, {4, 4}}, {{0, 4}, {4, 0}});
+  World b = a, c = a;
+  EXPECT_EQ(a.play_digest(), 0U);
+  a.step({S, D});  // scout 2 walks into the bottom edge: blocked
+  b.step({S, S});
+  c.step({S, D});
+  Fields fa, fb;
+  a.observe(fa);
+  b.observe(fb);
+  EXPECT_EQ(fa, fb);
+  EXPECT_NE(a.play_digest(), b.play_digest());
+  EXPECT_EQ(a.play_digest(), c.play_digest());
+  // The same actions split differently over steps are another play.
+  World d = finding_treat({0, 0}, {{2, 2}, {4, 4}}, {{0, 4}, {4, 0}}), e = d;
+  d.step({S, S});
+  d.step({D, S});
+  e.step({S, S});
+  e.step({S, D});
+  EXPECT_NE(d.play_digest(), e.play_digest());
+  a.reset(7);
+  EXPECT_EQ(a.play_digest(), 0U);
+  EXPECT_EQ(digest_hex(0x00ab00000000cdefULL), "00ab00000000cdef");
+}
+
 TEST(FindingTreat, EachStepWithoutEatingCostsOnePlusTwoPerRemainingTreat) {
   World w = finding_treat({0, 0}, {{2, 2}, {4, 4}}, {{0, 4}, {4, 0}});
   const StepOutcome out = w.step({S, S});

@@ -11,6 +11,7 @@
 #include "gs/base/atomic_file.h"
 #include "gs/config/config.h"
 #include "gs/sim/evaluation.h"
+#include "gs/world/world.h"
 #include "plot/svg_plot.h"
 
 namespace {
@@ -96,6 +97,10 @@ std::string to_json(const Config& config, const EvalSpec& spec, const std::vecto
       << ", \"steps_per_second\": " << json_number(r.seconds > 0 ? static_cast<double>(r.steps) / r.seconds : 0)
       << ", \"episode_steps\": [";
     for (size_t k = 0; k < r.episode_steps.size(); ++k) j << (k ? "," : "") << r.episode_steps[k];
+    j << "], \"episode_returns\": [";
+    for (size_t k = 0; k < r.episode_returns.size(); ++k) j << (k ? "," : "") << r.episode_returns[k];
+    j << "], \"episode_digests\": [";
+    for (size_t k = 0; k < r.episode_digests.size(); ++k) j << (k ? "," : "") << '"' << digest_hex(r.episode_digests[k]) << '"';
     j << "]}" << (i + 1 < rows.size() ? ",\n" : "\n");
   }
   j << "  ]\n}\n";

@@ -151,6 +151,8 @@ EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
   for (int e = 0; e < spec.episodes; ++e) {
     const EpisodeResult r = session.run_episode(static_cast<uint64_t>(e), spec.max_steps);
     row.episode_steps.push_back(r.steps);
+    row.episode_returns.push_back(r.team_return);
+    row.episode_digests.push_back(r.play_digest);
     row.capped += r.capped ? 1 : 0;
     row.steps += r.steps;
     frames += r.frames;

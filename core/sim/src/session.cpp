@@ -67,6 +67,7 @@ EpisodeResult Session::run_episode(uint64_t episode, int max_steps) {
     reward = out.reward;
     result.team_return += out.reward;
     result.steps = t + 1;
+    result.play_digest = world_.play_digest();
     if (out.done) return result;
   }
   result.capped = true;

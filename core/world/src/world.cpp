@@ -1,6 +1,7 @@
 #include "gs/world/world.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -83,6 +84,7 @@ void World::begin_episode() {
   std::fill(alive_.begin(), alive_.end(), 1);
   remaining_ = spec_.items;
   steps_ = 0;
+  play_digest_ = 0;
   done_ = false;
 }
 
@@ -101,6 +103,8 @@ StepOutcome World::step(const std::vector<Action>& scout_actions) {
   if (static_cast<int>(scout_actions.size()) != spec_.scouts)
     throw std::invalid_argument("World::step: " + std::to_string(scout_actions.size()) + " actions for " +
                                 std::to_string(spec_.scouts) + " scouts");
+  for (Action a : scout_actions) play_digest_ = hash_combine(play_digest_, static_cast<uint64_t>(a));
+  play_digest_ = hash_combine(play_digest_, kActionCount);  // the step's end: a joint action is not its neighbours'
   StepOutcome out;
   for (size_t i = 0; i < scouts_.size(); ++i) {
     const Action a = scout_actions[i];
@@ -172,6 +176,12 @@ std::vector<Cell> World::items() const {
   for (size_t i = 0; i < items_.size(); ++i)
     if (alive_[i]) live.push_back(items_[i]);
   return live;
+}
+
+std::string digest_hex(uint64_t digest) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(digest));
+  return text;
 }
 
 std::string World::render() const {

@@ -80,6 +80,8 @@ struct EvalRow {
   long steps = 0;
   double seconds = 0;
   std::vector<int> episode_steps;
+  std::vector<long> episode_returns;        // each episode's team return
+  std::vector<uint64_t> episode_digests;    // each episode's play digest (World::play_digest)
 };
 
 struct EvalProgress {

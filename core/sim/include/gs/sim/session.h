@@ -18,6 +18,7 @@ struct EpisodeResult {
   int steps = 0;
   bool capped = false;    // hit the step cap before the goal
   long team_return = 0;   // sum of team rewards
+  uint64_t play_digest = 0;  // World::play_digest: the joint actions, in order
   long frames = 0;        // frames voted by all scouts
   long check_failures = 0;
   long bits_flipped = 0;

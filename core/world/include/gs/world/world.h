@@ -46,6 +46,10 @@ class World {
   std::vector<Cell> items() const;
   int items_in_play() const { return remaining_; }
   int steps() const { return steps_; }
+  // Every joint action this episode stepped with, folded in order: two runs that
+  // played the same moves have the same digest (whatever their lengths and returns
+  // say), which is how a run over DDS is compared with one in process.
+  uint64_t play_digest() const { return play_digest_; }
   bool done() const { return done_; }
 
   // ASCII picture of the grid, in the seed's style.
@@ -68,7 +72,11 @@ class World {
   std::vector<uint8_t> alive_;    // FindingTreat: 1 while the treat is uneaten
   int remaining_ = 0;
   int steps_ = 0;
+  uint64_t play_digest_ = 0;
   bool done_ = false;
 };
+
+// A play digest as results files write it: 16 hex digits (JSON numbers lose 64-bit integers).
+std::string digest_hex(uint64_t digest);
 
 }  // namespace gs
