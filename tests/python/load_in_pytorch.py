@@ -23,6 +23,9 @@ def load_safetensors(path):
     for name, info in header.items():
         if name == "__metadata__":
             continue
+        # The README promises float32 tensors; a file of another dtype must fail here, not be misread.
+        if info["dtype"] != "F32":
+            sys.exit(f"{path}: tensor {name} is {info['dtype']}, expected F32")
         begin, end = info["data_offsets"]
         array = np.frombuffer(data[begin:end], dtype="<f4").reshape(info["shape"])
         tensors[name] = torch.from_numpy(array.copy())

@@ -129,6 +129,28 @@ TEST(ConfigYaml, EveryFieldChangedRoundTrips) {
   expect_same(c, round_trip(c));
 }
 
+// Each channel model's own keys round trip too (expect_same compares p and the model;
+// the shape of each model is here).
+TEST(ConfigYaml, EveryChannelModelsShapeRoundTrips) {
+  for (const char* model : {"gilbert_elliott", "fading", "erasure"}) {
+    Config c = everything_changed();
+    c.channel.model = model;
+    c.channel.p = 0.2;
+    c.channel.burst = 1.0 / 0.03;  // 33.333333333333336: all 17 digits
+    c.channel.depth = 0.15;
+    c.channel.period = 77;
+    const Config back = round_trip(c);
+    expect_same(c, back);
+    if (c.channel.model == "gilbert_elliott") {
+      EXPECT_EQ(back.channel.burst, c.channel.burst);
+    }
+    if (c.channel.model == "fading") {
+      EXPECT_EQ(back.channel.depth, c.channel.depth);
+      EXPECT_EQ(back.channel.period, c.channel.period);
+    }
+  }
+}
+
 TEST(ConfigYaml, AdaptiveCopiesRoundTrip) {
   Config c = everything_changed();
   c.link.adaptive = true;

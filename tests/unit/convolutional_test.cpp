@@ -48,7 +48,8 @@ TEST(ConvolutionalCode, FreeDistanceIs56) {
     ConvolutionalCode::encode(m, c);
     lightest = std::min(lightest, weight(c));
   }
-  EXPECT_EQ(lightest, ConvolutionalCode::kFreeDistance);
+  EXPECT_EQ(lightest, 56);  // the Cassini code's published free distance, not the constant it is checked against
+  EXPECT_EQ(ConvolutionalCode::kFreeDistance, 56);
 }
 
 TEST(ViterbiDecoder, CorrectsAny27ErrorsInAHardCodeword) {
