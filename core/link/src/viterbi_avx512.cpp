@@ -43,15 +43,14 @@ struct Avx512 {
   }
   static uint32_t tail_decide(Vec best, Vec m1) { return _mm512_cmpeq_epi16_mask(best, m1); }
   static unsigned tail_bit(unsigned lane) { return lane; }
-  // Through memory to AVX2's halves and minpos (a few times a decode): GCC 12's
-  // 512-bit extracts, casts and shuffles warn of their own undefined lanes.
+  // Through memory, a few times a decode: GCC 12's 512-bit extracts, casts and
+  // shuffles warn (-Wmaybe-uninitialized) of their own undefined lanes.
   static int smallest(Vec value) {
     alignas(64) uint16_t lanes[kLanes];
     store(lanes, value);
-    const __m256i half = _mm256_min_epu16(_mm256_load_si256(reinterpret_cast<const __m256i*>(lanes)),
-                                          _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes + 16)));
-    const __m128i quarter = _mm_min_epu16(_mm256_castsi256_si128(half), _mm256_extracti128_si256(half, 1));
-    return _mm_extract_epi16(_mm_minpos_epu16(quarter), 0);
+    int least = lanes[0];
+    for (int l = 1; l < kLanes; ++l) least = lanes[l] < least ? lanes[l] : least;
+    return least;
   }
 };
 
