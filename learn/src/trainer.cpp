@@ -7,9 +7,8 @@
 #include <stdexcept>
 
 #include "gs/base/rng.h"
-#include "gs/guide/guide.h"
+#include "gs/learn/noise_free_link.h"
 #include "gs/learn/step_pool.h"
-#include "gs/link/codec.h"
 #include "gs/world/world.h"
 
 namespace gs {
@@ -24,34 +23,27 @@ void single_threaded_aten() { at::set_num_threads(1); }
 
 struct Trainer::Impl {
   Impl(const WorldSpec& w, const TrainSpec& s, uint64_t sd)
-      : world_spec(w),
-        spec(s),
+      : spec(s),
         seed(sd),
         world(w),
-        guide(FrameLayout{w.field_count(), Check::Crc8}, std::make_unique<FixedCopies>(1)),
+        link(w),
         pool(std::max(1, std::min(s.threads, w.scouts)), single_threaded_aten) {
     single_threaded_aten();
     for (int i = 0; i < w.scouts; ++i)
       learners.emplace_back(w.field_count(), kActionCount, s.dqn, hash_combine(seed, static_cast<uint64_t>(i + 1)));
   }
 
-  // What a scout receives: the guide's frame, decoded (the training link is noise-free).
-  void receive(int reward, Message& out) {
-    world.observe(observation);
-    decode_frame(FrameLayout{world_spec.field_count(), Check::Crc8}, guide.frames({observation, reward, world.items_in_play()})[0], out);
-  }
+  void receive(int reward, Message& out) { link.receive(world, reward, out); }
 
   int run_episode(long episode);
 
-  WorldSpec world_spec;
   TrainSpec spec;
   uint64_t seed;
   World world;
-  Guide guide;
+  NoiseFreeLink link;
   StepPool pool;
   std::vector<DqnLearner> learners;
   std::vector<int> steps;  // per finished episode
-  Fields observation;
 };
 
 int Trainer::Impl::run_episode(long episode) {

@@ -28,12 +28,12 @@ TEST(Expert, TheScoutBehindFollowsIntoTheCellTheFrontOneLeaves) {
 
 // The ids swapped: scout 1 behind moves first, so walking right would be blocked by
 // scout 2 (the relaxation's 2 steps are out of reach; the optimum is 3). The
-// expert lets scout 2 go first: scout 1's "up" is a blocked move, a wait.
+// expert lets scout 2 go first while scout 1 stays.
 TEST(Expert, WaitsWhereMovingWouldBeBlocked) {
   const Placement now{{1, 1}, {{0, 0}, {0, 1}}, {{0, 2}, {1, 2}}};
   Expert expert(WorldSpec::spread());
   EXPECT_EQ(expert.remaining_length(now), 3);
-  EXPECT_EQ(expert.joint_action(now), (std::vector<A>{A::Up, A::Right}));
+  EXPECT_EQ(expert.joint_action(now), (std::vector<A>{A::Stay, A::Right}));
 }
 
 // Mid-episode states: a drawn placement walked a few random joint steps.

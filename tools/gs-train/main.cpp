@@ -1,7 +1,9 @@
-// gs-train: trains the scouts' DQNs over the noise-free link (§6.2.1) and writes
-// the model folder: scout<i>.safetensors, config.yaml (the effective config, every
-// key written out), run.json, curve.csv and curve.svg. Ctrl-C leaves
-// checkpoint.safetensors, from which --resume continues bit-for-bit.
+// gs-train: trains the scouts' networks over the noise-free link, as the config's
+// train.method says (dqn: the report's §6.2.1; imitation: DAgger on the exact
+// planner), and writes the model folder: scout<i>.safetensors, config.yaml (the
+// effective config, every key written out), run.json, curve.csv and curve.svg.
+// DQN: Ctrl-C leaves checkpoint.safetensors, from which --resume continues
+// bit-for-bit. Imitation: Ctrl-C stops and writes nothing; no --resume.
 #include <sys/stat.h>
 
 #include <atomic>
@@ -16,6 +18,7 @@
 #include "cli/main_guard.h"
 #include "gs/base/atomic_file.h"
 #include "gs/config/config.h"
+#include "gs/learn/imitation_trainer.h"
 #include "gs/learn/trainer.h"
 #include "plot/svg_plot.h"
 
@@ -25,8 +28,9 @@ using namespace gs;
 
 constexpr const char* kUsage =
     "usage: gs-train --config FILE --out DIR [--resume] [--episodes N] [--threads N]\n"
-    "  trains one DQN per scout as the config's train: section says, over the noise-free link;\n"
-    "  Ctrl-C writes DIR/checkpoint.safetensors; --resume continues from it.\n";
+    "  trains one network per scout as the config's train: section says (method dqn or imitation),\n"
+    "  over the noise-free link; dqn: Ctrl-C writes DIR/checkpoint.safetensors, --resume continues\n"
+    "  from it; imitation: Ctrl-C stops without writing, and --resume and --episodes are refused.\n";
 
 std::atomic<bool> g_stop{false};
 
@@ -86,8 +90,8 @@ void write_curve(const std::string& dir, const std::vector<int>& steps, const Tr
   plot::write_svg(dir + "/curve.svg", fig);
 }
 
-void write_model(const std::string& dir, const Config& config, const Trainer& trainer) {
-  const auto nets = trainer.networks();
+void write_model(const std::string& dir, const Config& config, const std::vector<QNetwork>& nets, long episodes) {
+  const bool logits = config.train.method == TrainMethod::Imitation;
   for (size_t i = 0; i < nets.size(); ++i) {
     TensorFile f = nets[i].to_tensors();
     f.metadata["format"] = "guidescout-qnet-1";
@@ -97,33 +101,97 @@ void write_model(const std::string& dir, const Config& config, const Trainer& tr
     f.metadata["items"] = std::to_string(config.world.items);
     f.metadata["scout"] = std::to_string(i + 1);
     f.metadata["input"] = "observation fields as float32 raw coordinates: guide, scouts, items (row, col)";
-    f.metadata["output"] = "Q-values of actions up, left, right, down, stay";
-    f.metadata["episodes"] = std::to_string(trainer.episodes_done());
+    f.metadata["output"] = logits ? "logits of actions up, left, right, down, stay (imitation of the exact planner)"
+                                  : "Q-values of actions up, left, right, down, stay";
+    f.metadata["method"] = train_method_name(config.train.method);
+    f.metadata["episodes"] = std::to_string(episodes);
     write_tensor_file(dir + "/scout" + std::to_string(i + 1) + ".safetensors", f);
   }
 }
 
-int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, {"config", "out", "episodes", "threads"}, {"resume", "help"});
-  if (args.flag("help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
+// The effective config (after --episodes, --threads), so the folder says exactly
+// what trained it, and run.json.
+void write_run_files(const std::string& dir, const Config& config, const std::string& config_path,
+                     const std::string& command, long episodes, double seconds, long first) {
+  write_file_atomic(dir + "/config.yaml", "# Trained from " + config_path + " by: " + command + "\n" + to_yaml(config));
+  std::ostringstream info;
+  info << "{\n  \"config\": \"" << config_path << "\",\n  \"method\": \"" << train_method_name(config.train.method)
+       << "\",\n  \"seed\": " << config.seeds.train << ",\n  \"episodes\": " << episodes
+       << ",\n  \"seconds_this_run\": " << seconds << ",\n  \"resumed_from_episode\": " << first << "\n}\n";
+  write_file_atomic(dir + "/run.json", info.str());
+}
+
+// curve.csv: one row per round (states labelled, each scout's accuracy, the greedy
+// policy's mean steps); curve.svg: the mean steps per round.
+void write_imitation_curve(const std::string& dir, const std::vector<ImitationRound>& rounds) {
+  std::ostringstream csv;
+  csv << "round,states,greedy_mean_steps";
+  for (size_t i = 0; !rounds.empty() && i < rounds[0].accuracy.size(); ++i) csv << ",accuracy_scout" << i + 1;
+  csv << "\n";
+  plot::Series greedy{"greedy policy, " + std::to_string(ImitationTrainer::kCurveEpisodes) + " episodes", {}, {}, {}};
+  for (const ImitationRound& r : rounds) {
+    csv << r.round << ',' << r.states << ',' << r.greedy_mean_steps;
+    for (double a : r.accuracy) csv << ',' << a;
+    csv << '\n';
+    greedy.x.push_back(r.round);
+    greedy.y.push_back(r.greedy_mean_steps);
   }
-  if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
-  const std::string config_path = args.required("config");
-  const std::string dir = args.required("out");
-  Config config = load_config(config_path);
-  config.train.episodes = args.integer("episodes", config.train.episodes, 1, 1000000000L);
-  config.train.threads = static_cast<int>(args.integer("threads", config.train.threads, 1, 64));
-  make_folder(dir);
+  write_file_atomic(dir + "/curve.csv", csv.str());
+  plot::Figure fig;
+  fig.title = "Imitation (DAgger): steps per episode after each round";
+  fig.x_label = "round";
+  fig.y_label = "steps per episode";
+  fig.log_y = true;
+  fig.series = {greedy};
+  plot::write_svg(dir + "/curve.svg", fig);
+}
+
+void print_imitation_progress(const ImitationProgress& p, const ImitationParams& params) {
+  double accuracy = 0;
+  if (p.last)
+    for (double a : p.last->accuracy) accuracy += a / static_cast<double>(p.last->accuracy.size());
+  // The rounds grow (DAgger keeps every state), so the ETA assumes each remaining
+  // round costs what the last one did.
+  const double per_round = p.last ? p.last->seconds / (p.last->round + 1) : 0;
+  const double eta = per_round * (params.rounds - (p.last ? p.last->round + 1 : 0));
+  std::printf("round %d/%d %s  episode %ld/%ld  states %ld  accuracy %.4f  greedy steps %.3f  %.0f labels/s  ETA %s\n",
+              p.round + 1, params.rounds, p.phase, p.episodes, params.episodes_per_round, p.states, accuracy,
+              p.last ? p.last->greedy_mean_steps : 0.0, p.labels_per_second, p.last ? duration(eta).c_str() : "?");
+  std::fflush(stdout);
+}
+
+int train_imitation(const cli::Args& args, const Config& config, const std::string& config_path, const std::string& dir,
+                    const std::string& command) {
+  if (args.flag("resume"))
+    throw cli::UsageError("--resume: an imitation run cannot be resumed (rerun it: it is deterministic by seed)");
+  if (args.value("episodes"))
+    throw cli::UsageError("--episodes: imitation's episodes are train.imitation.rounds x episodes_per_round");
+  const ImitationParams& p = config.train.imitation;
+  std::printf("gs-train: imitation of the exact planner, %s %dx%d, %d scouts, %d items; %d rounds x %ld episodes, "
+              "seed %llu -> %s\n",
+              scenario_name(config.world.scenario), config.world.grid, config.world.grid, config.world.scouts,
+              config.world.items, p.rounds, p.episodes_per_round, static_cast<unsigned long long>(config.seeds.train),
+              dir.c_str());
+  std::fflush(stdout);
+  ImitationTrainer trainer(config.world, config.train, config.seeds.train);
+  const auto start = std::chrono::steady_clock::now();
+  trainer.run(g_stop, [&](const ImitationProgress& progress) { print_imitation_progress(progress, p); });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (g_stop.load()) {
+    std::printf("gs-train: interrupted in round %zu; nothing written (imitation runs are not resumable)\n",
+                trainer.rounds().size() + 1);
+    return 130;
+  }
+  write_imitation_curve(dir, trainer.rounds());
+  write_model(dir, config, trainer.networks(), trainer.episodes_done());
+  write_run_files(dir, config, config_path, command, trainer.episodes_done(), seconds, 0);
+  std::printf("gs-train: done, %d rounds in %s; model in %s\n", p.rounds, duration(seconds).c_str(), dir.c_str());
+  return 0;
+}
+
+int train_dqn(const cli::Args& args, const Config& config, const std::string& config_path, const std::string& dir,
+              const std::string& command) {
   const std::string checkpoint = dir + "/checkpoint.safetensors";
-
-  // Signals go to a flag checked between episodes; the run then checkpoints.
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-
   Trainer trainer(config.world, config.train, config.seeds.train);
   if (args.flag("resume")) {
     trainer.load_checkpoint(checkpoint);
@@ -153,19 +221,37 @@ int run(int argc, char** argv) {
                 trainer.episodes_done(), checkpoint.c_str());
     return 130;
   }
-  write_model(dir, config, trainer);
-  // The effective config (after --episodes, --threads), so the folder says exactly what trained it.
-  write_file_atomic(dir + "/config.yaml", "# Trained from " + config_path + " by: " + command_line(argc, argv) + "\n" +
-                                              to_yaml(config));
-  std::ostringstream info;
-  info << "{\n  \"config\": \"" << config_path << "\",\n  \"seed\": " << config.seeds.train
-       << ",\n  \"episodes\": " << trainer.episodes_done() << ",\n  \"seconds_this_run\": " << seconds
-       << ",\n  \"resumed_from_episode\": " << first << "\n}\n";
-  write_file_atomic(dir + "/run.json", info.str());
+  write_model(dir, config, trainer.networks(), trainer.episodes_done());
+  write_run_files(dir, config, config_path, command, trainer.episodes_done(), seconds, first);
   std::remove(checkpoint.c_str());
   std::printf("gs-train: done, %ld episodes in %s; model in %s\n", trainer.episodes_done(), duration(seconds).c_str(),
               dir.c_str());
   return 0;
+}
+
+int run(int argc, char** argv) {
+  const cli::Args args(argc, argv, 1, {"config", "out", "episodes", "threads"}, {"resume", "help"});
+  if (args.flag("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
+  const std::string config_path = args.required("config");
+  const std::string dir = args.required("out");
+  Config config = load_config(config_path);
+  config.train.episodes = args.integer("episodes", config.train.episodes, 1, 1000000000L);
+  config.train.threads = static_cast<int>(args.integer("threads", config.train.threads, 1, 64));
+  make_folder(dir);
+
+  // Signals go to a flag checked between episodes; a DQN run then checkpoints.
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  const std::string command = command_line(argc, argv);
+  if (config.train.method == TrainMethod::Imitation) return train_imitation(args, config, config_path, dir, command);
+  return train_dqn(args, config, config_path, dir, command);
 }
 
 }  // namespace

@@ -21,6 +21,29 @@ Placement placement_of(const Placement& start, const PlanState& state) {
 
 bool same_state(const PlanState& a, const PlanState& b) { return a.alive == b.alive && a.scouts == b.scouts; }
 
+// The relaxed routes of every scout from `state`, summed (items as indices of start).
+int total_route(const Relaxation& relaxation, const Placement& start, const PlanState& state) {
+  const auto heading = relaxation.assignment(state.scouts, state.alive);
+  int total = 0;
+  for (size_t s = 0; s < heading.size(); ++s) {
+    Cell at = state.scouts[s];
+    for (int item : heading[s]) {
+      total += relaxation.distance(item, at);
+      at = start.items[static_cast<size_t>(item)];
+    }
+  }
+  return total;
+}
+
+// One joint action's successor and its place in the tie-break.
+struct Candidate {
+  int order[4];  // not done; total route; scouts not staying; counting order
+  const std::vector<Action>* joint;
+  PlanState next;
+  bool done;
+  bool operator<(const Candidate& other) const { return std::lexicographical_compare(order, order + 4, other.order, other.order + 4); }
+};
+
 }  // namespace
 
 bool Expert::ends_within(const Placement& state, int lower_bound, int steps) {
@@ -50,27 +73,38 @@ std::vector<Action> Expert::joint_action(const Placement& now) {
   const Relaxation relaxation(spec_, now);
   Stepper stepper(spec_, now);
   const PlanState here{now.scouts, all_alive(now)};
+  const auto joints = joint_actions(spec_.scouts);
+  std::vector<Candidate> candidates(joints.size());
+  for (size_t j = 0; j < joints.size(); ++j) {
+    Candidate& c = candidates[j];
+    c.joint = &joints[j];
+    c.done = stepper.step(here, joints[j], c.next);
+    const auto moving = std::count_if(joints[j].begin(), joints[j].end(), [](Action a) { return a != Action::Stay; });
+    c.order[0] = c.done ? 0 : 1;
+    c.order[1] = c.done ? 0 : total_route(relaxation, now, c.next);
+    c.order[2] = static_cast<int>(moving);
+    c.order[3] = static_cast<int>(j);
+  }
+  std::sort(candidates.begin(), candidates.end());
   // Successors already judged: blocked moves make many joint actions lead to one state.
   std::vector<std::pair<PlanState, bool>> judged;
-  PlanState next;
-  for (const auto& joint : joint_actions(spec_.scouts)) {
+  for (const Candidate& c : candidates) {
     ++stats_.successors;
-    const bool done = stepper.step(here, joint, next);
     bool optimal = false;
-    if (done) {
+    if (c.done) {
       optimal = remaining == 1;
     } else if (remaining > 1) {
-      const auto seen = std::find_if(judged.begin(), judged.end(), [&](const auto& j) { return same_state(j.first, next); });
+      const auto seen = std::find_if(judged.begin(), judged.end(), [&](const auto& j) { return same_state(j.first, c.next); });
       if (seen != judged.end()) {
         optimal = seen->second;
       } else {
-        optimal = ends_within(placement_of(now, next), relaxation.bound(next.scouts, next.alive), remaining - 1);
-        judged.emplace_back(next, optimal);
+        optimal = ends_within(placement_of(now, c.next), relaxation.bound(c.next.scouts, c.next.alive), remaining - 1);
+        judged.emplace_back(c.next, optimal);
       }
     }
     if (optimal) {
       ++stats_.labels;
-      return joint;
+      return *c.joint;
     }
   }
   // Unreachable: an optimal plan's first step is one of the joint actions.

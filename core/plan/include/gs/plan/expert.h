@@ -1,9 +1,14 @@
 #pragma once
 // The expert an imitation learner copies: for a state within an episode, the joint
 // action (one action per scout) that starts an optimal plan. The label is a
-// function of the state alone: the first joint action in counting order
-// (joint_actions: scout 1's action most significant; up, left, right, down, stay)
-// whose successor needs exactly one step fewer than the state itself.
+// function of the state alone, and one a network can learn: of the joint actions
+// whose successor needs exactly one step fewer than the state itself, the one that
+// ends the episode, else the one whose successor leaves the scouts the least
+// relaxed route in all (each scout's share of the relaxation's assignment: every
+// scout gets on with its own part, not only the one that sets the length), then
+// the fewest scouts not staying (an idle scout stays, and a blocked move is not
+// asked for), then the first in counting order (joint_actions: scout 1's action
+// most significant; up, left, right, down, stay).
 //
 // Each remaining length is found as cheaply as it can be proven: the relaxation's
 // lower bound when a constructed plan meets it (both are then the optimum), else

@@ -1,0 +1,62 @@
+#pragma once
+// One scout's imitation learner: an MLP fitted so that the argmax of its outputs is
+// the expert's action for that scout (softmax cross-entropy, explicit backward,
+// Adam, seeded minibatches). Its outputs are logits, not Q-values. LibTorch stays
+// in imitation.cpp: this header is torch-free.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "gs/agent/q_network.h"
+#include "gs/agent/train_spec.h"
+#include "gs/base/geometry.h"
+
+namespace gs {
+
+// States as the scouts observe them (raw coordinates, one row each) and, per row,
+// the expert's action for every scout.
+class LabelledStates {
+ public:
+  LabelledStates(int inputs, int scouts) : inputs_(inputs), scouts_(scouts) {}
+
+  // Throws std::invalid_argument when the sizes do not fit.
+  void add(const Fields& observation, const std::vector<Action>& joint);
+
+  int inputs() const { return inputs_; }
+  int scouts() const { return scouts_; }
+  long rows() const { return static_cast<long>(labels_.size()) / scouts_; }
+  const std::vector<float>& fields() const { return fields_; }     // rows x inputs
+  const std::vector<int64_t>& labels() const { return labels_; }   // rows x scouts, action indices
+
+ private:
+  int inputs_, scouts_;
+  std::vector<float> fields_;
+  std::vector<int64_t> labels_;
+};
+
+class ImitationLearner {
+ public:
+  // Initialised as torch.nn.Linear is, from our own generator (like DqnLearner).
+  // `input_scale` multiplies the coordinates while training; network() folds it in.
+  ImitationLearner(int inputs, int actions, const std::vector<int>& hidden, double input_scale,
+                   const ImitationParams& params, uint64_t seed);
+  ~ImitationLearner();
+  ImitationLearner(ImitationLearner&&) noexcept;
+  ImitationLearner& operator=(ImitationLearner&&) noexcept;
+
+  // params.epochs passes over `states` in a seeded random order, in minibatches of
+  // params.batch (or every row, when fewer), on the labels of scout `scout`
+  // (0-based). Adam's moments carry over from one fit to the next.
+  void fit(const LabelledStates& states, int scout);
+  // The share of rows where the argmax is the label.
+  double accuracy(const LabelledStates& states, int scout) const;
+
+  Action act(const Fields& observation) const;  // the argmax
+  QNetwork network() const;                      // as deployed: raw coordinates in, logits out
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gs

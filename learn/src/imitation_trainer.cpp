@@ -1,0 +1,170 @@
+#include "gs/learn/imitation_trainer.h"
+
+#include <ATen/Parallel.h>
+
+#include <chrono>
+#include <string>
+#include <unordered_map>
+
+#include "gs/base/rng.h"
+#include "gs/learn/imitation.h"
+#include "gs/learn/noise_free_link.h"
+#include "gs/plan/expert.h"
+#include "gs/world/world.h"
+
+namespace gs {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The stream of the coin that picks who acts in a step of rounds >= 1.
+constexpr uint64_t kMixStream = 0x6D6978;  // "mix"
+
+}  // namespace
+
+struct ImitationTrainer::Impl {
+  Impl(const WorldSpec& w, const TrainSpec& s, uint64_t sd)
+      : spec(s), seed(sd), world(w), link(w), expert(w), states(w.field_count(), w.scouts),
+        mix(hash_combine(sd, kMixStream)) {
+    at::set_num_threads(1);  // one core, and OpenBLAS's results stay the same (docs/TRAINING.md)
+    for (int i = 0; i < w.scouts; ++i)
+      learners.emplace_back(w.field_count(), kActionCount, s.dqn.hidden, s.dqn.input_scale, s.imitation,
+                            hash_combine(seed, static_cast<uint64_t>(i + 1)));
+  }
+
+  const std::vector<Action>& expert_label();
+  int rollout(long episode, int round);
+  double greedy_mean_steps();
+  void greedy_actions(const Message& observation, std::vector<Action>& actions) const {
+    for (size_t i = 0; i < learners.size(); ++i) actions[i] = learners[i].act(observation.fields);
+  }
+
+  TrainSpec spec;
+  uint64_t seed;
+  World world;
+  NoiseFreeLink link;
+  Expert expert;
+  LabelledStates states;
+  Rng mix;
+  std::vector<ImitationLearner> learners;
+  // DAgger revisits states often (every round starts from the same kinds of
+  // placements): each is solved once.
+  std::unordered_map<std::string, std::vector<Action>> labels;
+  std::vector<ImitationRound> rounds;
+};
+
+const std::vector<Action>& ImitationTrainer::Impl::expert_label() {
+  const Placement now{world.guide(), world.scouts(), world.items()};
+  std::string key;
+  for (const auto* cells : {&now.scouts, &now.items})
+    for (Cell c : *cells) key += {static_cast<char>(c.row), static_cast<char>(c.col)};
+  key += {static_cast<char>(now.guide.row), static_cast<char>(now.guide.col), static_cast<char>(now.items.size())};
+  const auto found = labels.find(key);
+  if (found != labels.end()) return found->second;
+  return labels.emplace(std::move(key), expert.joint_action(now)).first->second;
+}
+
+int ImitationTrainer::Impl::rollout(long episode, int round) {
+  world.reset(episode_seed(SeedStream::Train, seed, static_cast<uint64_t>(episode)));
+  Message observation;
+  std::vector<Action> actions(learners.size());
+  int reward = 0;
+  for (int t = 0; t < spec.max_steps; ++t) {
+    link.receive(world, reward, observation);
+    const std::vector<Action>& joint = expert_label();
+    states.add(observation.fields, joint);
+    if (round == 0 || mix.uniform01() < spec.imitation.expert_mix) actions = joint;
+    else greedy_actions(observation, actions);
+    const StepOutcome out = world.step(actions);
+    if (out.done) return t + 1;
+    reward = out.reward;
+  }
+  return spec.max_steps;
+}
+
+double ImitationTrainer::Impl::greedy_mean_steps() {
+  const long first = static_cast<long>(spec.imitation.rounds) * spec.imitation.episodes_per_round;
+  long steps = 0;
+  Message observation;
+  std::vector<Action> actions(learners.size());
+  for (long e = first; e < first + kCurveEpisodes; ++e) {
+    world.reset(episode_seed(SeedStream::Train, seed, static_cast<uint64_t>(e)));
+    int reward = 0, t = 0;
+    for (bool done = false; !done && t < spec.max_steps; ++t) {
+      link.receive(world, reward, observation);
+      greedy_actions(observation, actions);
+      const StepOutcome out = world.step(actions);
+      done = out.done;
+      reward = out.reward;
+    }
+    steps += t;
+  }
+  return static_cast<double>(steps) / kCurveEpisodes;
+}
+
+ImitationTrainer::ImitationTrainer(const WorldSpec& world, const TrainSpec& spec, uint64_t seed)
+    : impl_(std::make_unique<Impl>(world, spec, seed)) {}
+ImitationTrainer::~ImitationTrainer() = default;
+
+void ImitationTrainer::run(const std::atomic<bool>& stop, const std::function<void(const ImitationProgress&)>& progress,
+                           double progress_seconds) {
+  Impl& m = *impl_;
+  const ImitationParams& p = m.spec.imitation;
+  const auto began = Clock::now();
+  auto last_report = began;
+  ImitationProgress report;
+  auto tell = [&] {
+    report.states = m.states.rows();
+    report.seconds = seconds_since(began);
+    report.last = m.rounds.empty() ? nullptr : &m.rounds.back();
+    progress(report);
+    last_report = Clock::now();
+  };
+  for (int round = static_cast<int>(m.rounds.size()); round < p.rounds && !stop.load(); ++round) {
+    report = ImitationProgress{};
+    report.round = round;
+    report.phase = "rollout";
+    const auto rollout_began = Clock::now();
+    const long labelled_before = m.states.rows();
+    for (long e = 0; e < p.episodes_per_round && !stop.load(); ++e) {
+      m.rollout(static_cast<long>(round) * p.episodes_per_round + e, round);
+      report.episodes = e + 1;
+      if (seconds_since(last_report) >= progress_seconds) {
+        report.labels_per_second = static_cast<double>(m.states.rows() - labelled_before) / seconds_since(rollout_began);
+        tell();
+      }
+    }
+    if (stop.load()) break;
+    report.phase = "fit";
+    tell();
+    ImitationRound done;
+    done.round = round;
+    done.states = m.states.rows();
+    for (size_t i = 0; i < m.learners.size() && !stop.load(); ++i) {
+      m.learners[i].fit(m.states, static_cast<int>(i));
+      done.accuracy.push_back(m.learners[i].accuracy(m.states, static_cast<int>(i)));
+    }
+    if (stop.load()) break;
+    done.greedy_mean_steps = m.greedy_mean_steps();
+    done.seconds = seconds_since(began);
+    m.rounds.push_back(std::move(done));
+    tell();
+  }
+}
+
+const std::vector<ImitationRound>& ImitationTrainer::rounds() const { return impl_->rounds; }
+
+long ImitationTrainer::episodes_done() const {
+  return static_cast<long>(impl_->rounds.size()) * impl_->spec.imitation.episodes_per_round;
+}
+
+std::vector<QNetwork> ImitationTrainer::networks() const {
+  std::vector<QNetwork> nets;
+  for (const auto& l : impl_->learners) nets.push_back(l.network());
+  return nets;
+}
+
+}  // namespace gs
