@@ -122,3 +122,14 @@ endforeach()
 add_test(NAME System.AbortPolicyEndsTheEpisodeOfAMissingScout
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abort_policy_test.py ${gs_bin} 67)
 set_tests_properties(System.AbortPolicyEndsTheEpisodeOfAMissingScout PROPERTIES LABELS integration TIMEOUT 200)
+
+# A forged SHUTDOWN (no --secure) stops the processes cleanly: launch/run takes that as
+# a death and exits non-zero, instead of waiting for ever (issue 15, item 7).
+foreach(run cyclonedds:56 fastdds:57)
+  string(REPLACE ":" ";" parts ${run})
+  list(GET parts 0 dds)
+  list(GET parts 1 domain)
+  add_test(NAME System.ForgedShutdownStopsTheRunLoudly.${dds}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forged_shutdown_test.py ${gs_bin} ${domain} ${dds})
+  set_tests_properties(System.ForgedShutdownStopsTheRunLoudly.${dds} PROPERTIES LABELS integration TIMEOUT 120)
+endforeach()

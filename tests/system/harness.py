@@ -9,6 +9,15 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 LAUNCH = os.path.join(ROOT, "launch", "run")
 
 
+def loopback_env():
+    """The DDS settings launch/run gives its processes (loopback discovery), for an
+    outside participant that must find them."""
+    env = dict(os.environ)
+    env.setdefault("CYCLONEDDS_URI", "file://" + os.path.join(ROOT, "launch", "dds", "cyclone_lo.xml"))
+    env.setdefault("FASTRTPS_DEFAULT_PROFILES_FILE", os.path.join(ROOT, "launch", "dds", "fastdds_lo.xml"))
+    return env
+
+
 def start_run(args, stderr=subprocess.STDOUT):
     """launch/run ARGS in the background, its output readable line by line."""
     run = subprocess.Popen([LAUNCH] + [str(a) for a in args], stdout=subprocess.PIPE, stderr=stderr, text=True)
