@@ -133,3 +133,9 @@ foreach(run cyclonedds:56 fastdds:57)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forged_shutdown_test.py ${gs_bin} ${domain} ${dds})
   set_tests_properties(System.ForgedShutdownStopsTheRunLoudly.${dds} PROPERTIES LABELS integration TIMEOUT 120)
 endforeach()
+
+# The tools' documented behaviours through their command lines: gsctl frame's exit
+# codes, gs-eval --plot / --channel / --no-escape (and the loop escape), launch/run's
+# exit 130 on SIGINT (issue 15, item 6).
+add_test(NAME System.ToolsDoWhatTheirDocsSay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools_test.py ${gs_bin} 58)
+set_tests_properties(System.ToolsDoWhatTheirDocsSay PROPERTIES LABELS integration TIMEOUT 180)
