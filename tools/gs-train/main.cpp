@@ -103,7 +103,7 @@ void write_model(const std::string& dir, const Config& config, const std::vector
     f.metadata["input"] = "observation fields as float32 raw coordinates: guide, scouts, items (row, col)";
     f.metadata["output"] = logits ? "logits of actions up, left, right, down, stay (imitation of the exact planner)"
                                   : "Q-values of actions up, left, right, down, stay";
-    f.metadata["method"] = train_method_name(config.train.method);
+    if (logits) f.metadata["method"] = train_method_name(config.train.method);  // a DQN's file stays as it was
     f.metadata["episodes"] = std::to_string(episodes);
     write_tensor_file(dir + "/scout" + std::to_string(i + 1) + ".safetensors", f);
   }
