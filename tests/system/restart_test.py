@@ -15,11 +15,12 @@ import json
 import os
 import re
 import signal
+import subprocess
 import sys
 import tempfile
 import time
 
-from harness import start_run
+from harness import ROOT, start_run
 
 bin_dir, domain = sys.argv[1], sys.argv[2]
 mode = sys.argv[3] if len(sys.argv) > 3 else "crc"
@@ -82,6 +83,22 @@ assert run.returncode == 0, "the run did not finish"
 results = json.load(open(os.path.join(run_dir, "results.json")))
 assert results["episodes"] == episodes
 assert results["missed_actions"] > 0, "the outages cost no action?"
-if mode == "belief":  # Norm is 3.64; a few outage episodes must not drag the team down
-    assert results["mean_steps"] < 4.5, f"mean {results['mean_steps']} steps after the restarts"
+# Against the same episodes in one process: the outages may change the episodes they
+# touch, not the run. Belief holds no state across episodes, so every episode away
+# from the three outages is gs-eval's own; the paper's V persists across episodes and
+# restarts at 5 in a restarted process, so there the mean is bounded instead.
+reference = os.path.join(run_dir, "gs-eval.json")
+subprocess.run([os.path.join(bin_dir, "gs-eval"), "--config", os.path.join(ROOT, "models", "finding_treat", "config.yaml"),
+                "--mode", mode, "--p", "0.1", "--episodes", str(episodes), "--seed", str(results["seed"]),
+                "--json", reference], check=True, capture_output=True)
+expected = json.load(open(reference))["rows"][0]
+changed = sum(a != b for a, b in zip(expected["episode_digests"], results["episode_digests"]))
+print(f"mean {results['mean_steps']:.3f} over DDS, {expected['mean_steps']:.3f} in one process (± {expected['ci95']:.3f}); "
+      f"{changed} of {episodes} episodes played otherwise")
+if mode == "belief":
+    assert changed <= 30, f"{changed} episodes changed by three outages"
+    assert abs(results["mean_steps"] - expected["mean_steps"]) <= 0.02, "the outages moved the mean"
+else:
+    # Measured: 3.71 against 3.65, the outages' steps on erasures (675 missed actions) included.
+    assert results["mean_steps"] <= 1.05 * expected["mean_steps"], "the outages moved the mean"
 print("restarts: OK,", results["missed_actions"], "actions became STAY during the outages")
