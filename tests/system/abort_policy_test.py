@@ -27,7 +27,7 @@ out, _ = run.communicate(timeout=150)
 print(out[-1200:])
 assert run.returncode == 0, "the run did not finish"
 results = json.load(open(os.path.join(run_dir, "results.json")))
-assert results["episodes"] == episodes and results["aborted"] >= 1, results["aborted"]
+assert results["episodes"] == episodes and results["aborted"] == 1, f"{results['aborted']} aborts for one outage"
 journal = [json.loads(line) for line in open(os.path.join(run_dir, "journal.jsonl")).readlines()[1:]]
 assert sum(r["aborted"] for r in journal) == results["aborted"]
 assert "the episode is aborted" in open(os.path.join(run_dir, "env_server.log")).read()
