@@ -20,9 +20,11 @@ sys.path.insert(0, os.path.join(ROOT, "launch", "security"))
 from security_config import fastdds_profile, write_fragment  # noqa: E402
 
 bin_dir, domain, vendor = sys.argv[1], sys.argv[2], sys.argv[3]
-if os.geteuid() != 0:
-    print("SKIPPED: reading packets off loopback (to look for clear text) needs root")
-    sys.exit(77)
+# Reading packets off loopback (to look for clear text) needs root; without it only
+# that check is skipped, said so, and the rest of the test runs.
+CAN_SNIFF = os.geteuid() == 0
+if not CAN_SNIFF:
+    print("skipping the clear-text checks only: reading packets off loopback needs root")
 cyclone_lo = "file://" + os.path.join(ROOT, "launch", "dds", "cyclone_lo.xml")
 fast_lo = os.path.join(ROOT, "launch", "dds", "fastdds_lo.xml")
 SEED = 0x1234ABCD5678EF90  # every START and END carries it: 8 bytes to look for on the wire
@@ -30,7 +32,9 @@ MARKER = SEED.to_bytes(8, "little")
 
 
 def sniff(seconds):
-    """Every packet on loopback for a while (root: an AF_PACKET socket)."""
+    """Every packet on loopback for a while (root: an AF_PACKET socket); None without root."""
+    if not CAN_SNIFF:
+        return None
     s = socket.socket(socket.AF_PACKET, socket.SOCK_RAW, socket.ntohs(0x0003))
     s.bind(("lo", 0))
     s.settimeout(0.2)
@@ -69,7 +73,8 @@ plain_dir = tempfile.mkdtemp(prefix="gs-plain-")
 plain = start(plain_dir, 1000000, secure=False)
 time.sleep(3)
 wire = sniff(1.5)
-assert MARKER in wire, "the check itself is broken: no clear text seen without security"
+assert wire is None or MARKER in wire, "the check itself is broken: no clear text seen without security"
+assert plain.poll() is None, "the plain run ended before the rogue's SHUTDOWN: the test would prove nothing"
 print(rogue().stdout.strip())
 time.sleep(1)
 scout_log = open(os.path.join(plain_dir, "scout1.log")).read()
@@ -84,12 +89,16 @@ episodes = 12000 if vendor == "cyclonedds" else 4000  # long enough to outlast b
 run = start(secure_dir, episodes, secure=True)
 time.sleep(4)
 wire = sniff(1.5)
-assert MARKER not in wire, "a payload crossed the wire in clear text under --secure"
+assert wire is None or MARKER not in wire, "a payload crossed the wire in clear text under --secure"
+# Each rogue must speak while the secure run is still going, or it proves nothing.
+assert run.poll() is None, "the secure run ended before the first rogue's SHUTDOWN"
 print(rogue().stdout.strip())  # no identity at all
 other_ca = tempfile.mkdtemp(prefix="gs-other-ca-")
 subprocess.run([os.path.join(ROOT, "launch", "security", "make-pki"), other_ca, "1", "rogue-ca"], check=True,
                stdout=subprocess.DEVNULL)
+assert run.poll() is None, "the secure run ended before the second rogue's SHUTDOWN"
 print(rogue((other_ca, "env_server")).stdout.strip())  # another CA's identity
+assert run.poll() is None, "the secure run ended while the second rogue spoke: it may have been obeyed"
 out, _ = run.communicate(timeout=150)
 print(out[-700:])
 assert run.returncode == 0, "the secure run failed"
