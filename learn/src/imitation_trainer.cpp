@@ -64,7 +64,8 @@ const std::vector<Action>& ImitationTrainer::Impl::expert_label() {
   key += {static_cast<char>(now.guide.row), static_cast<char>(now.guide.col), static_cast<char>(now.items.size())};
   const auto found = labels.find(key);
   if (found != labels.end()) return found->second;
-  return labels.emplace(std::move(key), expert.joint_action(now)).first->second;
+  const bool planned = spec.imitation.expert == ImitationExpert::Plan;
+  return labels.emplace(std::move(key), planned ? expert.planned_action(now) : expert.joint_action(now)).first->second;
 }
 
 int ImitationTrainer::Impl::rollout(long episode, int round) {

@@ -473,9 +473,10 @@ TEST(ConfigErrors, RejectsLowerAtNotBelowThreshold) {
 
 TEST(ConfigTrainMethod, DefaultsToDqnAndReadsImitation) {
   EXPECT_EQ(gs::parse_config("scenario: spread\n", "cfg.yaml").train.method, gs::TrainMethod::Dqn);
+  EXPECT_EQ(gs::parse_config("scenario: spread\n", "cfg.yaml").train.imitation.expert, gs::ImitationExpert::Exact);
   const gs::Config c = gs::parse_config(
       "scenario: spread\ntrain:\n  method: imitation\n  imitation: {rounds: 3, episodes_per_round: 50, epochs: 2,"
-      " batch: 64, lr: 0.01, expert_mix: 0.5}\n",
+      " batch: 64, lr: 0.01, expert_mix: 0.5, expert: plan}\n",
       "cfg.yaml");
   EXPECT_EQ(c.train.method, gs::TrainMethod::Imitation);
   EXPECT_EQ(c.train.imitation.rounds, 3);
@@ -484,6 +485,7 @@ TEST(ConfigTrainMethod, DefaultsToDqnAndReadsImitation) {
   EXPECT_EQ(c.train.imitation.batch, 64);
   EXPECT_EQ(c.train.imitation.lr, 0.01);
   EXPECT_EQ(c.train.imitation.expert_mix, 0.5);
+  EXPECT_EQ(c.train.imitation.expert, gs::ImitationExpert::Plan);
 }
 
 TEST(ConfigTrainMethod, ErrorsNameTheKeyAndItsLine) {
@@ -491,6 +493,8 @@ TEST(ConfigTrainMethod, ErrorsNameTheKeyAndItsLine) {
             "cfg.yaml:3:11: train.method: unknown training method 'ppo' (expected one of: dqn, imitation)");
   EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    expert_mix: 1.5\n"),
             "cfg.yaml:4:17: train.imitation.expert_mix: must be in [0, 1], got 1.5");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    expert: mcts\n"),
+            "cfg.yaml:4:13: train.imitation.expert: unknown expert 'mcts' (expected one of: exact, plan)");
   EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    lr: 0\n"),
             "cfg.yaml:4:9: train.imitation.lr: must be positive, got 0");
   EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    rounds: 0\n"),

@@ -57,6 +57,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(t.imitation.batch, u.imitation.batch);
   EXPECT_EQ(t.imitation.lr, u.imitation.lr);
   EXPECT_EQ(t.imitation.expert_mix, u.imitation.expert_mix);
+  EXPECT_EQ(t.imitation.expert, u.imitation.expert);
   EXPECT_EQ(t.episodes, u.episodes);
   EXPECT_EQ(t.max_steps, u.max_steps);
   EXPECT_EQ(t.threads, u.threads);
@@ -120,7 +121,7 @@ Config everything_changed() {
   c.train.dqn.input_scale = 1.0 / 7.0;
   c.train.dqn.reward_scale = 0.01;
   c.train.method = gs::TrainMethod::Imitation;
-  c.train.imitation = {17, 12345, 3, 48, 1.0 / 3e3, 0.1 + 0.2};
+  c.train.imitation = {17, 12345, 3, 48, 1.0 / 3e3, 0.1 + 0.2, gs::ImitationExpert::Plan};
   return c;
 }
 

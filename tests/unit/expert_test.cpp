@@ -6,6 +6,7 @@
 #include "gs/base/rng.h"
 #include "gs/plan/expert.h"
 #include "gs/plan/optimal.h"
+#include "gs/plan/prioritised.h"
 
 namespace gs {
 namespace {
@@ -87,6 +88,34 @@ TEST(Expert, LabelsAreOptimalOnTheBiggerWorlds) {
   expect_labels_optimal(bigger(WorldSpec::spread(), 5, 3, 3), 60);
 }
 
+const WorldSpec kFindingTreat10x10x8 = bigger(WorldSpec::finding_treat(), 10, 8, 8);
+
+TEST(PlanExpert, LabelIsTheConstructedPlansFirstMove) {
+  Expert expert(kFindingTreat10x10x8);
+  for (const Placement& now : random_states(kFindingTreat10x10x8, 20, 13)) {
+    const auto plan = constructed_plan(kFindingTreat10x10x8, now);
+    ASSERT_TRUE(plan);
+    EXPECT_EQ(expert.planned_action(now), plan->steps.front());
+  }
+}
+
+// Replanning from each state the plan expert leads to keeps the first plan's length:
+// the labels of one episode add up to a plan, not to a walk that changes its mind.
+TEST(PlanExpert, FollowingItEndsTheEpisodeInTheConstructedPlansLength) {
+  Expert expert(kFindingTreat10x10x8);
+  World world(kFindingTreat10x10x8);
+  for (uint64_t episode = 0; episode < 10; ++episode) {
+    world.reset(episode_seed(SeedStream::Eval, 3, episode));
+    const auto plan = constructed_plan(kFindingTreat10x10x8, {world.guide(), world.scouts(), world.items()});
+    ASSERT_TRUE(plan);
+    const int planned_length = static_cast<int>(plan->steps.size());
+    int steps = 0;
+    for (bool done = false; !done && steps <= planned_length; ++steps)
+      done = world.step(expert.planned_action({world.guide(), world.scouts(), world.items()})).done;
+    EXPECT_EQ(steps, planned_length) << "episode " << episode;
+  }
+}
+
 // Not a check: the labelling rate, for docs/TRAINING.md.
 TEST(Expert, LabelsPerSecond) {
   for (const WorldSpec& spec : {bigger(WorldSpec::finding_treat(), 7, 3, 3), bigger(WorldSpec::spread(), 5, 3, 3)}) {
@@ -102,6 +131,12 @@ TEST(Expert, LabelsPerSecond) {
                 static_cast<double>(s.plans) / static_cast<double>(s.labels),
                 static_cast<double>(s.searches) / static_cast<double>(s.labels));
   }
+  const auto states = random_states(kFindingTreat10x10x8, 500, 11);
+  Expert expert(kFindingTreat10x10x8);
+  const auto start = std::chrono::steady_clock::now();
+  for (const Placement& now : states) expert.planned_action(now);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("finding_treat 10x10/8, plan expert: %.0f labels/s\n", static_cast<double>(states.size()) / seconds);
 }
 
 }  // namespace

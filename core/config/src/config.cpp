@@ -204,6 +204,14 @@ TrainMethod read_method(MapReader& train) {
   train.fail("method", "unknown training method '" + name + "' (expected one of: dqn, imitation)");
 }
 
+ImitationExpert read_imitation_expert(MapReader& imitation) {
+  std::string name = imitation_expert_name(ImitationExpert::Exact);
+  imitation.get("expert", name);
+  for (ImitationExpert e : {ImitationExpert::Exact, ImitationExpert::Plan})
+    if (name == imitation_expert_name(e)) return e;
+  imitation.fail("expert", "unknown expert '" + name + "' (expected one of: exact, plan)");
+}
+
 void read_imitation(MapReader imitation, ImitationParams& spec) {
   imitation.get("rounds", spec.rounds, 1, 1000);
   imitation.get("episodes_per_round", spec.episodes_per_round, 1, 100000000L);
@@ -212,6 +220,7 @@ void read_imitation(MapReader imitation, ImitationParams& spec) {
   if (imitation.get("lr", spec.lr) && !(spec.lr > 0))
     imitation.fail("lr", "must be positive, got " + imitation.value("lr")->Scalar());
   imitation.get("expert_mix", spec.expert_mix, 0.0, 1.0);
+  spec.expert = read_imitation_expert(imitation);
   imitation.finish();
 }
 

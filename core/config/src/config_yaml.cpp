@@ -95,7 +95,8 @@ void write_train(std::ostream& out, const TrainSpec& train) {
   const DqnParams& dqn = train.dqn;
   const ImitationParams& imitation = train.imitation;
   out << "\n# Training: the method (dqn | imitation); the DQN learner's episodes, network, optimiser and\n"
-      << "# epsilon-greedy schedule; imitation's DAgger rounds (it uses hidden, input_scale and max_steps too).\n"
+      << "# epsilon-greedy schedule; imitation's DAgger rounds and expert (exact | plan: big teams; it uses\n"
+      << "# hidden, input_scale and max_steps too).\n"
       << "train:\n"
       << "  method: " << train_method_name(train.method) << "\n"
       << "  imitation:\n"
@@ -105,6 +106,7 @@ void write_train(std::ostream& out, const TrainSpec& train) {
       << "    batch: " << imitation.batch << "\n"
       << "    lr: " << number(imitation.lr) << "\n"
       << "    expert_mix: " << number(imitation.expert_mix) << "\n"
+      << "    expert: " << imitation_expert_name(imitation.expert) << "\n"
       << "  episodes: " << train.episodes << "\n"
       << "  max_steps: " << train.max_steps << "\n"
       << "  threads: " << train.threads << "\n"

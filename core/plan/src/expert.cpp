@@ -68,6 +68,14 @@ int Expert::remaining_length(const Placement& now) {
   return optimal_length(spec_, now, known);
 }
 
+std::vector<Action> Expert::planned_action(const Placement& now) {
+  ++stats_.plans;
+  const auto plan = constructed_plan(spec_, now);
+  if (!plan) return joint_action(now);
+  ++stats_.labels;
+  return plan->steps.front();
+}
+
 std::vector<Action> Expert::joint_action(const Placement& now) {
   const int remaining = remaining_length(now);
   const Relaxation relaxation(spec_, now);

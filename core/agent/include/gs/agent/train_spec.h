@@ -25,6 +25,15 @@ enum class TrainMethod : uint8_t { Dqn, Imitation };
 
 inline const char* train_method_name(TrainMethod m) { return m == TrainMethod::Imitation ? "imitation" : "dqn"; }
 
+// Who labels the states. Exact: core/plan's Expert, optimal with a tie-break a network
+// fits well, but it judges all 5^M successor joint actions (390,625 for 8 scouts).
+// Plan: the first joint action of the constructed collision-free plan (prioritised
+// planning along the relaxation's assignment), one plan per state, so big teams can
+// be labelled; optimal wherever that plan meets the relaxation's bound.
+enum class ImitationExpert : uint8_t { Exact, Plan };
+
+inline const char* imitation_expert_name(ImitationExpert e) { return e == ImitationExpert::Plan ? "plan" : "exact"; }
+
 // DAgger: round 0 rolls out the expert, each later round the current networks (the
 // expert's joint action executed instead with probability expert_mix per step);
 // every state visited is labelled by the expert and kept, and after each round every
@@ -37,6 +46,7 @@ struct ImitationParams {
   int batch = 256;           // minibatch of the softmax cross-entropy fit
   double lr = 1e-3;          // Adam step size
   double expert_mix = 0.2;   // rounds >= 1: probability a step executes the expert's action
+  ImitationExpert expert = ImitationExpert::Exact;
 };
 
 struct TrainSpec {

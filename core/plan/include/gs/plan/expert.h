@@ -34,6 +34,11 @@ class Expert {
   // `now`: the guide, the scouts and the items still in play (an episode not yet
   // over). Throws std::invalid_argument when `now` does not fit the spec.
   std::vector<Action> joint_action(const Placement& now);
+  // The cheaper label for big teams (train.imitation.expert: plan): the first joint
+  // action of constructed_plan(spec, now), one plan per state instead of 5^M
+  // successors judged. Optimal wherever that plan meets the relaxation's bound; where
+  // no priority order yields a plan, joint_action's label (the exact one) instead.
+  std::vector<Action> planned_action(const Placement& now);
   // The fewest steps that end the episode from `now`.
   int remaining_length(const Placement& now);
 
