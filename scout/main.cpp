@@ -18,11 +18,14 @@ namespace {
 
 using namespace gs;
 
+// gs-eval's default: every scout escapes loops, seeded by the run's evaluation seed.
+EscapeRule escape_rule(const node::Options& o) { return EscapeRule{true, o.seed}; }
+
 std::unique_ptr<Policy> make_policy(const node::Options& o, int index,
                                     const std::vector<std::shared_ptr<const QNetwork>>& nets) {
   if (o.mode == EvalMode::Random) return std::make_unique<RandomPolicy>(o.seed, index);
   // The same network as gs-eval's scout `index`, loaded from the same file.
-  return std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(index)), true, o.seed, index);
+  return std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(index)), escape_rule(o), index);
 }
 
 using StepKey = std::pair<uint32_t, uint32_t>;  // (episode, step)
@@ -53,8 +56,8 @@ int run(int argc, char** argv) {
   // Every scout's network: a belief scout predicts each peer with the peer's own.
   const auto nets = mode_needs_model(o.mode) ? load_model(o.config.model_dir, scouts)
                                              : std::vector<std::shared_ptr<const QNetwork>>{};
-  Scout scout(index, make_receiver(o.mode, link, o.config.world, o.config.link, index, nets), link.copies->clone(),
-              make_policy(o, index, nets));
+  Scout scout(index, make_receiver(o.mode, link, o.config.world, o.config.link, index, nets, escape_rule(o)),
+              link.copies->clone(), make_policy(o, index, nets));
   const bool exchange = mode_locks(o.mode);
   const int frame_bits = link.frame_bits();
 

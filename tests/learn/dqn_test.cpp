@@ -102,7 +102,7 @@ TEST(Trainer, LearnsANearOptimalPolicyOnATinyWorld) {
   std::atomic<bool> stop{false};
   trainer.run(stop, [](const TrainProgress&) {});
   const auto net = std::make_shared<const QNetwork>(trainer.networks()[0]);
-  GreedyPolicy policy(net, false, 1, 0);
+  GreedyPolicy policy(net, EscapeRule{false, 1}, 0);
   World world(tiny);
   Fields obs;
   long steps = 0, optimum = 0;

@@ -71,7 +71,7 @@ TEST(BeliefReceiver, LocksOnOneCleanFrameAndHoldsUntilThePeerLocks) {
   CodedEncoder encoder(team.link, nullptr);
   const Frame frame = frame_of(encoder, world);
   EXPECT_EQ(frame[0].size(), 96);
-  rx[0]->begin_episode();
+  rx[0]->begin_episode(0);
   EXPECT_TRUE(rx[0]->receive(frame.data(), nullptr, kBlocks));
   EXPECT_TRUE(rx[0]->locked_now());
   EXPECT_EQ(rx[0]->observation(), nullptr);  // scout 2 has not locked: hold still
@@ -86,7 +86,7 @@ TEST(BeliefReceiver, LocksOnOneCleanFrameAndHoldsUntilThePeerLocks) {
 TEST(BeliefReceiver, NeverLocksOnFramesNoGuideSends) {
   const Team team("finding_treat");
   auto rx = team.receivers();
-  rx[0]->begin_episode();
+  rx[0]->begin_episode(0);
   Frame zeros(kBlocks);
   for (auto& b : zeros) b.reset(96);  // all-zero votes: the Viterbi answer is the zero message, whose CRC fails
   for (int i = 0; i < 5; ++i) EXPECT_FALSE(rx[0]->receive(zeros.data(), nullptr, kBlocks));
@@ -106,7 +106,7 @@ void play(const Team& team, double p, int episodes, bool tracking_frames, int& t
   std::vector<Action> actions(static_cast<size_t>(team.spec.scouts));
   for (int e = 0; e < episodes; ++e) {
     world.reset(episode_seed(SeedStream::Eval, 5, static_cast<uint64_t>(e)));
-    for (auto& r : rx) r->begin_episode();
+    for (auto& r : rx) r->begin_episode(static_cast<uint64_t>(e));
     for (int t = 0; t < 60 && !world.done(); ++t) {
       const bool team_locked = std::all_of(rx.begin(), rx.end(), [](const auto& r) { return r->locked(); });
       const Frame sent = frame_of(encoder, world, team_locked);
@@ -177,7 +177,7 @@ TEST(BeliefReceiver, SumsFramesWhereOneCannotCarryTheState) {
   int multi = 0;
   for (int e = 0; e < 40; ++e) {
     world.reset(episode_seed(SeedStream::Eval, 8, static_cast<uint64_t>(e)));
-    rx[0]->begin_episode();
+    rx[0]->begin_episode(0);
     int t = 0;
     for (; t < 30 && !rx[0]->tracking(); ++t) {
       Frame copy = frame_of(encoder, world);
@@ -200,7 +200,7 @@ TEST(BeliefReceiver, ATrackItCannotExplainIsLostAndFoundAgain) {
   elsewhere.place({0, 1}, {{3, 4}, {2, 0}}, {{1, 2}, {4, 1}});
   CodedEncoder encoder(team.link, nullptr);
   Frame frame = frame_of(encoder, world);
-  rx[0]->begin_episode();
+  rx[0]->begin_episode(0);
   rx[0]->receive(frame.data(), nullptr, kBlocks);
   ASSERT_TRUE(rx[0]->tracking());
   // The world jumps (as after a desync): a clean frame of another state decodes on

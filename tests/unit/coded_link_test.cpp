@@ -110,7 +110,7 @@ TEST(CodedReceiver, ActsOnAFrameThatDecodesAndRecoversOneThatDoesNot) {
   const WorldSpec world = WorldSpec::finding_treat();
   CodedLink link(kFindingTreat, 96, 10);
   CodedReceiver rx(world, 0, link, RecovererParams{});
-  rx.begin_episode();
+  rx.begin_episode(0);
   BitFrame coded;
   link.codeword(kState, 2, coded);
   std::vector<BitFrame> blocks(5);

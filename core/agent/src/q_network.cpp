@@ -124,22 +124,28 @@ Action QNetwork::greedy(const Fields& observation) const {
   return action_from_index(argmax(q, outputs()));
 }
 
-GreedyPolicy::GreedyPolicy(std::shared_ptr<const QNetwork> net, bool escape_loops, uint64_t seed, int scout_index)
-    : net_(std::move(net)), escape_loops_(escape_loops), seed_(hash_combine(seed, static_cast<uint64_t>(scout_index))) {}
+Rng EscapeRule::episode_rng(int scout_index, uint64_t episode) const {
+  return Rng(episode_seed(SeedStream::Policy, hash_combine(seed, static_cast<uint64_t>(scout_index)), episode));
+}
+
+uint64_t EscapeRule::key(const Fields& observation) {
+  uint64_t key = observation.size();
+  for (uint8_t v : observation) key = hash_combine(key, v);
+  return key;
+}
+
+GreedyPolicy::GreedyPolicy(std::shared_ptr<const QNetwork> net, const EscapeRule& escape, int scout_index)
+    : net_(std::move(net)), escape_(escape), scout_index_(scout_index) {}
 
 void GreedyPolicy::begin_episode(uint64_t episode) {
-  rng_ = Rng(episode_seed(SeedStream::Policy, seed_, episode));
+  rng_ = escape_.episode_rng(scout_index_, episode);
   seen_.clear();
 }
 
 Action GreedyPolicy::act(const Fields& observation) {
-  if (escape_loops_) {
-    uint64_t key = observation.size();
-    for (uint8_t v : observation) key = hash_combine(key, v);
-    if (!seen_.insert(key).second) {
-      ++escapes_;
-      return action_from_index(static_cast<int>(rng_.uniform(kActionCount)));
-    }
+  if (escape_.enabled && !seen_.insert(EscapeRule::key(observation)).second) {
+    ++escapes_;
+    return EscapeRule::draw(rng_);
   }
   return net_->greedy(observation);
 }

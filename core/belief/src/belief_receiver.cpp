@@ -51,7 +51,10 @@ BeliefReceiver::BeliefReceiver(const WorldSpec& world, int index, const CodedLin
     throw std::invalid_argument("belief receiver: deviation must be in (0, 1)");
 }
 
-void BeliefReceiver::begin_episode() {
+void BeliefReceiver::begin_episode(uint64_t episode) {
+  acted_on_.clear();
+  peer_escapes_.clear();
+  for (int j = 0; j < spec_.scouts; ++j) peer_escapes_.push_back(params_.peer_escape.episode_rng(j, episode));
   tracking_ = false;
   locked_now_ = lost_now_ = false;
   std::fill(peer_locked_.begin(), peer_locked_.end(), false);
@@ -194,7 +197,15 @@ const Fields* BeliefReceiver::observation() {
 
 void BeliefReceiver::acted(Action taken) {
   // Until the whole team is locked every scout holds still: nothing changes.
-  if (team_locked()) branch(taken);
+  if (!team_locked()) return;
+  beam_.front().world.observe(fields_);
+  const uint64_t acted_on = EscapeRule::key(fields_);
+  branch(taken);
+  acted_on_.insert(acted_on);
+}
+
+bool BeliefReceiver::escapes(const Fields& observation) const {
+  return params_.peer_escape.enabled && acted_on_.count(EscapeRule::key(observation)) > 0;
 }
 
 void BeliefReceiver::branch(Action own) {
@@ -212,10 +223,21 @@ void BeliefReceiver::branch(Action own) {
     else children_[it->second].log_weight = log_sum_exp(children_[it->second].log_weight, child.log_weight);
   };
   std::vector<Action> predicted(static_cast<size_t>(spec_.scouts));
+  // Where the team meets a state it acted on, every peer escapes with its next
+  // random action; the track the scout acts on says whose generators moved on.
+  const bool team_escapes = [&] {
+    beam_.front().world.observe(fields_);
+    return escapes(fields_);
+  }();
   for (const Hypothesis& h : beam_) {
     h.world.observe(fields_);
-    for (int j = 0; j < spec_.scouts; ++j)
-      predicted[static_cast<size_t>(j)] = j == index_ ? own : nets_[static_cast<size_t>(j)]->greedy(fields_);
+    const bool escaping = escapes(fields_);
+    for (int j = 0; j < spec_.scouts; ++j) {
+      Rng draw = peer_escapes_[static_cast<size_t>(j)];
+      predicted[static_cast<size_t>(j)] = j == index_ ? own
+                                          : escaping  ? EscapeRule::draw(draw)
+                                                      : nets_[static_cast<size_t>(j)]->greedy(fields_);
+    }
     add(h, predicted, keep * (spec_.scouts - 1));
     // One peer off its predicted action (two at once are rarer than the beam keeps).
     for (int j = 0; j < spec_.scouts; ++j) {
@@ -229,6 +251,8 @@ void BeliefReceiver::branch(Action own) {
       }
     }
   }
+  if (team_escapes)
+    for (Rng& g : peer_escapes_) EscapeRule::draw(g);
   if (children_.empty()) {  // every branch ends the episode: keep the beam for the frame that says otherwise
     return;
   }

@@ -11,7 +11,7 @@ CodedReceiver::CodedReceiver(const WorldSpec& shape, int index, const CodedLink&
       soft_(static_cast<size_t>(link.coded_bits())),
       fields_(shape.field_count()) {}
 
-void CodedReceiver::begin_episode() {
+void CodedReceiver::begin_episode(uint64_t /*episode*/) {
   recoverer_.reset();
   message_.fields.assign(static_cast<size_t>(fields_), 0);
 }

@@ -11,7 +11,7 @@ Scout::Scout(int index, std::unique_ptr<Receiver> receiver, std::unique_ptr<Copy
     : index_(index), receiver_(std::move(receiver)), copies_(std::move(copies)), policy_(std::move(policy)) {}
 
 void Scout::begin_episode(uint64_t episode) {
-  receiver_->begin_episode();
+  receiver_->begin_episode(episode);
   policy_->begin_episode(episode);
   copies_->begin_episode();
   feedback_ = {};

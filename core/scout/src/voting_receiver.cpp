@@ -7,7 +7,7 @@ namespace gs {
 VotingReceiver::VotingReceiver(const WorldSpec& shape, int index, const ScoutLink& link)
     : link_(link), recoverer_(shape, index, link.recoverer) {}
 
-void VotingReceiver::begin_episode() {
+void VotingReceiver::begin_episode(uint64_t /*episode*/) {
   recoverer_.reset();
   message_.fields.clear();
 }

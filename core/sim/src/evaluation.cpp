@@ -89,10 +89,15 @@ std::unique_ptr<FrameEncoder> make_encoder(const ModeLink& link) {
 
 std::unique_ptr<Receiver> make_receiver(EvalMode mode, const ModeLink& link, const WorldSpec& world,
                                         const LinkSpec& spec, int index,
-                                        const std::vector<std::shared_ptr<const QNetwork>>& nets) {
-  if (mode == EvalMode::Belief)
-    return std::make_unique<BeliefReceiver>(world, index, *link.coded, link.tracking.get(), nets,
-                                            BeliefParams{spec.coded.beam, spec.coded.deviation});
+                                        const std::vector<std::shared_ptr<const QNetwork>>& nets,
+                                        const EscapeRule& escape) {
+  if (mode == EvalMode::Belief) {
+    BeliefParams params;
+    params.beam = spec.coded.beam;
+    params.deviation = spec.coded.deviation;
+    params.peer_escape = escape;
+    return std::make_unique<BeliefReceiver>(world, index, *link.coded, link.tracking.get(), nets, params);
+  }
   if (mode == EvalMode::Coded)
     return std::make_unique<CodedReceiver>(world, index, *link.coded,
                                            RecovererParams{spec.recoverer.history, spec.recoverer.valid_weight});
@@ -138,8 +143,9 @@ EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
     if (job.mode == EvalMode::Random)
       policy = std::make_unique<RandomPolicy>(spec.seed, i);
     else
-      policy = std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(i)), spec.escape_loops, spec.seed, i);
-    scouts.emplace_back(i, make_receiver(job.mode, ml, world, link, i, nets), ml.copies->clone(), std::move(policy));
+      policy = std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(i)), EscapeRule{spec.escape_loops, spec.seed}, i);
+    scouts.emplace_back(i, make_receiver(job.mode, ml, world, link, i, nets, EscapeRule{spec.escape_loops, spec.seed}),
+                        ml.copies->clone(), std::move(policy));
   }
   Session session(world, std::make_unique<Guide>(make_encoder(ml), ml.copies->clone()), std::move(scouts),
                   channel_at(spec.channel, ml.p), SessionSeeds{spec.seed, SeedStream::Eval, spec.noise_seed});

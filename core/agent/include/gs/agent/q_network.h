@@ -60,6 +60,20 @@ class QNetwork {
   std::vector<DenseLayer> layers_;
 };
 
+// The loop escape of GreedyPolicy, as a teammate needs it to predict a scout: on or
+// off, and the seed its random actions come from (with the scout's index and the
+// episode). A belief scout runs the same rule for its peers.
+struct EscapeRule {
+  bool enabled = true;
+  uint64_t seed = 1;
+  // The generator scout `scout_index` draws its escape actions from in `episode`.
+  Rng episode_rng(int scout_index, uint64_t episode) const;
+  // The key under which an observation counts as seen.
+  static uint64_t key(const Fields& observation);
+  // An escape action: uniform over the actions, one draw of rng.
+  static Action draw(Rng& rng) { return action_from_index(static_cast<int>(rng.uniform(kActionCount))); }
+};
+
 // Acts greedily with a Q-network: the deployed scout's policy.
 //
 // With loop escape on, a scout that receives an observation it already acted on
@@ -69,15 +83,15 @@ class QNetwork {
 // policy is the report's pure greedy one.
 class GreedyPolicy final : public Policy {
  public:
-  GreedyPolicy(std::shared_ptr<const QNetwork> net, bool escape_loops, uint64_t seed, int scout_index);
+  GreedyPolicy(std::shared_ptr<const QNetwork> net, const EscapeRule& escape, int scout_index);
   void begin_episode(uint64_t episode) override;
   Action act(const Fields& observation) override;
   long escapes() const { return escapes_; }  // random actions taken so far
 
  private:
   std::shared_ptr<const QNetwork> net_;
-  bool escape_loops_;
-  uint64_t seed_;
+  EscapeRule escape_;
+  int scout_index_;
   Rng rng_{0};
   std::unordered_set<uint64_t> seen_;  // hashes of the observations acted on this episode
   long escapes_ = 0;

@@ -14,8 +14,10 @@
 // give each child, and each frame weighs them by its likelihood under the
 // channel. A frame whose own decoding beats every hypothesis, or two running that
 // the best one cannot explain, mean the track is lost: the scout says so and the
-// team syncs again.
+// team syncs again. Peers that escape a loop are predicted by their escape rule: a
+// looping team escapes all at once, which no one-peer deviation would explain.
 #include <memory>
+#include <unordered_set>
 #include <vector>
 
 #include "gs/agent/q_network.h"
@@ -31,6 +33,10 @@ struct BeliefParams {
   double deviation = 0.05;  // prior probability that a peer does not take its network's action
   double lost_sigmas = 4;   // a frame is unexplained when the best hypothesis mismatches more than this many
                             // standard deviations above the channel's estimated flip rate
+  // The loop escape the peers' policies follow (GreedyPolicy): a peer that meets an
+  // observation the team already acted on takes its seeded random action, which
+  // the beam then predicts instead of the network's (off: peers are pure greedy).
+  EscapeRule peer_escape{false, 0};
 };
 
 struct Hypothesis {
@@ -46,7 +52,7 @@ class BeliefReceiver final : public Receiver {
   BeliefReceiver(const WorldSpec& world, int index, const CodedLink& link, const CodedLink* tracking,
                  std::vector<std::shared_ptr<const QNetwork>> nets, const BeliefParams& params);
 
-  void begin_episode() override;
+  void begin_episode(uint64_t episode) override;
   int frame_bits() const override { return full_.link.block_bits(); }
   bool receive(const BitFrame* copies, const BitFrame* erased, int count) override;
   void receive_erasure() override;
@@ -75,6 +81,7 @@ class BeliefReceiver final : public Receiver {
   void weigh(Code& code, const std::vector<int>& soft, int votes);
   void branch(Action own);
   int correlation(Code& code, const World& w, const std::vector<int>& soft);
+  bool escapes(const Fields& observation) const;  // a peer's policy escapes here
 
   WorldSpec spec_;
   int index_;
@@ -97,6 +104,8 @@ class BeliefReceiver final : public Receiver {
   CompactState decoded_;
   Fields fields_;
   std::vector<Action> actions_;
+  std::unordered_set<uint64_t> acted_on_;  // the observations the team acted on this episode (as this scout saw them)
+  std::vector<Rng> peer_escapes_;          // each peer's escape generator, as far as the track has used it
 };
 
 }  // namespace gs

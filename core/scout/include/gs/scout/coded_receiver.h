@@ -17,7 +17,7 @@ class CodedReceiver final : public Receiver {
  public:
   CodedReceiver(const WorldSpec& shape, int index, const CodedLink& link, const RecovererParams& recoverer);
 
-  void begin_episode() override;
+  void begin_episode(uint64_t episode) override;
   int frame_bits() const override { return link_.block_bits(); }
   bool receive(const BitFrame* copies, const BitFrame* erased, int count) override;
   void receive_erasure() override;

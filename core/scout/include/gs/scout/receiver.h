@@ -3,6 +3,8 @@
 // paper's majority vote and Message Recoverer (VotingReceiver), or a belief over
 // the world's state (gs/belief). Like the scout, a receiver sees only bits, the
 // broadcasts of its peers and its own actions.
+#include <cstdint>
+
 #include "gs/base/geometry.h"
 #include "gs/base/spec.h"
 #include "gs/link/bits.h"
@@ -12,7 +14,7 @@ namespace gs {
 class Receiver {
  public:
   virtual ~Receiver() = default;
-  virtual void begin_episode() = 0;
+  virtual void begin_episode(uint64_t episode) = 0;
   virtual int frame_bits() const = 0;  // bits per copy this receiver reads
 
   // This step's copies, and which of their bits the channel erased (null: none).

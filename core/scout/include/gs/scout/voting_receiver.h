@@ -17,7 +17,7 @@ class VotingReceiver final : public Receiver {
  public:
   VotingReceiver(const WorldSpec& shape, int index, const ScoutLink& link);
 
-  void begin_episode() override;
+  void begin_episode(uint64_t episode) override;
   int frame_bits() const override { return link_.layout.frame_bits(); }
   bool receive(const BitFrame* copies, const BitFrame* erased, int count) override;
   // Acts on what the recoverer makes of the last message, as on a failed frame.

@@ -45,10 +45,12 @@ struct ModeLink {
 ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& link, double p);
 
 // The two ends of a mode's link: what the guide sends, what scout `index` makes of it.
+// escape: the loop escape every scout's policy follows (a belief scout predicts its peers by it).
 std::unique_ptr<FrameEncoder> make_encoder(const ModeLink& link);
 std::unique_ptr<Receiver> make_receiver(EvalMode mode, const ModeLink& link, const WorldSpec& world,
                                         const LinkSpec& spec, int index,
-                                        const std::vector<std::shared_ptr<const QNetwork>>& nets);
+                                        const std::vector<std::shared_ptr<const QNetwork>>& nets,
+                                        const EscapeRule& escape);
 
 struct EvalSpec {
   std::vector<EvalMode> modes;
