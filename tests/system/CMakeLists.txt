@@ -139,3 +139,22 @@ endforeach()
 # exit 130 on SIGINT (issue 15, item 6).
 add_test(NAME System.ToolsDoWhatTheirDocsSay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools_test.py ${gs_bin} 58)
 set_tests_properties(System.ToolsDoWhatTheirDocsSay PROPERTIES LABELS integration TIMEOUT 180)
+
+# Bigger worlds over DDS, the same episodes as gs-eval: 3 scouts exchanging locks in
+# belief mode at p = 0.4 (mixed vendors), the coded link on Spread 5x5/3, and 8
+# belief scouts on 10x10 (issue 10).
+foreach(run finding_treat_7x7_3:belief:0.4:mixed:20:52 spread_5x5_3:coded:0.3:fastdds:20:53
+            finding_treat_10x10_8:belief:0.3:cyclonedds:5:54)
+  string(REPLACE ":" ";" parts ${run})
+  list(GET parts 0 world)
+  list(GET parts 1 mode)
+  list(GET parts 2 p)
+  list(GET parts 3 dds)
+  list(GET parts 4 episodes)
+  list(GET parts 5 domain)
+  add_test(NAME System.BigWorldsGiveTheSameEpisodes.${world}
+           COMMAND ${gs_expect} "missed actions +0$" ${gs_same} -- ${gs_launch} --scenario ${world} --mode ${mode}
+                   --episodes ${episodes} --p ${p} --dds ${dds} --domain ${domain} --bin-dir ${gs_bin}
+                   --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_${world} --timeout 150 --compare --fresh)
+  set_tests_properties(System.BigWorldsGiveTheSameEpisodes.${world} PROPERTIES LABELS integration TIMEOUT 200)
+endforeach()
