@@ -29,7 +29,7 @@ endforeach()
 
 # The other channel models through the proxy: the same episodes as gs-eval, belief
 # over bursts and the paper's method over erasures (marks on the wire), mixed vendors.
-foreach(run bursts:belief:0.3:85 erasures:crc:0.4:86)
+foreach(run bursts:belief:0.3:85 erasures:crc:0.4:86 fading:coded:0.2:87)
   string(REPLACE ":" ";" parts ${run})
   list(GET parts 0 channel)
   list(GET parts 1 mode)
@@ -157,4 +157,19 @@ foreach(run finding_treat_7x7_3:belief:0.4:mixed:20:52 spread_5x5_3:coded:0.3:fa
                    --episodes ${episodes} --p ${p} --dds ${dds} --domain ${domain} --bin-dir ${gs_bin}
                    --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_${world} --timeout 150 --compare --fresh)
   set_tests_properties(System.BigWorldsGiveTheSameEpisodes.${world} PROPERTIES LABELS integration TIMEOUT 200)
+endforeach()
+
+# The paper's other modes over DDS, the same episodes as gs-eval: the checksum model,
+# no handling at all (noised) and the coded link frame by frame (issue 15, item 6).
+foreach(run checksum:0.2:mixed:88 noised:0.1:fastdds:89 coded:0.3:cyclonedds:90)
+  string(REPLACE ":" ";" parts ${run})
+  list(GET parts 0 mode)
+  list(GET parts 1 p)
+  list(GET parts 2 dds)
+  list(GET parts 3 domain)
+  add_test(NAME System.EveryModeGivesTheSameEpisodes.${mode}
+           COMMAND ${gs_expect} ${gs_same} -- ${gs_launch} --scenario finding_treat --mode ${mode} --episodes 30
+                   --p ${p} --dds ${dds} --domain ${domain} --bin-dir ${gs_bin}
+                   --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_mode_${mode} --timeout 90 --compare --fresh)
+  set_tests_properties(System.EveryModeGivesTheSameEpisodes.${mode} PROPERTIES LABELS integration TIMEOUT 120)
 endforeach()
