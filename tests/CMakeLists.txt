@@ -17,5 +17,8 @@ endfunction()
 gs_unit_tests(unit)
 gs_unit_tests(learn gs_learn)
 gs_unit_tests(node gs_node)
+# The env server's journal is its own, not node's: its test compiles it in.
+target_sources(journal_test PRIVATE ${PROJECT_SOURCE_DIR}/env_server/journal.cpp)
+target_include_directories(journal_test PRIVATE ${PROJECT_SOURCE_DIR}/env_server)
 add_subdirectory(integration)
 add_subdirectory(system)
