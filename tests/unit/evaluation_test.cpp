@@ -107,6 +107,23 @@ TEST(Coded, TheCodeAloneBeatsThePapersVotingWithinItsBudget) {
   EXPECT_LE(rows[2].max_bits_per_step, paper_budget_bits(m.config.world));
 }
 
+// The paper's method, reimplemented, where EVALUATION.md says it stands (1,000
+// episodes; measured: FindingTreat 1.01x and 1.30x Norm at p = 0.1 and 0.2, Spread
+// 1.05x and 1.89x): near Norm at p = 0.1, not within 10% at 0.2, and no worse than that.
+void expect_papers_method_where_documented(const std::string& scenario, double at_01, double at_02) {
+  const Shipped m(scenario);
+  const auto rows = evaluate(m.config.world, m.config.link, m.nets,
+                             spec_for({EvalMode::Norm, EvalMode::Crc}, {0.1, 0.2}, 1000, 2), [](const EvalProgress&) {});
+  ASSERT_EQ(rows.size(), 3U);
+  const double norm = rows[0].mean_steps;
+  EXPECT_LE(rows[1].mean_steps, at_01 * norm) << scenario << " p 0.1";
+  EXPECT_LE(rows[2].mean_steps, at_02 * norm) << scenario << " p 0.2";
+  EXPECT_GT(rows[2].mean_steps, 1.1 * norm) << scenario << " p 0.2: better than documented, update EVALUATION.md";
+}
+
+TEST(Crc, FindingTreatWhereTheDocsSayUpToP02) { expect_papers_method_where_documented("finding_treat", 1.05, 1.45); }
+TEST(Crc, SpreadWhereTheDocsSayUpToP02) { expect_papers_method_where_documented("spread", 1.12, 2.1); }
+
 TEST(Evaluation, ThePapersMethodNeverExceedsItsBudget) {
   const Shipped m("finding_treat");
   const auto rows = evaluate(m.config.world, m.config.link, m.nets, spec_for({EvalMode::Crc}, {0.4}, 50, 2),
