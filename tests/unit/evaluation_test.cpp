@@ -94,6 +94,9 @@ void expect_belief_meets_targets(const std::string& scenario) {
 
 TEST(Belief, FindingTreatNearNormUpToP04WithinThePapersBudget) { expect_belief_meets_targets("finding_treat"); }
 TEST(Belief, SpreadNearNormUpToP04WithinThePapersBudget) { expect_belief_meets_targets("spread"); }
+// Issue 10: the same bar on bigger worlds, 3 scouts each (the budget: 10 copies of a 128-bit frame).
+TEST(Belief, FindingTreat7x7With3ScoutsNearNormUpToP04) { expect_belief_meets_targets("finding_treat_7x7_3"); }
+TEST(Belief, Spread5x5With3ScoutsNearNormUpToP04) { expect_belief_meets_targets("spread_5x5_3"); }
 
 TEST(Coded, TheCodeAloneBeatsThePapersVotingWithinItsBudget) {
   // Compact frames and the convolutional code, decoded frame by frame (no belief):
