@@ -10,6 +10,9 @@ set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 file(GLOB core_sources ${root}/core/base/src/*.cpp ${root}/core/link/src/*.cpp ${root}/core/scout/src/*.cpp
      ${root}/core/config/src/*.cpp ${root}/core/agent/src/*.cpp)
 add_library(fuzz_core STATIC ${core_sources} ${root}/node/link_wire.cpp)
+# The SIMD trellises get their instruction sets as in core/CMakeLists.txt (chosen at run time).
+set_source_files_properties(${root}/core/link/src/viterbi_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+set_source_files_properties(${root}/core/link/src/viterbi_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw")
 target_include_directories(fuzz_core PUBLIC ${root}/core/base/include ${root}/core/link/include
                            ${root}/core/scout/include ${root}/core/config/include ${root}/core/agent/include
                            ${root}/transport/include ${root}/node)
