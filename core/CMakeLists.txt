@@ -37,7 +37,7 @@ gs_core_library(plan DEPS gs_world SOURCES
   plan/src/placement.cpp plan/src/relaxation.cpp plan/src/prioritised.cpp plan/src/search.cpp
   plan/src/enumeration.cpp plan/src/floor.cpp plan/src/expert.cpp)
 gs_core_library(guide DEPS gs_link SOURCES guide/src/guide.cpp)
-gs_core_library(config DEPS gs_link gs_scout gs_agent yaml-cpp SOURCES config/src/map_reader.cpp config/src/config.cpp config/src/config_yaml.cpp)
+gs_core_library(config DEPS gs_link gs_scout gs_agent yaml-cpp SOURCES config/src/map_reader.cpp config/src/config.cpp config/src/config_yaml.cpp config/src/config_equal.cpp)
 gs_core_library(sim DEPS gs_world gs_guide gs_scout gs_agent gs_belief gs_config Threads::Threads SOURCES sim/src/session.cpp sim/src/evaluation.cpp)
 
 # Everything, for tools and tests.

@@ -7,7 +7,7 @@ set(CMAKE_CXX_STANDARD 17)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
-file(GLOB core_sources ${root}/core/base/src/*.cpp ${root}/core/link/src/*.cpp ${root}/core/scout/src/*.cpp
+file(GLOB core_sources CONFIGURE_DEPENDS ${root}/core/base/src/*.cpp ${root}/core/link/src/*.cpp ${root}/core/scout/src/*.cpp
      ${root}/core/config/src/*.cpp ${root}/core/agent/src/*.cpp)
 add_library(fuzz_core STATIC ${core_sources} ${root}/node/link_wire.cpp)
 # The SIMD trellises get their instruction sets as in core/CMakeLists.txt (chosen at run time).

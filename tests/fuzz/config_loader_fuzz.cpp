@@ -26,14 +26,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const gs::ConfigError&) {
     return 0;
   }
-  // Compared as written: to_yaml writes every field, so equal text is an equal config.
   const std::string written = gs::to_yaml(c);
-  std::string again;
+  gs::Config again;
   try {
-    again = gs::to_yaml(gs::parse_config(written, "fuzz-round-trip.yaml"));
+    again = gs::parse_config(written, "fuzz-round-trip.yaml");
   } catch (const gs::ConfigError& e) {
     round_trip_broken(std::string("refused what it wrote: ") + e.what(), written);
   }
-  if (again != written) round_trip_broken("read back as another config:\n" + again, written);
+  if (!gs::says_the_same(c, again)) round_trip_broken("read back as another config:\n" + gs::to_yaml(again), written);
   return 0;
 }

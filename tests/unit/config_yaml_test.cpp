@@ -152,6 +152,27 @@ TEST(ConfigYaml, EveryChannelModelsShapeRoundTrips) {
   }
 }
 
+// says_the_same, which the config fuzzer judges a round trip by, sees each field.
+TEST(ConfigYaml, SaysTheSameSeesEveryFieldItIsGiven) {
+  const Config c = everything_changed();
+  EXPECT_TRUE(gs::says_the_same(c, round_trip(c)));
+  std::vector<void (*)(Config&)> changes = {
+      [](Config& x) { x.world.rewards.done += 1; },      [](Config& x) { x.link.adaptive_params.floor += 1; },
+      [](Config& x) { x.link.coded.beam += 1; },         [](Config& x) { x.link.recoverer.history += 1; },
+      [](Config& x) { x.channel.depth += 0.01; },        [](Config& x) { x.channel.period += 1; },
+      [](Config& x) { x.seeds.noise += 1; },             [](Config& x) { x.train.dqn.hidden.push_back(3); },
+      [](Config& x) {
+        x.train.imitation.expert = x.train.imitation.expert == gs::ImitationExpert::Plan ? gs::ImitationExpert::Exact
+                                                                                           : gs::ImitationExpert::Plan;
+      },
+      [](Config& x) { x.train.epsilon_decay += 1; },     [](Config& x) { x.link.fixed_copies += 1; }};
+  for (size_t i = 0; i < changes.size(); ++i) {
+    Config d = c;
+    changes[i](d);
+    EXPECT_FALSE(gs::says_the_same(c, d)) << "change " << i;
+  }
+}
+
 TEST(ConfigYaml, AdaptiveCopiesRoundTrip) {
   Config c = everything_changed();
   c.link.adaptive = true;

@@ -106,6 +106,8 @@ Config parse_config(const std::string& yaml_text, const std::string& source_name
 // Every key parse_config reads, as YAML that parses back to the same values (no
 // `model:`: the file's folder is the model). fixed_copies is written only when !adaptive.
 std::string to_yaml(const Config& config);
+// Whether two configs set every field alike (not where they were read from: source, model_dir).
+bool says_the_same(const Config& a, const Config& b);
 
 // The copy policy the link spec describes (AdaptiveCopies or FixedCopies).
 std::unique_ptr<CopyPolicy> make_copy_policy(const LinkSpec& link);
