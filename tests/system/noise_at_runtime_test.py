@@ -34,7 +34,11 @@ def stats():
     for line in out.stdout.splitlines()[1:]:
         f = line.split()
         # scout channel frames bits flipped BER voted failed failed% V
-        rows[int(f[0])] = {"bits": int(f[3]), "flipped": int(f[4]), "voted": int(f[6]), "failed": int(f[7])}
+        rows[int(f[0])] = {"bits": int(f[3]), "flipped": int(f[4]), "ber": float(f[5]), "voted": int(f[6]),
+                           "failed": int(f[7]), "v": int(f[9])}
+    assert set(rows) == {1, 2}, f"stats from scouts {sorted(rows)}, not from both:\n{out.stdout}"
+    for s, r in rows.items():  # the BER column is the counts' ratio (as printed, to its digits)
+        assert r["bits"] == 0 or abs(r["ber"] - r["flipped"] / r["bits"]) < 5e-4, f"scout {s}: BER {r['ber']} for {r}"
     return rows, out.stdout
 
 
@@ -52,7 +56,8 @@ try:
     time.sleep(4)  # discovery and the first episodes
     base, text = stats()
     print(text)
-    assert base and all(r["flipped"] == 0 and r["failed"] == 0 for r in base.values()), "bits flipped at p = 0"
+    assert all(r["flipped"] == 0 and r["failed"] == 0 for r in base.values()), "bits flipped at p = 0"
+    assert all(r["v"] == 5 for r in base.values()), "V moved from its start (5) at p = 0"
 
     def switch(p, logged, low, high, *model):
         """Switch the channel, check the proxy logged it, and return each scout's
@@ -77,6 +82,8 @@ try:
     for s, d in switch(0.3, "bsc(p=0.3)", 0.27, 0.33).items():
         assert d["voted"] > 0 and d["failed"] > 0.5 * d["voted"], \
             f"scout {s}: {d['failed']} of {d['voted']} frames failed the CRC at p = 0.3"
+    after, _ = stats()  # most frames fail: the adaptive V has grown to the paper's cap
+    assert all(r["v"] == 10 for r in after.values()), f"V at p = 0.3: {[r['v'] for r in after.values()]}, not 10"
     # Another model at runtime: Gilbert-Elliott bursts at a mean rate of 0.2.
     switch(0.2, "gilbert_elliott(p=0.2,burst=32)", 0.15, 0.25, "--model", "gilbert_elliott", "--burst", "32")
     # Erasures: the proxy marks the bits it erases and the scouts vote around them.
