@@ -173,3 +173,9 @@ foreach(run checksum:0.2:mixed:88 noised:0.1:fastdds:89 coded:0.3:cyclonedds:90)
                    --run-dir ${CMAKE_CURRENT_BINARY_DIR}/run_mode_${mode} --timeout 90 --compare --fresh)
   set_tests_properties(System.EveryModeGivesTheSameEpisodes.${mode} PROPERTIES LABELS integration TIMEOUT 120)
 endforeach()
+
+# gs-train through its command line: SIGINT leaves a checkpoint (exit 130), --resume
+# finishes the run with the uninterrupted run's weights (issue 15, item 6).
+add_test(NAME System.TrainingInterruptedAndResumedIsTheSameRun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_resume_test.py ${gs_bin})
+set_tests_properties(System.TrainingInterruptedAndResumedIsTheSameRun PROPERTIES LABELS integration TIMEOUT 300)
