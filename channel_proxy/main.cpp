@@ -2,11 +2,16 @@
 // receive topic. It corrupts every copy of every frame with the channel model, per
 // receiver, with the library's counter-based noise (so the flips equal gs-eval's),
 // takes channel changes from gsctl noise at the next frame, and publishes what it
-// did per scout.
+// did per scout. The last change is kept in --channel-state: gsctl noise is gone by
+// the time a proxy restarts, and its sample with it, so a restarted proxy reads the
+// channel it ran back from that file.
+#include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/main_guard.h"
+#include "gs/base/atomic_file.h"
 #include "gs/link/channel.h"
 #include "gs/link/vote.h"
 #include "drop_log.h"
@@ -21,8 +26,26 @@ struct PerScout {
   uint64_t frames = 0, bits = 0, flipped = 0;
 };
 
+// A channel command as the state file keeps it: one line, every field of ChannelControl.
+std::string state_line(const wire::ChannelControl& c) {
+  std::ostringstream s;
+  s.precision(17);
+  s << c.sequence << ' ' << c.model << ' ' << c.p << ' ' << c.burst << ' ' << c.depth << ' ' << c.period << ' ' << c.seed
+    << '\n';
+  return s.str();
+}
+
+// The command of a state file, if there is one that reads whole.
+std::optional<wire::ChannelControl> read_state(const std::string& path) {
+  std::ifstream in(path);
+  wire::ChannelControl c;
+  if (in >> c.sequence >> c.model >> c.p >> c.burst >> c.depth >> c.period >> c.seed) return c;
+  return std::nullopt;
+}
+
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, node::option_names({"stats-ms"}), {});
+  const cli::Args args(argc, argv, 1, node::option_names({"stats-ms", "channel-state"}), {});
+  const auto state_path = args.value("channel-state");
   const node::Options o = node::parse_options(args);
   const auto stats_every = std::chrono::milliseconds(args.integer("stats-ms", 500, 10, 600000));
   node::init_log("gs-channel-proxy");
@@ -72,6 +95,32 @@ int run(int argc, char** argv) {
   bool channel_changed = false;
   uint32_t last_episode = 0, last_step = 0;
   node::DropLog drops;
+  // Takes a command (from gsctl noise, or the state file); its error names the field.
+  auto take = [&](const wire::ChannelControl& cc) -> std::string {
+    ChannelSpec commanded;
+    commanded.model = cc.model;
+    commanded.p = cc.p;
+    commanded.burst = cc.burst;
+    commanded.depth = cc.depth;
+    commanded.period = static_cast<int>(std::min<uint32_t>(cc.period, 1000000000));
+    try {  // its message names the field: "burst: must be at least 1 bit, ..."
+      channel = make_channel(commanded);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    have_command = true;
+    last_sequence = cc.sequence;
+    noise_seed = cc.seed;
+    channel_changed = true;
+    return "";
+  };
+  if (const auto kept = state_path ? read_state(*state_path) : std::nullopt) {
+    if (const std::string bad = take(*kept); !bad.empty())
+      node::log("%s: %s; the config's channel stays", state_path->c_str(), bad.c_str());
+    else
+      node::log("channel %s, noise seed %llu, from the last command (%s)", channel->describe().c_str(),
+                static_cast<unsigned long long>(noise_seed), state_path->c_str());
+  }
   inbox.dispatch([&](node::Event& event) {
     if (auto* f = std::get_if<wire::LinkFrame>(&event)) {
       if (const std::string bad = unpack_copies(*f, frame_bits, copies); !bad.empty())
@@ -101,21 +150,8 @@ int run(int argc, char** argv) {
       }
     } else if (auto* cc = std::get_if<wire::ChannelControl>(&event)) {
       if (have_command && cc->sequence == last_sequence) return;  // the same command again
-      have_command = true;
-      last_sequence = cc->sequence;
-      ChannelSpec commanded;
-      commanded.model = cc->model;
-      commanded.p = cc->p;
-      commanded.burst = cc->burst;
-      commanded.depth = cc->depth;
-      commanded.period = static_cast<int>(std::min<uint32_t>(cc->period, 1000000000));
-      try {  // its message names the field: "burst: must be at least 1 bit, ..."
-        channel = make_channel(commanded);
-      } catch (const std::invalid_argument& e) {
-        return drops.drop(topics::kChannelControl, e.what());
-      }
-      noise_seed = cc->seed;
-      channel_changed = true;
+      if (const std::string bad = take(*cc); !bad.empty()) return drops.drop(topics::kChannelControl, bad);
+      if (state_path) write_file_atomic(*state_path, state_line(*cc));
       node::log("channel control %u: %s, noise seed %llu, after episode %u step %u", cc->sequence,
                 channel->describe().c_str(), static_cast<unsigned long long>(noise_seed), last_episode, last_step);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {

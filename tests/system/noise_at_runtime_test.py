@@ -12,12 +12,13 @@ usage: noise_at_runtime_test.py BIN_DIR DOMAIN VENDOR
 """
 import os
 import re
+import signal
 import subprocess
 import sys
 import tempfile
 import time
 
-from harness import ROOT  # noqa: E402
+from harness import ROOT, read_pids  # noqa: E402
 bin_dir, domain, vendor = sys.argv[1], sys.argv[2], sys.argv[3]
 gsctl = os.path.join(bin_dir, "gsctl")
 env = dict(os.environ)
@@ -51,7 +52,10 @@ def noise(p, *model):
 
 run_dir = tempfile.mkdtemp(prefix="gs-noise-")
 system = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", "100000", "--p", "0", "--mode", "crc",
-                           "--dds", vendor, "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                           "--dds", vendor, "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir,
+                           "--restart", "--restart-delay", "1"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True)
+proxy_pid = read_pids(system, ["channel_proxy"])["channel_proxy"]
 try:
     time.sleep(4)  # discovery and the first episodes
     base, text = stats()
@@ -84,6 +88,21 @@ try:
             f"scout {s}: {d['failed']} of {d['voted']} frames failed the CRC at p = 0.3"
     after, _ = stats()  # most frames fail: the adaptive V has grown to the paper's cap
     assert all(r["v"] == 10 for r in after.values()), f"V at p = 0.3: {[r['v'] for r in after.values()]}, not 10"
+    # A restarted proxy takes the last command from the transient-local control topic.
+    os.kill(proxy_pid, signal.SIGKILL)
+    deadline = time.time() + 20
+    log = os.path.join(run_dir, "channel_proxy.log")
+    while time.time() < deadline and open(log).read().count("bsc(p=0.3) in force") < 2:
+        time.sleep(0.2)
+    assert open(log).read().count("bsc(p=0.3) in force") >= 2, "the restarted proxy did not take p = 0.3 back"
+    time.sleep(1)
+    a, _ = stats()
+    time.sleep(1.5)
+    b, text = stats()
+    print(text)
+    for s in b:
+        rate = (b[s]["flipped"] - a[s]["flipped"]) / max(1, b[s]["bits"] - a[s]["bits"])
+        assert 0.27 < rate < 0.33, f"scout {s}: {rate:.3f} of the bits changed after the proxy's restart, not 0.3"
     # Another model at runtime: Gilbert-Elliott bursts at a mean rate of 0.2.
     switch(0.2, "gilbert_elliott(p=0.2,burst=32)", 0.15, 0.25, "--model", "gilbert_elliott", "--burst", "32")
     # Erasures: the proxy marks the bits it erases and the scouts vote around them.
