@@ -179,3 +179,19 @@ endforeach()
 add_test(NAME System.TrainingInterruptedAndResumedIsTheSameRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_resume_test.py ${gs_bin})
 set_tests_properties(System.TrainingInterruptedAndResumedIsTheSameRun PROPERTIES LABELS integration TIMEOUT 300)
+
+# The fault tests on Fast DDS and mixed vendors too, not Cyclone DDS only (issue 15, item 6).
+foreach(run abort_policy_test:AbortPolicyEndsTheEpisodeOfAMissingScout:fastdds:59:
+            env_server_restart_test:EnvServerRestartResumesFromItsJournal:mixed:60:
+            rogue_input_test:RogueInputIsDroppedAndCounted:fastdds:61:
+            restart_test:KilledProcessesComeBackAndTheRunGoesOn.belief:mixed:62:belief,12000)
+  string(REPLACE ":" ";" parts ${run})
+  list(GET parts 0 script)
+  list(GET parts 1 name)
+  list(GET parts 2 dds)
+  list(GET parts 3 domain)
+  list(GET parts 4 extra)
+  string(REPLACE "," ";" extra "${extra}")
+  add_test(NAME System.${name}.${dds} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py ${gs_bin} ${domain} ${extra})
+  set_tests_properties(System.${name}.${dds} PROPERTIES LABELS integration TIMEOUT 300 ENVIRONMENT GS_TEST_VENDOR=${dds})
+endforeach()

@@ -15,9 +15,10 @@ import time
 from harness import read_pids, start_run
 
 bin_dir, domain = sys.argv[1], sys.argv[2]
+VENDOR = os.environ.get("GS_TEST_VENDOR", "cyclonedds")  # the DDS of every process (CTest sets it per variant)
 run_dir = tempfile.mkdtemp(prefix="gs-abort-")
 episodes = 15000
-run = start_run(["--episodes", episodes, "--mode", "norm", "--dds", "cyclonedds", "--domain", domain, "--run-dir",
+run = start_run(["--episodes", episodes, "--mode", "norm", "--dds", VENDOR, "--domain", domain, "--run-dir",
                  run_dir, "--bin-dir", bin_dir, "--restart", "--restart-delay", "3", "--on-missing", "abort",
                  "--timeout", "120"])
 pid = read_pids(run, ["scout2"])["scout2"]

@@ -17,9 +17,10 @@ import time
 from harness import LAUNCH, read_pids, start_run
 
 bin_dir, domain = sys.argv[1], sys.argv[2]
+VENDOR = os.environ.get("GS_TEST_VENDOR", "cyclonedds")  # the DDS of every process (CTest sets it per variant)
 run_dir = tempfile.mkdtemp(prefix="gs-restart-")
 episodes = 4000
-args = ["--mode", "norm", "--episodes", episodes, "--dds", "cyclonedds", "--domain", domain, "--run-dir", run_dir,
+args = ["--mode", "norm", "--episodes", episodes, "--dds", VENDOR, "--domain", domain, "--run-dir", run_dir,
         "--bin-dir", bin_dir, "--timeout", "120"]
 first = start_run(args, stderr=subprocess.PIPE)
 pid = read_pids(first, ["env_server"])["env_server"]

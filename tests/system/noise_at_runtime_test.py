@@ -27,16 +27,22 @@ env["FASTRTPS_DEFAULT_PROFILES_FILE"] = os.path.join(ROOT, "launch", "dds", "fas
 
 
 def stats():
-    """{scout: {bits, flipped, voted, failed}} (cumulative) from gsctl stats."""
-    out = subprocess.run([gsctl, "stats", "--domain", domain, "--dds", vendor, "--listen-ms", "1200"],
-                         env=env, capture_output=True, text=True, timeout=30)
-    assert out.returncode == 0, out.stderr
-    rows = {}
-    for line in out.stdout.splitlines()[1:]:
-        f = line.split()
-        # scout channel frames bits flipped BER voted failed failed% V
-        rows[int(f[0])] = {"bits": int(f[3]), "flipped": int(f[4]), "ber": float(f[5]), "voted": int(f[6]),
-                           "failed": int(f[7]), "v": int(f[9])}
+    """{scout: {bits, flipped, ber, voted, failed, v}} (cumulative) from gsctl stats (2.5 s: Fast DDS
+    discovers more slowly than Cyclone DDS)."""
+    for attempt in range(3):  # a row is whole once both the proxy's and the scout's reports are in
+        out = subprocess.run([gsctl, "stats", "--domain", domain, "--dds", vendor, "--listen-ms", "2500"],
+                             env=env, capture_output=True, text=True, timeout=30)
+        assert out.returncode == 0, out.stderr
+        rows = {}
+        for line in out.stdout.splitlines()[1:]:
+            f = line.split()
+            if len(f) != 10:
+                continue
+            # scout channel frames bits flipped BER voted failed failed% V
+            rows[int(f[0])] = {"bits": int(f[3]), "flipped": int(f[4]), "ber": float(f[5]), "voted": int(f[6]),
+                               "failed": int(f[7]), "v": int(f[9])}
+        if set(rows) == {1, 2}:
+            break
     assert set(rows) == {1, 2}, f"stats from scouts {sorted(rows)}, not from both:\n{out.stdout}"
     for s, r in rows.items():  # the BER column is the counts' ratio (as printed, to its digits)
         assert r["bits"] == 0 or abs(r["ber"] - r["flipped"] / r["bits"]) < 5e-4, f"scout {s}: BER {r['ber']} for {r}"
@@ -57,7 +63,9 @@ system = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", "1
                           text=True)
 proxy_pid = read_pids(system, ["channel_proxy"])["channel_proxy"]
 try:
-    time.sleep(4)  # discovery and the first episodes
+    while "ready; running" not in (line := system.stdout.readline()):  # discovery: Fast DDS takes longer
+        assert line, "launch/run ended before the run started"
+    time.sleep(2)  # the first episodes
     base, text = stats()
     print(text)
     assert all(r["flipped"] == 0 and r["failed"] == 0 for r in base.values()), "bits flipped at p = 0"

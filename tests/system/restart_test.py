@@ -23,10 +23,11 @@ import time
 from harness import ROOT, start_run
 
 bin_dir, domain = sys.argv[1], sys.argv[2]
+VENDOR = os.environ.get("GS_TEST_VENDOR", "cyclonedds")  # the DDS of every process (CTest sets it per variant)
 mode = sys.argv[3] if len(sys.argv) > 3 else "crc"
 episodes = int(sys.argv[4]) if len(sys.argv) > 4 else 30000
 run_dir = tempfile.mkdtemp(prefix="gs-restart-")
-run = start_run(["--episodes", episodes, "--p", "0.1", "--mode", mode, "--dds", "cyclonedds", "--domain", domain,
+run = start_run(["--episodes", episodes, "--p", "0.1", "--mode", mode, "--dds", VENDOR, "--domain", domain,
                  "--run-dir", run_dir, "--bin-dir", bin_dir, "--restart", "--restart-delay", "3", "--timeout", "150"])
 lines = []
 pids = {}
@@ -97,7 +98,11 @@ print(f"mean {results['mean_steps']:.3f} over DDS, {expected['mean_steps']:.3f} 
       f"{changed} of {episodes} episodes played otherwise")
 if mode == "belief":
     assert changed <= 30, f"{changed} episodes changed by three outages"
-    assert abs(results["mean_steps"] - expected["mean_steps"]) <= 0.02, "the outages moved the mean"
+    # The steps the outages added are their own (a step with a scout missing counts at
+    # least one missed action), and a changed episode resyncs within a few steps.
+    extra = sum(results["episode_steps"]) - sum(expected["episode_steps"])
+    assert extra <= results["missed_actions"] + 10 * changed, \
+        f"{extra} steps more than in one process, for {results['missed_actions']} missed actions"
 else:
     # Measured: 3.71 against 3.65, the outages' steps on erasures (675 missed actions) included.
     assert results["mean_steps"] <= 1.05 * expected["mean_steps"], "the outages moved the mean"

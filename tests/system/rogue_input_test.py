@@ -11,18 +11,18 @@ import sys
 import tempfile
 import time
 
-from harness import ROOT, start_run
+from harness import loopback_env, start_run
 
 bin_dir, domain = sys.argv[1], sys.argv[2]
+VENDOR = os.environ.get("GS_TEST_VENDOR", "cyclonedds")  # the DDS of every process (CTest sets it per variant)
 mode = sys.argv[3] if len(sys.argv) > 3 else "crc"
-env = dict(os.environ)
-env["CYCLONEDDS_URI"] = "file://" + os.path.join(ROOT, "launch", "dds", "cyclone_lo.xml")
+env = loopback_env()  # the rogue must discover the system as its processes do
 run_dir = tempfile.mkdtemp(prefix="gs-rogue-")
 system = start_run(["--episodes", "3000", "--p", "0.1", "--mode", mode, "--dds",
-                    "cyclonedds", "--domain", domain,
+                    VENDOR, "--domain", domain,
                     "--run-dir", run_dir, "--bin-dir", bin_dir, "--timeout", "120", "--compare"])
 time.sleep(1)
-rogue = subprocess.run([os.path.join(bin_dir, "rogue_publisher"), "--dds", "cyclonedds", "--domain", domain,
+rogue = subprocess.run([os.path.join(bin_dir, "rogue_publisher"), "--dds", VENDOR, "--domain", domain,
                         "--seconds", "4"], env=env, capture_output=True, text=True, timeout=60)
 print(rogue.stdout.strip(), rogue.stderr.strip())
 assert rogue.returncode == 0
