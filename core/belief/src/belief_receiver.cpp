@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -22,6 +24,26 @@ uint64_t state_key(const World& w, Fields& scratch) {
   uint64_t key = static_cast<uint64_t>(w.items_in_play());
   for (uint8_t v : scratch) key = hash_combine(key, v);
   return key;
+}
+
+// A child this far below the best is dropped; one a further 37 below any other
+// leaves its weight bit for bit when merged into it (1 + e^-40 == 1 in a double).
+constexpr double kPruned = 50;
+constexpr double kBeyondReach = kPruned + 40;
+
+// The votes' correlation with a codeword, sum of soft[j] * (+1 for a 1, -1 for a 0):
+// twice the votes on its ones less all the votes, the ones found a word at a time
+// (a scout scores every hypothesis against every frame).
+int agreement(const BitFrame& coded, const std::vector<int>& soft) {
+  const int all = std::accumulate(soft.begin(), soft.begin() + coded.size(), 0);
+  int on_ones = 0;
+  for (int w = 0; w < coded.word_count(); ++w)
+    for (uint64_t bits = coded.word(w); bits != 0;) {
+      const int b = __builtin_clzll(bits);  // bit 64 w + b of the frame, most significant first
+      on_ones += soft[static_cast<size_t>(64 * w + b)];
+      bits ^= (1ULL << 63) >> b;
+    }
+  return 2 * on_ones - all;
 }
 
 double log_sum_exp(double a, double b) {
@@ -78,9 +100,7 @@ void BeliefReceiver::on_peer_lock(int scout, bool locked) {
 int BeliefReceiver::correlation(Code& code, const World& w, const std::vector<int>& soft) {
   w.observe(fields_);
   code.link.codeword(fields_, w.items_in_play(), coded_);
-  int corr = 0;
-  for (int j = 0; j < coded_.size(); ++j) corr += coded_.bit(j) ? soft[static_cast<size_t>(j)] : -soft[static_cast<size_t>(j)];
-  return corr;
+  return agreement(coded_, soft);
 }
 
 bool BeliefReceiver::try_lock() {
@@ -136,9 +156,7 @@ void BeliefReceiver::weigh(Code& code, const std::vector<int>& soft, int votes) 
         decoded_.items_in_play = beam_.front().world.items_in_play();
       }
       code.link.codeword(decoded_.fields, decoded_.items_in_play, coded_);
-      int corr = 0;
-      for (int j = 0; j < coded_.size(); ++j) corr += coded_.bit(j) ? soft[static_cast<size_t>(j)] : -soft[static_cast<size_t>(j)];
-      contradicted = corr > best_corr;
+      contradicted = agreement(coded_, soft) > best_corr;
     }
     unexplained = contradicted || deviation > params_.lost_sigmas * std::sqrt(std::max(spread_, binomial * binomial));
   }
@@ -213,6 +231,7 @@ void BeliefReceiver::branch(Action own) {
   const double other = std::log(params_.deviation / (kActionCount - 1));
   children_.clear();
   std::unordered_map<uint64_t, size_t> seen;
+  double top_child = -std::numeric_limits<double>::infinity();
   auto add = [&](const Hypothesis& parent, const std::vector<Action>& actions, double log_prior) {
     Hypothesis child{parent.world, parent.log_weight + log_prior};
     child.world.step(actions);
@@ -221,6 +240,7 @@ void BeliefReceiver::branch(Action own) {
     const auto [it, fresh] = seen.emplace(key, children_.size());
     if (fresh) children_.push_back(std::move(child));
     else children_[it->second].log_weight = log_sum_exp(children_[it->second].log_weight, child.log_weight);
+    top_child = std::max(top_child, children_[it->second].log_weight);
   };
   std::vector<Action> predicted(static_cast<size_t>(spec_.scouts));
   // Where the team meets a state it acted on, every peer escapes with its next
@@ -230,6 +250,13 @@ void BeliefReceiver::branch(Action own) {
     return escapes(fields_);
   }();
   for (const Hypothesis& h : beam_) {
+    // The beam is sorted: once a parent's likeliest child would fall kBeyondReach
+    // below the best child so far, so would every later parent's. Such children
+    // could never survive the cut below (top - kPruned), and merged into one that
+    // does they would not move its weight by a bit (a log-sum-exp term e^-40 below
+    // the other vanishes in a double), so the beam comes out as it would from
+    // branching them all: the same episodes, without their networks and steps.
+    if (h.log_weight + keep * (spec_.scouts - 1) < top_child - kBeyondReach) break;
     h.world.observe(fields_);
     const bool escaping = escapes(fields_);
     for (int j = 0; j < spec_.scouts; ++j) {
@@ -260,7 +287,7 @@ void BeliefReceiver::branch(Action own) {
             [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
   if (static_cast<int>(children_.size()) > params_.beam) children_.erase(children_.begin() + params_.beam, children_.end());
   const double top = children_.front().log_weight;
-  while (children_.size() > 1 && children_.back().log_weight < top - 50) children_.pop_back();
+  while (children_.size() > 1 && children_.back().log_weight < top - kPruned) children_.pop_back();
   beam_.swap(children_);
 }
 

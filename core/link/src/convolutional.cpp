@@ -1,6 +1,7 @@
 #include "gs/link/convolutional.h"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -107,17 +108,47 @@ struct ViterbiDecoder::SimdWorkspace {
   std::vector<uint8_t> bits;
 };
 
+namespace {
+
+// The six output bits of every register state, polynomial 0 first (most significant):
+// a belief scout encodes a codeword per hypothesis per frame, so the parities are
+// looked up, not computed.
+const std::array<uint8_t, 1U << ConvolutionalCode::kConstraint>& output_table() {
+  static const auto table = [] {
+    std::array<uint8_t, 1U << ConvolutionalCode::kConstraint> t{};
+    for (unsigned reg = 0; reg < t.size(); ++reg) {
+      unsigned out = 0;
+      for (int k = 0; k < ConvolutionalCode::kRate; ++k)
+        out = (out << 1) | static_cast<unsigned>(parity_of(reg & static_cast<unsigned>(kPolynomials[k])));
+      t[reg] = static_cast<uint8_t>(out);
+    }
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
 void ConvolutionalCode::encode(const BitFrame& message, BitFrame& coded) {
+  const auto& table = output_table();
   coded.clear();
   unsigned reg = 0;
   const int steps = message.size() + kConstraint - 1;
+  // Ten steps' outputs (60 bits) gathered in a word before each append.
+  uint64_t pending = 0;
+  int pending_bits = 0;
   for (int i = 0; i < steps; ++i) {
     const unsigned bit = i < message.size() && message.bit(i) ? 1U : 0U;
     reg = ((reg << 1) | bit) & ((1U << kConstraint) - 1);
-    uint64_t out = 0;
-    for (int k = 0; k < kRate; ++k) out = (out << 1) | static_cast<uint64_t>(parity_of(reg & static_cast<unsigned>(kPolynomials[k])));
-    coded.append(out, kRate);
+    pending = (pending << kRate) | table[reg];
+    pending_bits += kRate;
+    if (pending_bits + kRate > 64) {
+      coded.append(pending, pending_bits);
+      pending = 0;
+      pending_bits = 0;
+    }
   }
+  coded.append(pending, pending_bits);
 }
 
 ViterbiDecoder::ViterbiDecoder(int message_bits) : message_bits_(message_bits), trellis_(chosen_trellis()) {
