@@ -69,6 +69,8 @@ os.kill(pids["scout2"], signal.SIGKILL)
 read_until("scout2 +restarted")
 wait_log(r"scout 2 missing at episode \d+ step \d+", 1)
 wait_log(r"scout 2 back at episode", 1)
+# The guide, too, waited once for the dead scout's copy-adjust signal, then sent on.
+wait_log(r"no copy-adjust signal from scout 2 in \d+ ms; not waiting for it", 1, log="guide")
 os.kill(pids["channel_proxy"], signal.SIGKILL)
 read_until("channel_proxy +restarted")
 wait_log(r"no frame for episode \d+ step \d+ in 1500 ms: acting on erasures", 1, log="scout1")
