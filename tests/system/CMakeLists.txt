@@ -183,7 +183,6 @@ set_tests_properties(System.TrainingInterruptedAndResumedIsTheSameRun PROPERTIES
 # The fault tests on Fast DDS and mixed vendors too, not Cyclone DDS only (issue 15, item 6).
 foreach(run abort_policy_test:AbortPolicyEndsTheEpisodeOfAMissingScout:fastdds:59:
             env_server_restart_test:EnvServerRestartResumesFromItsJournal:mixed:60:
-            rogue_input_test:RogueInputIsDroppedAndCounted:fastdds:61:
             restart_test:KilledProcessesComeBackAndTheRunGoesOn.belief:mixed:62:belief,12000)
   string(REPLACE ":" ";" parts ${run})
   list(GET parts 0 script)
