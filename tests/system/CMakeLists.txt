@@ -194,3 +194,8 @@ foreach(run abort_policy_test:AbortPolicyEndsTheEpisodeOfAMissingScout:fastdds:5
   add_test(NAME System.${name}.${dds} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py ${gs_bin} ${domain} ${extra})
   set_tests_properties(System.${name}.${dds} PROPERTIES LABELS integration TIMEOUT 300 ENVIRONMENT GS_TEST_VENDOR=${dds})
 endforeach()
+
+# gs-sweep --quick through its command line: trained, ranked, the top 3 evaluated, the
+# files written; a rerun trains nothing (issue 15, item 6).
+add_test(NAME System.SweepTrainsRanksAndResumes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.py ${gs_bin})
+set_tests_properties(System.SweepTrainsRanksAndResumes PROPERTIES LABELS integration TIMEOUT 600)
