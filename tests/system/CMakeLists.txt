@@ -114,8 +114,10 @@ foreach(dds_domain cyclonedds:68 fastdds:66)
   list(GET parts 1 domain)
   add_test(NAME System.SecureModeKeepsIntrudersOutAndEncrypts.${dds}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.py ${gs_bin} ${domain} ${dds})
+  # One at a time: each sniffs all of loopback for its marker, which the other's plain
+  # (unsecured) run sends in clear text.
   set_tests_properties(System.SecureModeKeepsIntrudersOutAndEncrypts.${dds} PROPERTIES LABELS integration
-                       TIMEOUT 300 SKIP_RETURN_CODE 77)
+                       TIMEOUT 300 SKIP_RETURN_CODE 77 RESOURCE_LOCK loopback_sniff)
 endforeach()
 
 # --on-missing abort: a killed scout ends the episode in progress, marked aborted.
