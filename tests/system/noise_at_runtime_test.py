@@ -71,21 +71,26 @@ try:
     assert all(r["flipped"] == 0 and r["failed"] == 0 for r in base.values()), "bits flipped at p = 0"
     assert all(r["v"] == 5 for r in base.values()), "V moved from its start (5) at p = 0"
 
-    def switch(p, logged, low, high, *model):
-        """Switch the channel, check the proxy logged it, and return each scout's
-        counts over 1.5 s once it is in force, after checking the rate of changed bits."""
-        noise(p, *model)
-        time.sleep(2)
+    def window(settle):
+        """Each scout's counts over 1.5 s, after `settle` seconds."""
+        time.sleep(settle)
         a, _ = stats()
         time.sleep(1.5)
         b, text = stats()
         print(text)
-        delta = {}
-        for s in b:
-            delta[s] = {k: b[s][k] - a[s][k] for k in b[s]}
-            bits = delta[s]["bits"]
-            rate = delta[s]["flipped"] / bits
-            assert bits > 10000 and low < rate < high, f"scout {s}: {rate:.3f} of {bits} bits changed, {logged}"
+        return {s: {k: b[s][k] - a[s][k] for k in b[s]} for s in b}
+
+    def expect_rate(delta, low, high, what):
+        for s, d in delta.items():
+            rate = d["flipped"] / max(1, d["bits"])
+            assert d["bits"] > 10000 and low < rate < high, f"scout {s}: {rate:.3f} of {d['bits']} bits changed, {what}"
+
+    def switch(p, logged, low, high, *model):
+        """Switch the channel, check the proxy logged it, and return each scout's
+        counts over 1.5 s once it is in force, after checking the rate of changed bits."""
+        noise(p, *model)
+        delta = window(2)
+        expect_rate(delta, low, high, logged)
         log = open(os.path.join(run_dir, "channel_proxy.log")).read()
         assert re.search(r"channel " + re.escape(logged) + r" in force from episode \d+ step \d+", log), \
             f"the proxy did not log {logged}"
@@ -96,36 +101,24 @@ try:
             f"scout {s}: {d['failed']} of {d['voted']} frames failed the CRC at p = 0.3"
     after, _ = stats()  # most frames fail: the adaptive V has grown to the paper's cap
     assert all(r["v"] == 10 for r in after.values()), f"V at p = 0.3: {[r['v'] for r in after.values()]}, not 10"
-    # A restarted proxy takes the last command from the transient-local control topic.
+    # A restarted proxy takes the last command back from the run's channel_state file.
     os.kill(proxy_pid, signal.SIGKILL)
     deadline = time.time() + 20
     log = os.path.join(run_dir, "channel_proxy.log")
     while time.time() < deadline and open(log).read().count("bsc(p=0.3) in force") < 2:
         time.sleep(0.2)
     assert open(log).read().count("bsc(p=0.3) in force") >= 2, "the restarted proxy did not take p = 0.3 back"
-    time.sleep(1)
-    a, _ = stats()
-    time.sleep(1.5)
-    b, text = stats()
-    print(text)
-    for s in b:
-        rate = (b[s]["flipped"] - a[s]["flipped"]) / max(1, b[s]["bits"] - a[s]["bits"])
-        assert 0.27 < rate < 0.33, f"scout {s}: {rate:.3f} of the bits changed after the proxy's restart, not 0.3"
+    expect_rate(window(1), 0.27, 0.33, "after the proxy's restart at p = 0.3")
     # Another model at runtime: Gilbert-Elliott bursts at a mean rate of 0.2.
     switch(0.2, "gilbert_elliott(p=0.2,burst=32)", 0.15, 0.25, "--model", "gilbert_elliott", "--burst", "32")
     # Erasures: the proxy marks the bits it erases and the scouts vote around them.
     switch(0.2, "erasure(p=0.2)", 0.18, 0.22, "--model", "erasure")
 
     noise(0)
-    time.sleep(1.5)
-    c, _ = stats()
-    time.sleep(1.5)
-    d, text = stats()
-    print(text)
-    for s in d:
-        assert d[s]["bits"] > c[s]["bits"], "no traffic after switching back"
-        assert d[s]["flipped"] == c[s]["flipped"], "bits still flipping at p = 0"
-        assert d[s]["failed"] == c[s]["failed"], "frames still failing the CRC at p = 0"
+    for s, d in window(1.5).items():
+        assert d["bits"] > 0, "no traffic after switching back"
+        assert d["flipped"] == 0, "bits still flipping at p = 0"
+        assert d["failed"] == 0, "frames still failing the CRC at p = 0"
     print("noise at runtime: OK")
 finally:
     system.terminate()
