@@ -255,7 +255,8 @@ void BeliefReceiver::branch(Action own) {
     // could never survive the cut below (top - kPruned), and merged into one that
     // does they would not move its weight by a bit (a log-sum-exp term e^-40 below
     // the other vanishes in a double), so the beam comes out as it would from
-    // branching them all: the same episodes, without their networks and steps.
+    // branching them all (up to the order of exactly tied children, which std::sort
+    // leaves open either way): the same episodes, without their networks and steps.
     if (h.log_weight + keep * (spec_.scouts - 1) < top_child - kBeyondReach) break;
     h.world.observe(fields_);
     const bool escaping = escapes(fields_);
