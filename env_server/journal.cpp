@@ -7,6 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "gs/world/world.h"
+
 namespace gs {
 
 namespace {
@@ -15,9 +17,9 @@ std::string line_of(const EpisodeRecord& r) {
   char buf[224];
   std::snprintf(buf, sizeof buf,
                 "{\"episode\": %u, \"steps\": %d, \"capped\": %s, \"team_return\": %ld, \"missed\": %d, "
-                "\"aborted\": %s, \"play\": \"%016llx\"}",
+                "\"aborted\": %s, \"play\": \"%s\"}",
                 r.episode, r.steps, r.capped ? "true" : "false", r.team_return, r.missed, r.aborted ? "true" : "false",
-                static_cast<unsigned long long>(r.play_digest));
+                digest_hex(r.play_digest).c_str());
   return buf;
 }
 

@@ -59,6 +59,19 @@ std::string duration(double seconds) {
 }
 
 // curve.csv: one row per block of 100 episodes; and the same as a plot.
+// DIR/curve.csv as given and DIR/curve.svg of its series (steps per episode, log scale).
+void write_curve_files(const std::string& dir, const std::string& csv, const std::string& title,
+                       const std::string& x_label, std::vector<plot::Series> series) {
+  write_file_atomic(dir + "/curve.csv", csv);
+  plot::Figure fig;
+  fig.title = title;
+  fig.x_label = x_label;
+  fig.y_label = "steps per episode";
+  fig.log_y = true;
+  fig.series = std::move(series);
+  plot::write_svg(dir + "/curve.svg", fig);
+}
+
 void write_curve(const std::string& dir, const std::vector<int>& steps, const TrainSpec& spec) {
   std::ostringstream csv;
   csv << "episode,mean_steps_block,mean_steps_last_1000,epsilon\n";
@@ -80,14 +93,7 @@ void write_curve(const std::string& dir, const std::vector<int>& steps, const Tr
     running.x.push_back(static_cast<double>(end));
     running.y.push_back(mean_window);
   }
-  write_file_atomic(dir + "/curve.csv", csv.str());
-  plot::Figure fig;
-  fig.title = "Training: steps per episode (epsilon-greedy)";
-  fig.x_label = "episode";
-  fig.y_label = "steps per episode";
-  fig.log_y = true;
-  fig.series = {block, running};
-  plot::write_svg(dir + "/curve.svg", fig);
+  write_curve_files(dir, csv.str(), "Training: steps per episode (epsilon-greedy)", "episode", {block, running});
 }
 
 void write_model(const std::string& dir, const Config& config, const std::vector<QNetwork>& nets, long episodes) {
@@ -136,14 +142,7 @@ void write_imitation_curve(const std::string& dir, const std::vector<ImitationRo
     greedy.x.push_back(r.round);
     greedy.y.push_back(r.greedy_mean_steps);
   }
-  write_file_atomic(dir + "/curve.csv", csv.str());
-  plot::Figure fig;
-  fig.title = "Imitation (DAgger): steps per episode after each round";
-  fig.x_label = "round";
-  fig.y_label = "steps per episode";
-  fig.log_y = true;
-  fig.series = {greedy};
-  plot::write_svg(dir + "/curve.svg", fig);
+  write_curve_files(dir, csv.str(), "Imitation (DAgger): steps per episode after each round", "round", {greedy});
 }
 
 void print_imitation_progress(const ImitationProgress& p, const ImitationParams& params) {

@@ -137,15 +137,16 @@ EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
                 std::atomic<long>& episodes_done, std::atomic<long>& steps_done) {
   const auto start = std::chrono::steady_clock::now();
   ModeLink ml = link_for_mode(job.mode, world, link, job.p);
+  const EscapeRule escape{spec.escape_loops, spec.seed};  // every greedy scout's, which belief scouts predict
   std::vector<Scout> scouts;
   for (int i = 0; i < world.scouts; ++i) {
     std::unique_ptr<Policy> policy;
     if (job.mode == EvalMode::Random)
       policy = std::make_unique<RandomPolicy>(spec.seed, i);
     else
-      policy = std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(i)), EscapeRule{spec.escape_loops, spec.seed}, i);
-    scouts.emplace_back(i, make_receiver(job.mode, ml, world, link, i, nets, EscapeRule{spec.escape_loops, spec.seed}),
-                        ml.copies->clone(), std::move(policy));
+      policy = std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(i)), escape, i);
+    scouts.emplace_back(i, make_receiver(job.mode, ml, world, link, i, nets, escape), ml.copies->clone(),
+                        std::move(policy));
   }
   Session session(world, std::make_unique<Guide>(make_encoder(ml), ml.copies->clone()), std::move(scouts),
                   channel_at(spec.channel, ml.p), SessionSeeds{spec.seed, SeedStream::Eval, spec.noise_seed});
