@@ -1,5 +1,8 @@
 #include "gs/scout/scout.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace gs {
 
 Scout::Scout(const WorldSpec& shape, int index, const ScoutLink& link, std::unique_ptr<CopyPolicy> copies,
@@ -12,12 +15,13 @@ Scout::Scout(int index, std::unique_ptr<Receiver> receiver, std::unique_ptr<Copy
 
 void Scout::begin_episode(uint64_t episode) {
   receiver_->begin_episode(episode);
-  policy_->begin_episode(episode);
+  if (policy_) policy_->begin_episode(episode);
   copies_->begin_episode();
   feedback_ = {};
 }
 
 void Scout::receive(const BitFrame* copies, int count, const BitFrame* erased) {
+  observed_ = false;
   last_passed_ = receiver_->receive(copies, erased, count);
   ++counters_.frames;
   counters_.failures += last_passed_ ? 0 : 1;
@@ -25,6 +29,7 @@ void Scout::receive(const BitFrame* copies, int count, const BitFrame* erased) {
 }
 
 void Scout::receive_erasure() {
+  observed_ = false;
   ++counters_.erasures;
   receiver_->receive_erasure();
   last_passed_ = false;
@@ -43,15 +48,27 @@ void Scout::on_peer_feedback(int scout, const Feedback& f) {
   receiver_->on_peer_lock(scout, f.locked);
 }
 
-Action Scout::decide() {
-  const Fields* observation = receiver_->observation();
-  if (!observation) {
-    ++counters_.holds;
-    receiver_->acted(Action::Stay);
-    return Action::Stay;
+const Fields* Scout::observation() {
+  if (!observed_) {
+    observation_ = receiver_->observation();
+    observed_ = true;
   }
-  const Action action = policy_->act(*observation);
+  return observation_;
+}
+
+Action Scout::decide() {
+  if (!policy_) throw std::logic_error("scout " + std::to_string(index_ + 1) + " has no policy: its actions must be chosen");
+  const Fields* seen = observation();
+  return take(seen ? policy_->act(*seen) : Action::Stay);
+}
+
+Action Scout::decide(Action chosen) { return take(chosen); }
+
+Action Scout::take(Action chosen) {
+  const Action action = observation() ? chosen : Action::Stay;
+  counters_.holds += observation() ? 0 : 1;
   receiver_->acted(action);
+  observed_ = false;
   return action;
 }
 

@@ -120,12 +120,32 @@ void mean_ci95(const std::vector<int>& values, double& mean, double& half_width)
   half_width = t * sd / std::sqrt(n);
 }
 
-namespace {
-
-std::unique_ptr<ChannelModel> channel_at(ChannelSpec channel, double p) {
-  channel.p = p;
-  return make_channel(channel);
+ModeSession make_mode_session(EvalMode mode, double p, const WorldSpec& world, const LinkSpec& link,
+                              const std::vector<std::shared_ptr<const QNetwork>>& nets, ChannelSpec channel,
+                              SessionSeeds seeds, bool escape_loops) {
+  if (mode == EvalMode::Belief && static_cast<int>(nets.size()) != world.scouts)
+    throw std::invalid_argument("mode belief needs a model with one network per scout (it predicts its peers by them)");
+  ModeSession run;
+  run.link = std::make_unique<ModeLink>(link_for_mode(mode, world, link, p));
+  const ModeLink& ml = *run.link;
+  const EscapeRule escape{escape_loops, seeds.world};  // every greedy scout's, which belief scouts predict
+  std::vector<Scout> scouts;
+  for (int i = 0; i < world.scouts; ++i) {
+    std::unique_ptr<Policy> policy;
+    if (mode == EvalMode::Random)
+      policy = std::make_unique<RandomPolicy>(seeds.world, i);
+    else if (!nets.empty())
+      policy = std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(i)), escape, i);
+    scouts.emplace_back(i, make_receiver(mode, ml, world, link, i, nets, escape), ml.copies->clone(),
+                        std::move(policy));
+  }
+  channel.p = ml.p;
+  run.session = std::make_unique<Session>(world, std::make_unique<Guide>(make_encoder(ml), ml.copies->clone()),
+                                          std::move(scouts), make_channel(channel), seeds);
+  return run;
 }
+
+namespace {
 
 struct Job {
   EvalMode mode;
@@ -136,20 +156,10 @@ EvalRow run_job(const Job& job, const WorldSpec& world, const LinkSpec& link,
                 const std::vector<std::shared_ptr<const QNetwork>>& nets, const EvalSpec& spec,
                 std::atomic<long>& episodes_done, std::atomic<long>& steps_done) {
   const auto start = std::chrono::steady_clock::now();
-  ModeLink ml = link_for_mode(job.mode, world, link, job.p);
-  const EscapeRule escape{spec.escape_loops, spec.seed};  // every greedy scout's, which belief scouts predict
-  std::vector<Scout> scouts;
-  for (int i = 0; i < world.scouts; ++i) {
-    std::unique_ptr<Policy> policy;
-    if (job.mode == EvalMode::Random)
-      policy = std::make_unique<RandomPolicy>(spec.seed, i);
-    else
-      policy = std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(i)), escape, i);
-    scouts.emplace_back(i, make_receiver(job.mode, ml, world, link, i, nets, escape), ml.copies->clone(),
-                        std::move(policy));
-  }
-  Session session(world, std::make_unique<Guide>(make_encoder(ml), ml.copies->clone()), std::move(scouts),
-                  channel_at(spec.channel, ml.p), SessionSeeds{spec.seed, SeedStream::Eval, spec.noise_seed});
+  ModeSession run = make_mode_session(job.mode, job.p, world, link, nets, spec.channel,
+                                      SessionSeeds{spec.seed, SeedStream::Eval, spec.noise_seed}, spec.escape_loops);
+  const ModeLink& ml = *run.link;
+  Session& session = *run.session;
   EvalRow row;
   row.mode = job.mode;
   row.p = ml.p;

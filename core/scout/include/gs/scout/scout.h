@@ -27,6 +27,7 @@ class Scout {
   // The paper's scout: majority vote, check, Message Recoverer.
   Scout(const WorldSpec& shape, int index, const ScoutLink& link, std::unique_ptr<CopyPolicy> copies,
         std::unique_ptr<Policy> policy);
+  // policy may be null: the scout's actions are then always chosen (decide(chosen)).
   Scout(int index, std::unique_ptr<Receiver> receiver, std::unique_ptr<CopyPolicy> copies,
         std::unique_ptr<Policy> policy);
 
@@ -40,7 +41,13 @@ class Scout {
   void receive_erasure();
   const Feedback& feedback() const { return feedback_; }
   void on_peer_feedback(int scout, const Feedback& f);
+  // What the scout acts on this step, once its frame is in (nullptr: it holds
+  // still, waiting for the team's lock). The receiver is asked once per step.
+  const Fields* observation();
+  // The step's action by the scout's own policy, or an outside chooser's (a
+  // learner's; STAY while the scout holds either way). The receiver hears it.
   Action decide();
+  Action decide(Action chosen);
 
   // Both halves at once, where peers' feedback arrives between steps (processes).
   Action act(const BitFrame* copies, int count, const BitFrame* erased = nullptr) {
@@ -59,6 +66,7 @@ class Scout {
 
  private:
   void take_feedback(int copies);  // what this step's broadcast says, after the frame or its absence
+  Action take(Action chosen);      // acts (STAY while holding) and tells the receiver
 
   int index_;
   std::unique_ptr<Receiver> receiver_;
@@ -66,6 +74,8 @@ class Scout {
   std::unique_ptr<Policy> policy_;
   Feedback feedback_;
   bool last_passed_ = false;
+  bool observed_ = false;  // observation_ holds this step's receiver observation
+  const Fields* observation_ = nullptr;
   ScoutCounters counters_;
 };
 

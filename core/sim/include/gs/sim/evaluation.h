@@ -15,6 +15,7 @@
 #include "gs/guide/guide.h"
 #include "gs/link/coded_link.h"
 #include "gs/scout/scout.h"
+#include "gs/sim/session.h"
 
 namespace gs {
 
@@ -51,6 +52,18 @@ std::unique_ptr<Receiver> make_receiver(EvalMode mode, const ModeLink& link, con
                                         const LinkSpec& spec, int index,
                                         const std::vector<std::shared_ptr<const QNetwork>>& nets,
                                         const EscapeRule& escape);
+
+// A mode's run in one process: its link (the guide's encoder and the scouts'
+// receivers refer to it, so it lives as long as the session) and the session.
+// Scouts act by their networks (nets, one per scout), at random in mode random, or,
+// with no nets, only as a caller chooses (Session::advance(chosen)).
+struct ModeSession {
+  std::unique_ptr<ModeLink> link;
+  std::unique_ptr<Session> session;
+};
+ModeSession make_mode_session(EvalMode mode, double p, const WorldSpec& world, const LinkSpec& link,
+                              const std::vector<std::shared_ptr<const QNetwork>>& nets, ChannelSpec channel,
+                              SessionSeeds seeds, bool escape_loops);
 
 struct EvalSpec {
   std::vector<EvalMode> modes;
