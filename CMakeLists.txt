@@ -30,11 +30,18 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
-# libfec (Phil Karn's FEC library, Debian's libfec-dev) ships a static library and a
-# header but no CMake or pkg-config file.
-find_library(FEC_LIBRARY NAMES libfec.a fec REQUIRED)
+# Debian's python3 (with python3-torch and numpy): a machine may put another first on PATH.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 REQUIRED CONFIG)
+# libfec (Phil Karn's FEC library, Debian's libfec-dev) ships a library and a header
+# but no CMake or pkg-config file. The shared one: its static archive is not
+# position-independent, and the Python module links the core into a shared object.
+find_library(FEC_LIBRARY NAMES fec REQUIRED)
 find_path(FEC_INCLUDE_DIR fec.h REQUIRED)
-add_library(fec::fec STATIC IMPORTED)
+add_library(fec::fec UNKNOWN IMPORTED)
 set_target_properties(fec::fec PROPERTIES IMPORTED_LOCATION ${FEC_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${FEC_INCLUDE_DIR})
 
 # Warnings for our own targets only (generated and third-party code is exempt).
@@ -52,5 +59,6 @@ add_subdirectory(learn)
 add_subdirectory(transport)
 add_subdirectory(node)
 add_subdirectory(tools)
+add_subdirectory(python)
 add_subdirectory(bench)
 add_subdirectory(tests)

@@ -13,6 +13,8 @@ function(gs_core_library name)
   add_library(gs_${name} STATIC ${ARG_SOURCES})
   target_include_directories(gs_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)
   target_link_libraries(gs_${name} PUBLIC ${ARG_DEPS} PRIVATE gs_warnings)
+  # Position-independent, so the Python module (a shared object) can link them too.
+  set_target_properties(gs_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
 gs_core_library(base SOURCES base/src/geometry.cpp base/src/spec.cpp base/src/atomic_file.cpp)
@@ -38,7 +40,8 @@ gs_core_library(plan DEPS gs_world SOURCES
   plan/src/enumeration.cpp plan/src/floor.cpp plan/src/expert.cpp)
 gs_core_library(guide DEPS gs_link SOURCES guide/src/guide.cpp)
 gs_core_library(config DEPS gs_link gs_scout gs_agent yaml-cpp SOURCES config/src/map_reader.cpp config/src/config.cpp config/src/config_yaml.cpp config/src/config_equal.cpp)
-gs_core_library(sim DEPS gs_world gs_guide gs_scout gs_agent gs_belief gs_config Threads::Threads SOURCES sim/src/session.cpp sim/src/evaluation.cpp)
+gs_core_library(sim DEPS gs_world gs_guide gs_scout gs_agent gs_belief gs_config Threads::Threads SOURCES sim/src/session.cpp sim/src/evaluation.cpp
+  sim/src/worker_pool.cpp sim/src/vector_session.cpp)
 
 # Everything, for tools and tests.
 add_library(gs_core INTERFACE)

@@ -12,7 +12,7 @@ packages=(
   libgtest-dev libgmock-dev
   clang libclang-rt-14-dev
   iproute2 openssl
-  python3 python3-yaml python3-torch python3-numpy
+  python3 python3-dev pybind11-dev python3-yaml python3-torch python3-numpy
 )
 
 missing=()
