@@ -22,3 +22,13 @@ target_sources(journal_test PRIVATE ${PROJECT_SOURCE_DIR}/env_server/journal.cpp
 target_include_directories(journal_test PRIVATE ${PROJECT_SOURCE_DIR}/env_server)
 add_subdirectory(integration)
 add_subdirectory(system)
+
+# The Python module (python/): each tests/python/*_test.py is one test, run by
+# Debian's python3 on the build tree's package (PYTHONPATH=build/python).
+file(GLOB gs_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/*_test.py)
+foreach(test ${gs_python_tests})
+  get_filename_component(name ${test} NAME_WE)
+  add_test(NAME Python.${name} COMMAND ${Python3_EXECUTABLE} ${test} ${PROJECT_BINARY_DIR}/bin)
+  set_tests_properties(Python.${name} PROPERTIES LABELS unit TIMEOUT 300
+                       ENVIRONMENT PYTHONPATH=${PROJECT_BINARY_DIR}/python)
+endforeach()
