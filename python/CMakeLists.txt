@@ -22,6 +22,6 @@ add_custom_target(gs_python ALL DEPENDS gs_python_core ${GS_PYTHON_COPIES})
 # Debian's python3 finds /usr/local/lib/python3.X/dist-packages (the default prefix).
 set(GS_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages/guidescout
     CACHE PATH "Where cmake --install puts the Python package (relative to the prefix)")
-install(TARGETS gs_python_core LIBRARY DESTINATION ${GS_PYTHON_INSTALL_DIR})
-install(FILES ${GS_PYTHON_FILES} DESTINATION ${GS_PYTHON_INSTALL_DIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/models DESTINATION ${GS_PYTHON_INSTALL_DIR})
+install(TARGETS gs_python_core LIBRARY DESTINATION ${GS_PYTHON_INSTALL_DIR} COMPONENT python)
+install(FILES ${GS_PYTHON_FILES} DESTINATION ${GS_PYTHON_INSTALL_DIR} COMPONENT python)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models DESTINATION ${GS_PYTHON_INSTALL_DIR} COMPONENT python)

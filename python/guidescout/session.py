@@ -21,7 +21,7 @@ def checked_episode(episode):
 
 
 def make_session(config, mode, p, channel, obs, num_envs, threads, seed, noise_seed, max_steps, escape_loops,
-                 model, autoreset, own_messages):
+                 model, autoreset, own_messages, seed_stream="eval"):
     """(the checked Config, the C++ VectorSession, the model folder or None)."""
     cfg = load_config(config)
     if not isinstance(mode, str) or mode not in _core.MODES:
@@ -32,6 +32,8 @@ def make_session(config, mode, p, channel, obs, num_envs, threads, seed, noise_s
         raise ValueError(f"channel: {channel!r} is not a channel model's name")
     if obs not in ("decoded", "bits"):
         raise ValueError(f"obs: {obs!r} is not an observation kind (decoded, bits)")
+    if seed_stream not in ("eval", "train"):
+        raise ValueError(f"seed_stream: {seed_stream!r} (eval: gs-eval's worlds; train: gs-train's)")
     num_envs = _integer("num_envs", num_envs, 1)
     threads = _integer("threads", threads, 1)
     max_steps = _integer("max_steps", max_steps, 1)
@@ -41,7 +43,8 @@ def make_session(config, mode, p, channel, obs, num_envs, threads, seed, noise_s
     if mode == "belief" and model_dir is None:
         raise ValueError("model: mode belief needs a model (its scouts predict their peers by it)")
     session = _core.VectorSession(cfg, mode, float(p), channel, num_envs, threads, seed, noise_seed,
-                                  bool(escape_loops), max_steps, obs, autoreset, own_messages, model_dir)
+                                  bool(escape_loops), max_steps, obs, autoreset, own_messages, model_dir,
+                                  seed_stream)
     return cfg, session, model_dir
 
 

@@ -11,6 +11,9 @@ class VectorEnv:
     starts its next one in the step its episode ends (the observation returned is
     the new episode's; info["final_steps"], ["final_return"] hold the finished one's).
 
+    seed_stream="train" draws the worlds from gs-train's stream (apart from the
+    evaluation worlds, which "eval", the default, gives as gs-eval does).
+
     step(actions) takes a (num_envs, scouts) int array (0..4: up, left, right, down,
     stay), or None to let the loaded model act, and returns
       observations (num_envs, scouts, size) uint8, rewards (num_envs, scouts) float32
@@ -23,12 +26,12 @@ class VectorEnv:
 
     def __init__(self, num_envs=1, config=None, mode="crc", p=0.0, channel=None, obs="decoded", threads=1,
                  seed=None, noise_seed=None, max_steps=5000, escape_loops=True, model="auto", message=None,
-                 _autoreset=True):
+                 seed_stream="eval", _autoreset=True):
         if message is not None and not callable(message):
             raise ValueError("message: must be a function (states, rewards) -> bits")
         self.config, self._session, self.model_dir = make_session(
             config, mode, p, channel, obs, num_envs, threads, seed, noise_seed, max_steps, escape_loops, model,
-            _autoreset, message is not None)
+            _autoreset, message is not None, seed_stream)
         self.mode, self.p, self.obs = mode, float(p), obs
         self._message = message
         self._seed = self.config.eval_seed if seed is None else int(seed)

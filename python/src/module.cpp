@@ -71,7 +71,8 @@ std::vector<std::shared_ptr<const QNetwork>> model_from(const std::optional<std:
 
 std::unique_ptr<VectorSession> make_vector(const Config& config, const std::string& mode, double p, const std::optional<std::string>& channel,
                           int envs, int threads, uint64_t seed, uint64_t noise_seed, bool escape, int max_steps,
-                          const std::string& obs, bool autoreset, bool own_messages, const std::optional<std::string>& model) {
+                          const std::string& obs, bool autoreset, bool own_messages, const std::optional<std::string>& model,
+                          const std::string& seed_stream) {
   VectorSpec spec;
   spec.envs = envs;
   spec.threads = threads;
@@ -86,6 +87,9 @@ std::unique_ptr<VectorSession> make_vector(const Config& config, const std::stri
     throw py::value_error(std::string("channel: ") + e.what());
   }
   spec.seed = seed;
+  if (seed_stream != "eval" && seed_stream != "train")
+    throw py::value_error("seed_stream: '" + seed_stream + "' (eval: gs-eval's worlds; train: gs-train's)");
+  spec.stream = seed_stream == "train" ? SeedStream::Train : SeedStream::Eval;
   spec.noise_seed = noise_seed;
   spec.escape_loops = escape;
   spec.max_steps = max_steps;
@@ -135,7 +139,7 @@ void bind_vector(py::module_& m) {
   py::class_<VectorSession>(m, "VectorSession", "N worlds of one mode stepped together (gs/sim/vector_session.h)")
       .def(py::init(&make_vector), py::arg("config"), py::arg("mode"), py::arg("p"), py::arg("channel"),
            py::arg("num_envs"), py::arg("threads"), py::arg("seed"), py::arg("noise_seed"), py::arg("escape_loops"),
-           py::arg("max_steps"), py::arg("obs"), py::arg("autoreset"), py::arg("own_messages"), py::arg("model"))
+           py::arg("max_steps"), py::arg("obs"), py::arg("autoreset"), py::arg("own_messages"), py::arg("model"), py::arg("seed_stream"))
       .def_property_readonly("num_envs", &VectorSession::envs)
       .def_property_readonly("scouts", &VectorSession::scouts)
       .def_property_readonly("fields", &VectorSession::fields)

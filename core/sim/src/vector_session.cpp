@@ -30,6 +30,15 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
 }
 
+// One bit per byte, most significant first, a word at a time.
+void unpack(const BitFrame& frame, uint8_t* out) {
+  for (int w = 0; w < frame.word_count(); ++w) {
+    const uint64_t word = frame.word(w);
+    const int bits = std::min(64, frame.size() - 64 * w);
+    for (int b = 0; b < bits; ++b) out[64 * w + b] = static_cast<uint8_t>((word >> (63 - b)) & 1U);
+  }
+}
+
 }  // namespace
 
 VectorSession::VectorSession(const WorldSpec& world, const LinkSpec& link,
@@ -75,7 +84,7 @@ void VectorSession::reset(uint64_t seed) {
   for (int i = 0; i < spec_.envs; ++i) {
     auto env = std::make_unique<Env>();
     env->run = make_mode_session(spec_.mode, spec_.p, world_, link_, nets_, spec_.channel,
-                                 SessionSeeds{seed, SeedStream::Eval, spec_.noise_seed}, spec_.escape_loops);
+                                 SessionSeeds{seed, spec_.stream, spec_.noise_seed}, spec_.escape_loops);
     env->next_episode = static_cast<uint64_t>(i);
     env->actions.resize(static_cast<size_t>(world_.scouts));
     worlds_.push_back(std::move(env));
@@ -189,9 +198,7 @@ void VectorSession::transmit_env(int i, const BitFrame* message) {
       continue;
     }
     const BitFrame* received = session.received(j);
-    int at = 0;
-    for (int c = 0; c < st.copies; ++c)
-      for (int b = 0; b < st.frame_bits && at < size; ++b) out[at++] = received[c].bit(b) ? 1 : 0;
+    for (int c = 0, at = 0; c < st.copies && at + st.frame_bits <= size; ++c, at += st.frame_bits) unpack(received[c], out + at);
   }
 }
 

@@ -26,6 +26,7 @@ struct VectorSpec {
   double p = 0;
   ChannelSpec channel;  // its p is replaced by `p`
   uint64_t seed = 1;        // worlds and loop escape (as gs-eval's --seed)
+  SeedStream stream = SeedStream::Eval;  // Train: the worlds gs-train learns on, apart from evaluation's
   uint64_t noise_seed = 1;  // the channel's noise (NoiseKey::seed)
   bool escape_loops = true;
   int max_steps = 5000;     // an episode reaching it is truncated
