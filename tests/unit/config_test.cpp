@@ -263,6 +263,12 @@ TEST(ConfigErrors, RejectsKeyThatIsNotAName) {
 
 // --- Types ---
 
+// Found by the config fuzzer: a count near INT_MAX overflowed field_count() (UBSan).
+TEST(ConfigErrors, RejectsAHugeScoutCountWithoutOverflow) {
+  const std::string error = error_of("scenario: spread\ngrid: 4\nscouts: 1925408088\n");
+  EXPECT_NE(error.find("cfg.yaml:3:9: scouts: scouts + items must be at most 31"), std::string::npos) << error;
+}
+
 TEST(ConfigErrors, RejectsStringWhereIntegerExpected) {
   EXPECT_EQ(error_of("scenario: spread\nscouts: two\n"),
             "cfg.yaml:2:9: scouts: expected an integer, found string 'two'");

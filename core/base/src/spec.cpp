@@ -26,7 +26,8 @@ std::vector<SpecError> validate(const WorldSpec& spec) {
   if (spec.scouts < 1) errors.push_back({"scouts", "must be at least 1, got " + std::to_string(spec.scouts)});
   if (spec.items < 1) errors.push_back({"items", "must be at least 1, got " + std::to_string(spec.items)});
   if (!errors.empty()) return errors;
-  if (spec.field_count() > kMaxFields)
+  // In 64 bits: a count read from a bad file may be near INT_MAX, where field_count() overflows.
+  if (2 * (1 + static_cast<long>(spec.scouts) + spec.items) > kMaxFields)
     errors.push_back({"scouts", "scouts + items must be at most " + std::to_string(kMaxFields / 2 - 1) +
                                     " (one frame carries " + std::to_string(kMaxFields) + " coordinates)"});
   const long cells = static_cast<long>(spec.grid) * spec.grid;
