@@ -4,7 +4,7 @@
 # the same folder (with the shipped models) in python3's dist-packages.
 set(GS_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/guidescout)
 
-pybind11_add_module(gs_python_core MODULE src/module.cpp src/batch_policy.cpp)
+pybind11_add_module(gs_python_core MODULE NO_EXTRAS src/module.cpp src/batch_policy.cpp)
 target_link_libraries(gs_python_core PRIVATE gs_sim gs_config gs_warnings)
 target_compile_definitions(gs_python_core PRIVATE GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(gs_python_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${GS_PYTHON_PACKAGE})

@@ -5,13 +5,6 @@
 
 namespace gs {
 
-uint64_t BitFrame::word_mask(int w) const {
-  const int bits = size_ - 64 * w;
-  if (bits >= 64) return ~0ULL;
-  if (bits <= 0) return 0;
-  return ~0ULL << (64 - bits);
-}
-
 void BitFrame::reserve(int nbits) {
   if (nbits < 0 || nbits > kMaxBits)
     throw std::length_error("BitFrame: " + std::to_string(nbits) + " bits, a frame holds at most " +

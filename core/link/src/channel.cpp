@@ -9,13 +9,14 @@
 
 namespace gs {
 
-uint64_t NoiseKey::hash() const {
+uint64_t NoiseKey::receiver_hash() const {
   uint64_t h = hash_combine(0x6E6F697365ULL, seed);
   h = hash_combine(h, episode);
   h = hash_combine(h, step);
-  h = hash_combine(h, receiver);
-  return hash_combine(h, copy);
+  return hash_combine(h, receiver);
 }
+
+uint64_t NoiseKey::hash() const { return hash_combine(receiver_stream ? receiver_stream : receiver_hash(), copy); }
 
 namespace {
 

@@ -41,17 +41,17 @@ void Session::transmit(const BitFrame* message) {
   result_.max_copies = std::max(result_.max_copies, v);
   for (size_t i = 0; i < scouts_.size(); ++i) {
     const auto receiver = static_cast<uint32_t>(i + 1);  // scout ids start at 1; the guide is 0
-    if (received_[i].size() < static_cast<size_t>(v)) {  // grown to the largest V seen, then reused
-      received_[i].resize(static_cast<size_t>(v));
-      erased_[i].resize(static_cast<size_t>(v));
-    }
+    if (received_[i].size() < static_cast<size_t>(v)) received_[i].resize(static_cast<size_t>(v));  // to the largest V seen
+    if (erasing && erased_[i].size() < static_cast<size_t>(v)) erased_[i].resize(static_cast<size_t>(v));
     ScoutStep& step = scout_steps_[i];
     step = ScoutStep{v, sent[0].size(), 0, false};
+    NoiseKey key{seeds_.noise, episode().episode, t, receiver, 0};
+    key.receiver_stream = key.receiver_hash();
     for (int c = 0; c < v; ++c) {
       BitFrame& copy = received_[i][static_cast<size_t>(c)];
       copy = sent[c];
-      step.bits_flipped += channel_->apply({seeds_.noise, episode().episode, t, receiver, static_cast<uint32_t>(c)},
-                                           copy, erasing ? &erased_[i][static_cast<size_t>(c)] : nullptr);
+      key.copy = static_cast<uint32_t>(c);
+      step.bits_flipped += channel_->apply(key, copy, erasing ? &erased_[i][static_cast<size_t>(c)] : nullptr);
     }
     result_.bits_flipped += step.bits_flipped;
     if (message) continue;

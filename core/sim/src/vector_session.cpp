@@ -116,8 +116,9 @@ void VectorSession::step(const uint8_t* actions) {
   const int m = world_.scouts;
   if (actions) {
     for (int k = 0; k < spec_.envs * m; ++k)
-      require(actions[k] < kActionCount, "actions[" + std::to_string(k / m) + "][" + std::to_string(k % m) + "] = " +
-                                             std::to_string(actions[k]) + ": not an action (0..4: up, left, right, down, stay)");
+      if (actions[k] >= kActionCount)
+        throw std::invalid_argument("actions[" + std::to_string(k / m) + "][" + std::to_string(k % m) + "] = " +
+                                    std::to_string(actions[k]) + ": not an action (0..4: up, left, right, down, stay)");
   } else {
     require(!nets_.empty() || spec_.mode == EvalMode::Random,
             "actions: none given, and the scouts have no model to act by (load one, or pass actions)");
@@ -160,12 +161,13 @@ void VectorSession::transmit_messages(const uint8_t* bits, const int32_t* length
   require(spec_.own_messages, "messages: this env sends the guide's frames (make it with message=...)");
   const int most = message_bits();
   for (int i = 0; i < spec_.envs; ++i)
-    require(lengths[i] >= 1 && lengths[i] <= most, "message of env " + std::to_string(i) + ": " +
-                                                       std::to_string(lengths[i]) + " bits (must be 1.." +
-                                                       std::to_string(most) + ", the paper's budget)");
+    if (lengths[i] < 1 || lengths[i] > most)
+      throw std::invalid_argument("message of env " + std::to_string(i) + ": " + std::to_string(lengths[i]) +
+                                  " bits (must be 1.." + std::to_string(most) + ", the paper's budget)");
   for (long k = 0; k < static_cast<long>(spec_.envs) * most; ++k)
-    require(bits[k] <= 1, "message of env " + std::to_string(k / most) + ": bit " + std::to_string(k % most) + " is " +
-                              std::to_string(bits[k]) + " (bits are 0 or 1)");
+    if (bits[k] > 1)
+      throw std::invalid_argument("message of env " + std::to_string(k / most) + ": bit " + std::to_string(k % most) +
+                                  " is " + std::to_string(bits[k]) + " (bits are 0 or 1)");
   pool_.run(spec_.envs, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       BitFrame& message = worlds_[static_cast<size_t>(i)]->message;

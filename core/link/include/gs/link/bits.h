@@ -20,13 +20,35 @@ class BitFrame {
   static constexpr int kMaxBits = 1 << 24;
 
   BitFrame() = default;
+  BitFrame(const BitFrame&) = default;
+  BitFrame(BitFrame&&) = default;
+  BitFrame& operator=(BitFrame&&) = default;
+  // Copies the words in use, not the whole inline store: a link copies every
+  // frame once per copy and receiver, and most frames use 2 of its 16 words.
+  BitFrame& operator=(const BitFrame& other) {
+    if (this == &other) return *this;
+    if (!heap_.empty() || !other.heap_.empty()) {
+      inline_ = other.inline_;
+      heap_ = other.heap_;
+      size_ = other.size_;
+      return *this;
+    }
+    const int had = word_count(), has = other.word_count();
+    for (int w = 0; w < has; ++w) inline_[static_cast<size_t>(w)] = other.inline_[static_cast<size_t>(w)];
+    for (int w = has; w < had; ++w) inline_[static_cast<size_t>(w)] = 0;  // keeps bits past size() zero
+    size_ = other.size_;
+    return *this;
+  }
 
   int size() const { return size_; }
   int word_count() const { return (size_ + 63) / 64; }
   // Bits past size() are always zero, so whole words can be compared and counted.
   uint64_t word(int w) const { return words()[w]; }
   // The mask of the bits of word w that belong to the frame.
-  uint64_t word_mask(int w) const;
+  uint64_t word_mask(int w) const {
+    const int bits = size_ - 64 * w;
+    return bits >= 64 ? ~0ULL : bits <= 0 ? 0 : ~0ULL << (64 - bits);
+  }
 
   // Bit i is bit (63 - i % 64) of word i / 64: bit 0 is the most significant.
   bool bit(int i) const { return (words()[i >> 6] >> (63 - (i & 63))) & 1U; }

@@ -18,8 +18,12 @@ struct NoiseKey {
   uint64_t step = 0;
   uint32_t receiver = 0;
   uint32_t copy = 0;
+  // hash() of (seed, episode, step, receiver), when the caller has it (0: not given):
+  // a link sends V copies to each receiver, and the copies share it.
+  uint64_t receiver_stream = 0;
 
   uint64_t hash() const;  // the name of this copy's random stream
+  uint64_t receiver_hash() const;  // the part of it that names the receiver's stream
 };
 
 class ChannelModel {
