@@ -4,6 +4,7 @@ import numpy as np
 
 from . import render as _render
 from .session import checked_episode, checked_seed
+from .spaces import Box, Discrete
 from .vector import VectorEnv
 
 
@@ -36,8 +37,8 @@ class ParallelEnv:
         self.possible_agents = list(self._env.possible_agents)
         self.agents = []
         self._next_episode = None  # None: the fresh session's episode 0 is ready
-        self._spaces = {a: (self._env.single_observation_space, self._env.single_action_space)
-                        for a in self.possible_agents}
+        size, high = self._env.single_observation_space.shape, 255 if obs == "decoded" else 1
+        self._spaces = {a: (Box(0, high, size, np.uint8), Discrete(5)) for a in self.possible_agents}
 
     @property
     def unwrapped(self):
@@ -70,6 +71,9 @@ class ParallelEnv:
             self._env._seed = checked_seed(seed)
             session.reset(self._env._seed)
             begun = 0
+            for i, a in enumerate(self.possible_agents):  # so that action_space(a).sample() replays too
+                for space in self._spaces[a]:
+                    space.seed(self._env._seed + i)
         elif self._next_episode is None:
             begun = 0  # the fresh session's
         if episode is not None:

@@ -83,6 +83,14 @@ class ParallelEnvContract(unittest.TestCase):
         c = play(make(), 6, 4)
         self.assertFalse(len(a) == len(c) and all(np.array_equal(x, y) for x, y in zip(a, c)))
 
+    def test_reset_with_a_seed_seeds_the_action_spaces(self):
+        def samples(seed):
+            env = guidescout.parallel_env()
+            env.reset(seed=seed)
+            return [int(env.action_space(a).sample()) for _ in range(20) for a in env.agents]
+        self.assertEqual(samples(3), samples(3))
+        self.assertNotEqual(samples(3), samples(4))
+
     def test_reset_plays_the_next_episode_and_options_pick_one(self):
         env = guidescout.parallel_env(mode="norm")
         seen = []
