@@ -9,7 +9,6 @@ usage: examples/python/dqn.py [--config finding_treat] [--steps 1500000] [--out 
        (with PYTHONPATH=build/python from the repository's root)
 """
 import argparse
-import math
 import os
 import time
 
@@ -120,22 +119,6 @@ def learn(online, target, optimiser, batch, scale, args):
                 p_slow.mul_(1 - args.tau).add_(p, alpha=args.tau)
 
 
-def evaluate(model_dir, episodes, num_envs=100):
-    """Norm: mean steps of gs-eval's first `episodes` evaluation episodes, noise-free."""
-    env = guidescout.vector_env(num_envs, config=model_dir, mode="norm", threads=2)
-    policy = guidescout.load_policy(model_dir, num_envs=num_envs)
-    obs, info = env.reset()
-    lengths = {}
-    while len(lengths) < episodes:
-        before = info["episode"].copy()
-        obs, _, terminated, truncated, info = env.step(policy.act_batch(obs, info))
-        for i in np.flatnonzero(terminated | truncated):
-            if before[i] < episodes:
-                lengths[int(before[i])] = int(info["final_steps"][i])
-    steps = np.array([lengths[e] for e in range(episodes)], dtype=float)
-    return steps.mean(), 1.96 * steps.std(ddof=1) / math.sqrt(len(steps))
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--config", default="finding_treat")
@@ -159,7 +142,7 @@ def main():
     args = parser.parse_args()
     torch.set_num_threads(1)  # small networks: one thread is fastest, and leaves the other core to the env
     seconds = train(args)
-    mean, ci = evaluate(args.out, args.eval_episodes)
+    mean, ci = guidescout.evaluate(args.out, mode="norm", episodes=args.eval_episodes)
     print(f"dqn: trained {args.steps:,} env steps in {seconds:.0f}s; model in {args.out}")
     print(f"dqn: Norm {mean:.2f} ± {ci:.2f} over {args.eval_episodes} evaluation episodes "
           f"(gs-eval --config {os.path.join(args.out, 'config.yaml')} --mode norm gives the same)")

@@ -12,24 +12,7 @@ import argparse
 import math
 import os
 
-import numpy as np
-
 import guidescout
-
-
-def mean_steps(model, mode, p, episodes, num_envs):
-    env = guidescout.vector_env(num_envs, config=model, mode=mode, p=p, threads=2)
-    policy = guidescout.load_policy(model, num_envs=num_envs)
-    obs, info = env.reset()
-    lengths = {}
-    while len(lengths) < episodes:
-        before = info["episode"].copy()
-        obs, _, terminated, truncated, info = env.step(policy.act_batch(obs, info))
-        for i in np.flatnonzero(terminated | truncated):
-            if before[i] < episodes:
-                lengths[int(before[i])] = int(info["final_steps"][i])
-    steps = np.array(list(lengths.values()), dtype=float)
-    return steps.mean(), 1.96 * steps.std(ddof=1) / math.sqrt(len(steps))
 
 
 def write_svg(path, ps, table, title):
@@ -76,7 +59,8 @@ def main():
     for mode in modes:
         table[mode] = []
         for p in ps:
-            table[mode].append(mean_steps(args.model, mode, p, args.episodes, args.envs))
+            table[mode].append(guidescout.evaluate(args.model, mode=mode, p=p, episodes=args.episodes,
+                                                   num_envs=args.envs))
             m, c = table[mode][-1]
             print(f"noise sweep: {mode:7} p = {p:<5g} {m:8.2f} ± {c:.2f}", flush=True)
     os.makedirs(args.out, exist_ok=True)

@@ -11,8 +11,6 @@ import sys
 import tempfile
 import unittest
 
-import numpy as np
-
 import guidescout
 
 BIN = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(guidescout._core.SOURCE_DIR, "build", "bin")
@@ -46,21 +44,11 @@ def through_parallel_env(model, mode, p, episodes=EPISODES):
     return steps, returns, digests
 
 
-def through_vector_env(model, mode, p, num_envs, episodes_each, by_model_in_cpp=False):
-    """{episode: (steps, return, digest)} of each world's first episodes_each episodes."""
+def through_vector_env(model, mode, p, num_envs, episodes, by_model_in_cpp=False):
+    """{episode: (steps, return, digest)} of episodes 0 .. episodes-1, played by num_envs worlds."""
     env = guidescout.vector_env(num_envs, config=model, mode=mode, p=p, threads=2)
-    policy = guidescout.load_policy(model, num_envs=num_envs)
-    obs, info = env.reset()
-    done = {}
-    while len(done) < num_envs * episodes_each:
-        before = info["episode"].copy()
-        actions = None if by_model_in_cpp else policy.act_batch(obs, info)
-        obs, _, term, trunc, info = env.step(actions)
-        for i in np.flatnonzero(term | trunc):
-            if before[i] < num_envs * episodes_each:
-                done[int(before[i])] = (int(info["final_steps"][i]), int(info["final_return"][i]),
-                                        f"{int(info['final_digest'][i]):016x}")
-    return done
+    policy = None if by_model_in_cpp else guidescout.load_policy(model, num_envs=num_envs)
+    return guidescout.play_episodes(env, policy, episodes)
 
 
 class SameAsGsEval(unittest.TestCase):
@@ -87,7 +75,7 @@ class SameAsGsEval(unittest.TestCase):
         # fixed V (norm, noised) world i's episodes i, i + N, ... equal gs-eval's.
         steps, returns, digests = gs_eval("finding_treat", "noised", 0.01, episodes=24)
         for by_model_in_cpp in (False, True):
-            done = through_vector_env("finding_treat", "noised", 0.01, 4, 6, by_model_in_cpp)
+            done = through_vector_env("finding_treat", "noised", 0.01, 4, 24, by_model_in_cpp)
             self.assertEqual([done[e] for e in range(24)], list(zip(steps, returns, digests)))
 
     def test_one_world_vector_env_is_gs_eval_in_crc(self):
