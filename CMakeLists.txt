@@ -18,7 +18,11 @@ if(GS_CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${GS_CCACHE}")
 endif()
 
-option(GS_NATIVE "Tune for this CPU (-march=native); Eigen is 2-3x slower without" ON)
+# Off by default, so that an installed build runs on any x86-64 (the Viterbi decoder
+# picks AVX2 or AVX-512 at run time either way); scripts/build turns it on, and the
+# benchmarks' figures are measured with it: Eigen is 2-3x slower without.
+option(GS_NATIVE "Tune for this CPU (-march=native)" OFF)
+include(GNUInstallDirs)
 
 # Every dependency, found the same way; each comes from a Debian 12 package
 # (scripts/install-deps.sh).
@@ -62,3 +66,17 @@ add_subdirectory(tools)
 add_subdirectory(python)
 add_subdirectory(bench)
 add_subdirectory(tests)
+
+# cmake --install: the programs (component runtime), the core's static libraries and
+# headers with exported targets guidescout::<name> and a package config (development),
+# and the Python package (python). find_package(guidescout) then works from the prefix.
+include(CMakePackageConfigHelpers)
+install(EXPORT guidescoutTargets NAMESPACE guidescout:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guidescout
+        COMPONENT development)
+configure_package_config_file(cmake/guidescoutConfig.cmake.in ${PROJECT_BINARY_DIR}/guidescoutConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guidescout)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/guidescoutConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/guidescoutConfig.cmake ${PROJECT_BINARY_DIR}/guidescoutConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guidescout COMPONENT development)
+install(TARGETS gs-env-server gs-guide gs-scout gs-channel-proxy gs-eval gs-train gs-sweep gs-floor gsctl
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

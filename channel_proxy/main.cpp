@@ -43,6 +43,17 @@ std::optional<wire::ChannelControl> read_state(const std::string& path) {
   return std::nullopt;
 }
 
+const std::string kUsage = std::string(
+    "usage: gs-channel-proxy --config FILE [options]\n"
+    "  The noisy link: takes the guide's frames and publishes each scout's copies with the\n"
+    "  channel's bit flips (the same counter-based noise as gs-eval); gsctl noise changes it live.\n"
+    "  Topics: reads gs/link/tx, gs/channel/control; writes gs/link/rx/<i>, gs/channel/stats.\n"
+    "  Exit status: 0 on SHUTDOWN or a signal, 1 on a failure, 2 on bad input.\n"
+    "options:\n"
+    "  --stats-ms MS          how often it publishes ChannelStats (default 500)\n"
+    "  --channel-state FILE   keeps the last gsctl noise command there and takes it back on start\n") +
+                           node::kCommonUsage;
+
 int run(int argc, char** argv) {
   const cli::Args args(argc, argv, 1, node::option_names({"stats-ms", "channel-state"}), {});
   const auto state_path = args.value("channel-state");
@@ -175,4 +186,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return gs::cli::main_guard("gs-channel-proxy", argc, argv, run); }
+int main(int argc, char** argv) { return gs::cli::main_guard({"gs-channel-proxy", kUsage.c_str()}, argc, argv, run); }

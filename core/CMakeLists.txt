@@ -11,10 +11,15 @@
 function(gs_core_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(gs_${name} STATIC ${ARG_SOURCES})
-  target_include_directories(gs_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)
+  target_include_directories(gs_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(gs_${name} PUBLIC ${ARG_DEPS} PRIVATE gs_warnings)
   # Position-independent, so the Python module (a shared object) can link them too.
-  set_target_properties(gs_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # Installed as guidescout::<name> (cmake/guidescoutConfig.cmake.in).
+  set_target_properties(gs_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
+  install(TARGETS gs_${name} EXPORT guidescoutTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          COMPONENT development)
 endfunction()
 
 gs_core_library(base SOURCES base/src/geometry.cpp base/src/spec.cpp base/src/atomic_file.cpp)
@@ -43,6 +48,8 @@ gs_core_library(config DEPS gs_link gs_scout gs_agent yaml-cpp SOURCES config/sr
 gs_core_library(sim DEPS gs_world gs_guide gs_scout gs_agent gs_belief gs_config Threads::Threads SOURCES sim/src/session.cpp sim/src/evaluation.cpp
   sim/src/worker_pool.cpp sim/src/vector_session.cpp)
 
-# Everything, for tools and tests.
+# Everything, for tools and tests (and guidescout::core for a project that installs it).
 add_library(gs_core INTERFACE)
 target_link_libraries(gs_core INTERFACE gs_base gs_link gs_world gs_guide gs_scout gs_agent gs_belief gs_sim gs_config gs_plan)
+set_target_properties(gs_core PROPERTIES EXPORT_NAME core)
+install(TARGETS gs_core gs_warnings EXPORT guidescoutTargets COMPONENT development)

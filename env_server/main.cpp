@@ -56,6 +56,21 @@ std::string results_json(const node::Options& o, const std::string& vendor, cons
   return j.str();
 }
 
+const std::string kUsage = std::string(
+    "usage: gs-env-server --config FILE [options]\n"
+    "  Runs the episodes: publishes each step's world state, waits for every scout's\n"
+    "  action, steps the world; journals each finished episode and writes the results.\n"
+    "  Topics: writes gs/world/state, gs/episode/control; reads gs/scout/action, gs/episode/control.\n"
+    "  Exit status: 0 when every episode ran, 1 on a failure, 2 on bad input.\n"
+    "options:\n"
+    "  --episodes N         episodes to run (default 100)\n"
+    "  --max-steps N        the step cap (default 5000)\n"
+    "  --step-timeout-ms MS a scout's action this late counts as missing (default 2000)\n"
+    "  --on-missing P       stay (a missing action becomes STAY) or abort (the episode ends, marked) (default stay)\n"
+    "  --results FILE       write the results as JSON (atomically) at the end\n"
+    "  --journal FILE       append each finished episode; a run restarted on it goes on after the last one\n") +
+                           node::kCommonUsage;
+
 int run(int argc, char** argv) {
   const cli::Args args(argc, argv, 1, node::option_names({"episodes", "max-steps", "step-timeout-ms", "results", "journal", "on-missing"}), {});
   const node::Options o = node::parse_options(args);
@@ -287,4 +302,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return gs::cli::main_guard("gs-env-server", argc, argv, run); }
+int main(int argc, char** argv) { return gs::cli::main_guard({"gs-env-server", kUsage.c_str()}, argc, argv, run); }

@@ -24,6 +24,15 @@ struct Step {
   bool operator==(const Step& o) const { return episode == o.episode && step == o.step; }
 };
 
+const std::string kUsage = std::string(
+    "usage: gs-guide --config FILE [options]\n"
+    "  Encodes each world state as the mode's frame and sends V copies of it.\n"
+    "  Topics: reads gs/world/state, gs/link/copy_adjust, gs/episode/control; writes gs/link/tx.\n"
+    "  Exit status: 0 on SHUTDOWN or a signal, 1 on a failure, 2 on bad input.\n"
+    "options:\n"
+    "  --adjust-timeout-ms MS  how long frame t waits for every scout's CopyAdjust of frame t-1 (default 1000)\n") +
+                           node::kCommonUsage;
+
 int run(int argc, char** argv) {
   const cli::Args args(argc, argv, 1, node::option_names({"adjust-timeout-ms"}), {});
   const node::Options o = node::parse_options(args);
@@ -152,4 +161,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return gs::cli::main_guard("gs-guide", argc, argv, run); }
+int main(int argc, char** argv) { return gs::cli::main_guard({"gs-guide", kUsage.c_str()}, argc, argv, run); }

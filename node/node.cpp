@@ -15,6 +15,16 @@ std::string g_name = "gs";
 
 }  // namespace
 
+const char* const kCommonUsage =
+    "options every process takes:\n"
+    "  --config FILE   the run's config (required)\n"
+    "  --mode M        norm, noised, crc, checksum, random, belief, coded (default crc)\n"
+    "  --p P           the channel's flip probability (default the config's channel.p)\n"
+    "  --seed N        the run's evaluation seed: worlds and policies (default the config's seeds.eval)\n"
+    "  --domain D      the DDS domain, 0..232 (default 0)\n"
+    "  --dds V         fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n"
+    "  --help, --version\n";
+
 std::set<std::string> option_names(std::set<std::string> own) {
   for (const char* name : {"config", "mode", "p", "seed", "domain", "dds"}) own.insert(name);
   return own;

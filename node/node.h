@@ -38,6 +38,8 @@ struct Options {
   std::string vendor;
 };
 std::set<std::string> option_names(std::set<std::string> own);  // own plus the common ones
+// The common options as --help lists them.
+extern const char* const kCommonUsage;
 Options parse_options(const cli::Args& args);
 
 // printf-style lines on stdout, line-buffered, prefixed "[name] ".

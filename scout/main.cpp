@@ -30,6 +30,20 @@ std::unique_ptr<Policy> make_policy(const node::Options& o, int index,
 
 using StepKey = std::pair<uint32_t, uint32_t>;  // (episode, step)
 
+const std::string kUsage = std::string(
+    "usage: gs-scout --config FILE --id I [options]\n"
+    "  A scout: takes the noisy copies of its frame, decodes (vote, check, recoverer; or\n"
+    "  belief), acts with its network. It never sees the world state.\n"
+    "  Topics: reads gs/link/rx/<I>, gs/link/feedback/<peers>, gs/episode/control; writes\n"
+    "  gs/scout/action, gs/link/copy_adjust, gs/link/feedback/<I>, gs/scout/stats.\n"
+    "  Exit status: 0 on SHUTDOWN or a signal, 1 on a failure, 2 on bad input.\n"
+    "options:\n"
+    "  --id I           this scout's id, 1..scouts (required)\n"
+    "  --stats-ms MS    how often it publishes ScoutStats (default 500)\n"
+    "  --erasure-ms MS  a frame this late is taken as lost (default 1500)\n"
+    "  --peer-ms MS     belief: a peer's feedback this late is taken as unchanged (default 1000)\n") +
+                           node::kCommonUsage;
+
 int run(int argc, char** argv) {
   const cli::Args args(argc, argv, 1, node::option_names({"id", "stats-ms", "erasure-ms", "peer-ms"}), {});
   const node::Options o = node::parse_options(args);
@@ -255,4 +269,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return gs::cli::main_guard("gs-scout", argc, argv, run); }
+int main(int argc, char** argv) { return gs::cli::main_guard({"gs-scout", kUsage.c_str()}, argc, argv, run); }

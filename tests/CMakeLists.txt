@@ -32,3 +32,9 @@ foreach(test ${gs_python_tests})
   set_tests_properties(Python.${name} PROPERTIES LABELS unit TIMEOUT 300
                        ENVIRONMENT PYTHONPATH=${PROJECT_BINARY_DIR}/python)
 endforeach()
+
+# cmake --install as another project sees it: programs with --help and --version, and a
+# consumer project built against the installed library with find_package(guidescout).
+add_test(NAME Install.ConsumerProjectAndProgramsWork COMMAND ${Python3_EXECUTABLE}
+         ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.py ${PROJECT_BINARY_DIR})
+set_tests_properties(Install.ConsumerProjectAndProgramsWork PROPERTIES LABELS integration TIMEOUT 300)

@@ -1,9 +1,11 @@
 add_library(gs_cli STATIC cli/cli.cpp cli/main_guard.cpp)
 target_include_directories(gs_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gs_cli PRIVATE gs_config gs_warnings)
+target_compile_definitions(gs_cli PRIVATE GS_VERSION="${PROJECT_VERSION}")
 
 add_executable(gsctl gsctl/main.cpp gsctl/frame_command.cpp gsctl/live_commands.cpp)
 target_link_libraries(gsctl PRIVATE gs_cli gs_link gs_transport gs_warnings)
+target_compile_definitions(gsctl PRIVATE GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_library(gs_plot STATIC plot/svg_plot.cpp)
 target_include_directories(gs_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,24 +1,55 @@
 #include "main_guard.h"
 
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <string>
 
 #include "cli.h"
 #include "gs/config/config.h"
 
 namespace gs::cli {
 
-int main_guard(const char* program, int argc, char** argv, int (*run)(int argc, char** argv)) {
+namespace {
+
+bool asks(int argc, char** argv, const char* option) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], option) == 0) return true;
+  return false;
+}
+
+}  // namespace
+
+const char* version_line(const char* program) {
+  static thread_local std::string line;
+  line = std::string(program) + " (guidescout) " + GS_VERSION;
+  return line.c_str();
+}
+
+int main_guard(const Program& program, int argc, char** argv, int (*run)(int argc, char** argv)) {
+  if (asks(argc, argv, "--help") || asks(argc, argv, "-h")) {
+    std::fputs(program.usage, stdout);
+    return 0;
+  }
+  return main_guard(program.name, argc, argv, run);
+}
+
+int main_guard(const char* name, int argc, char** argv, int (*run)(int argc, char** argv)) {
+  const Program program{name, ""};
+  if (asks(argc, argv, "--version")) {
+    std::printf("%s\n", version_line(program.name));
+    return 0;
+  }
   try {
     return run(argc, argv);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "%s: %s (see %s --help)\n", program, e.what(), program);
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", program.name, e.what(), program.name);
     return 2;
   } catch (const ConfigError& e) {
-    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    std::fprintf(stderr, "%s: %s\n", program.name, e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
+    std::fprintf(stderr, "%s: error: %s\n", program.name, e.what());
     return 1;
   }
 }

@@ -19,16 +19,27 @@ namespace {
 using namespace gs;
 
 constexpr const char* kUsage =
-    "usage: gs-eval --config FILE --mode M[,M...] [--p P,P,...] [--channel MODEL] [--episodes N]\n"
-    "               [--max-steps N] [--seed N] [--threads N] [--no-escape] [--json FILE] [--plot FILE]\n"
-    "  modes: norm (p = 0, no handling), noised (noise, no handling), crc and checksum (the\n"
-    "  paper's handling with that check), random (uniform random actions), belief (compact\n"
-    "  frames, convolutional code, interleaving, the belief-tracking scout), coded (the same\n"
-    "  frames decoded one at a time, the paper's V and recoverer); or 'all' for the\n"
-    "  first four. The config names the scenario and the model (model:, default its folder).\n"
-    "  --channel: bsc, gilbert_elliott, fading or erasure (default the config's channel.model, with its\n"
-    "  burst, depth and period); p is the mean flip rate (erasure: the erasure rate).\n"
-    "  Defaults: p 0,0.001,0.01,0.1,0.2,0.3,0.4; 100 episodes; cap 5000; seed = seeds.eval.\n";
+    "usage: gs-eval --config FILE --mode M[,M...] [options]\n"
+    "  The report's evaluation (section 7) in one process: mean steps per episode (95% CI)\n"
+    "  for each mode and p, printed as Figures 8 and 12 show it.\n"
+    "  Exit status: 0 on success, 1 on a failure, 2 on bad input.\n"
+    "options:\n"
+    "  --config FILE      the config; it names the model (model:, default its own folder) (required)\n"
+    "  --mode M[,M...]    norm (p = 0, no handling), noised (noise, no handling), crc and checksum\n"
+    "                     (the paper's handling with that check), random (uniform random actions),\n"
+    "                     belief (the coded link and the belief-tracking scouts), coded (the same\n"
+    "                     frames decoded one at a time), all (the first four) (required)\n"
+    "  --p P,P,...        flip probabilities (default 0,0.001,0.01,0.1,0.2,0.3,0.4)\n"
+    "  --channel MODEL    bsc, gilbert_elliott, fading or erasure (default the config's channel.model,\n"
+    "                     with its burst, depth and period); p is the mean flip rate (erasure: erasure rate)\n"
+    "  --episodes N       episodes per mode and p (default 100)\n"
+    "  --max-steps N      the step cap (default 5000)\n"
+    "  --seed N           the evaluation worlds' seed (default the config's seeds.eval)\n"
+    "  --threads N        runs evaluated in parallel (default 2)\n"
+    "  --no-escape        the report's pure greedy policy (default: escape repeated states)\n"
+    "  --json FILE        also write the table as JSON (atomically)\n"
+    "  --plot FILE        also write it as an SVG plot\n"
+    "  --help, --version\n";
 
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> parts;
@@ -131,11 +142,7 @@ void write_plot(const std::string& path, const Config& config, const EvalSpec& s
 int run(int argc, char** argv) {
   const cli::Args args(argc, argv, 1,
                        {"config", "mode", "p", "channel", "episodes", "max-steps", "seed", "threads", "json", "plot"},
-                       {"no-escape", "help"});
-  if (args.flag("help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
+                       {"no-escape"});
   if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
   const Config config = load_config(args.required("config"));
   EvalSpec spec;
@@ -195,5 +202,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  return gs::cli::main_guard("gs-eval", argc, argv, run);
+  return gs::cli::main_guard({"gs-eval", kUsage}, argc, argv, run);
 }

@@ -19,14 +19,20 @@ namespace {
 using namespace gs;
 
 constexpr const char* kUsage =
-    "usage: gs-floor --config FILE [--placements N] [--seed S] [--method M] [--json OUT]\n"
+    "usage: gs-floor --config FILE [options]\n"
     "  The expected minimal episode length of the config's world (scenario, grid, scouts,\n"
-    "  items) under full information and central planning.\n"
-    "  --method: exact-enumeration (every placement, exact probabilities), exact-sampled\n"
-    "  (N evaluation placements of seed S, each solved exactly by A*) or bounds (the same\n"
-    "  placements, each between the relaxation and a constructed plan run through World);\n"
-    "  default: the most exact one the world's size allows.\n"
-    "  Defaults: 2000 placements; seed = seeds.eval (the placements gs-eval plays).\n";
+    "  items) under full information and central planning: the floor no policy beats.\n"
+    "  Exit status: 0 on success, 1 on a failure, 2 on bad input.\n"
+    "options:\n"
+    "  --config FILE     the world's config (required)\n"
+    "  --method M        exact-enumeration (every placement, exact probabilities), exact-sampled\n"
+    "                    (N evaluation placements, each solved exactly by A*) or bounds (the same\n"
+    "                    placements, each between the relaxation and a constructed plan)\n"
+    "                    (default the most exact one the world's size allows)\n"
+    "  --placements N    sampled placements (default 2000)\n"
+    "  --seed S          the placements' seed (default the config's seeds.eval: gs-eval's worlds)\n"
+    "  --json FILE       also write the result as JSON (atomically)\n"
+    "  --help, --version\n";
 
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
@@ -117,11 +123,7 @@ void show_progress(const FloorProgress& p) {
 }
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, {"config", "placements", "seed", "method", "json"}, {"help"});
-  if (args.flag("help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
+  const cli::Args args(argc, argv, 1, {"config", "placements", "seed", "method", "json"}, {});
   if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
   const Config config = load_config(args.required("config"));
   FloorSpec floor;
@@ -150,5 +152,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  return gs::cli::main_guard("gs-floor", argc, argv, run);
+  return gs::cli::main_guard({"gs-floor", kUsage}, argc, argv, run);
 }

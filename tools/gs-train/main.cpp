@@ -27,10 +27,20 @@ namespace {
 using namespace gs;
 
 constexpr const char* kUsage =
-    "usage: gs-train --config FILE --out DIR [--resume] [--episodes N] [--threads N]\n"
-    "  trains one network per scout as the config's train: section says (method dqn or imitation),\n"
-    "  over the noise-free link; dqn: Ctrl-C writes DIR/checkpoint.safetensors, --resume continues\n"
-    "  from it; imitation: Ctrl-C stops without writing, and --resume and --episodes are refused.\n";
+    "usage: gs-train --config FILE --out DIR [options]\n"
+    "  Trains one network per scout as the config's train: section says (method dqn or\n"
+    "  imitation), over the noise-free link; progress every 2 s; writes DIR as a model folder\n"
+    "  (scout<i>.safetensors, config.yaml, run.json, curve.csv, curve.svg).\n"
+    "  dqn: Ctrl-C writes DIR/checkpoint.safetensors and --resume continues from it, bit for bit;\n"
+    "  imitation: Ctrl-C stops without writing, and --resume and --episodes are refused.\n"
+    "  Exit status: 0 when trained, 130 when interrupted (checkpoint written), 1 on a failure, 2 on bad input.\n"
+    "options:\n"
+    "  --config FILE   the config to train (required)\n"
+    "  --out DIR       the model folder to write (required)\n"
+    "  --episodes N    training episodes (default the config's train.episodes)\n"
+    "  --threads N     LibTorch threads (default the config's train.threads)\n"
+    "  --resume        continue DIR/checkpoint.safetensors\n"
+    "  --help, --version\n";
 
 std::atomic<bool> g_stop{false};
 
@@ -229,11 +239,7 @@ int train_dqn(const cli::Args& args, const Config& config, const std::string& co
 }
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, {"config", "out", "episodes", "threads"}, {"resume", "help"});
-  if (args.flag("help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
+  const cli::Args args(argc, argv, 1, {"config", "out", "episodes", "threads"}, {"resume"});
   if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
   const std::string config_path = args.required("config");
   const std::string dir = args.required("out");
@@ -257,5 +263,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  return gs::cli::main_guard("gs-train", argc, argv, run);
+  return gs::cli::main_guard({"gs-train", kUsage}, argc, argv, run);
 }

@@ -10,13 +10,19 @@
 
 namespace gs {
 
-namespace {
+const char* const kFrameUsage =
+    "usage: gsctl frame encode --state \"R,C R,C ...\" [--reward N] [shape] [--check C] [--explain]\n"
+    "       gsctl frame decode BITS [shape] [--check C] [--explain]\n"
+    "  A link frame of the paper's layout, bit by bit. Exit status: 0; 1 when decode's check\n"
+    "  fails; 2 on bad input.\n"
+    "  --state       the guide, each scout, then each item, as row,col\n"
+    "  --reward N    the team reward the frame carries (default 0)\n"
+    "  shape:        --scenario finding_treat|spread (default finding_treat; sets grid, scouts, items),\n"
+    "                --grid K --scouts M --items T to override it\n"
+    "  --check C     crc8, checksum or none (default crc8)\n"
+    "  --explain     label every field of the frame\n";
 
-constexpr const char* kUsage =
-    "usage: gsctl frame encode --state \"R,C R,C ...\" [--reward N] [shape] [--check C]\n"
-    "       gsctl frame decode BITS [shape] [--check C]\n"
-    "shape: --scenario finding_treat|spread (defaults its grid, scouts and items),\n"
-    "       --grid K --scouts M --items T to override; --check crc8|checksum|none (default crc8)\n";
+namespace {
 
 struct FrameShape {
   WorldSpec spec;
@@ -138,12 +144,9 @@ int decode(const cli::Args& args) {
 
 int frame_command(int argc, char** argv, int first) {
   const cli::Args args(argc, argv, first, {"scenario", "grid", "scouts", "items", "check", "state", "reward"},
-                       {"explain", "help"});
+                       {"explain"});
   const auto& pos = args.positionals();
-  if (args.flag("help") || pos.empty()) {
-    std::fputs(kUsage, args.flag("help") ? stdout : stderr);
-    return args.flag("help") ? 0 : 2;
-  }
+  if (pos.empty()) throw cli::UsageError("frame needs encode or decode");
   if (pos[0] == "encode") {
     if (pos.size() != 1) throw cli::UsageError("frame encode takes no positional arguments");
     return encode(args);

@@ -4,5 +4,6 @@ namespace gs {
 
 // Returns the process exit status; throws cli::UsageError on bad input.
 int frame_command(int argc, char** argv, int first);
+extern const char* const kFrameUsage;  // what `gsctl frame --help` prints
 
 }  // namespace gs

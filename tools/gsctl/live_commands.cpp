@@ -1,6 +1,7 @@
 #include "live_commands.h"
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <map>
 #include <mutex>
@@ -12,6 +13,37 @@
 #include "gs/transport/topics.h"
 
 namespace gs {
+
+const char* const kNoiseUsage =
+    "usage: gsctl noise --p P [options]\n"
+    "  Changes the running channel proxy's channel from its next frame; waits until the proxy\n"
+    "  reports it in force. Exit status: 0 in force; 1 no proxy, or not confirmed; 2 on bad input.\n"
+    "  --p P            the mean flip probability, in [0, 0.5] (required)\n"
+    "  --model M        bsc, gilbert_elliott, fading or erasure (default bsc)\n"
+    "  --burst BITS     gilbert_elliott: mean length of a bad spell (default 32)\n"
+    "  --depth D        fading: how far p swings (default 0.1)\n"
+    "  --period STEPS   fading: steps per fade cycle (default 64)\n"
+    "  --seed N         the noise seed from now on (default 1)\n"
+    "  --timeout-ms MS  how long to wait for the proxy, and for its confirmation (default 5000)\n"
+    "  --domain D       the run's DDS domain (default 0)\n"
+    "  --dds V          fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
+
+const char* const kStatsUsage =
+    "usage: gsctl stats [options]\n"
+    "  Each scout's frames, bits, flipped bits, bit error rate, voted frames, check failures and\n"
+    "  V, as the proxy and the scouts publish them. Waits for the run's first report (discovery\n"
+    "  takes a few seconds on Fast DDS), then listens a while longer for the others.\n"
+    "  Exit status: 0; 1 when nothing is heard; 2 on bad input.\n"
+    "  --timeout-ms MS  how long to wait for the first report (default 10000)\n"
+    "  --listen-ms MS   how long to listen after it (default 1500)\n"
+    "  --domain D       the run's DDS domain (default 0)\n"
+    "  --dds V          fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
+
+void use_launch_profiles() {
+  const std::string dds = std::string(GS_SOURCE_DIR) + "/launch/dds/";
+  setenv("CYCLONEDDS_URI", ("file://" + dds + "cyclone_lo.xml").c_str(), 0);  // 0: the caller's own stand
+  setenv("FASTRTPS_DEFAULT_PROFILES_FILE", (dds + "fastdds_lo.xml").c_str(), 0);
+}
 
 namespace {
 
@@ -105,9 +137,10 @@ int noise_command(int argc, char** argv, int first) {
 }
 
 int stats_command(int argc, char** argv, int first) {
-  const cli::Args args(argc, argv, first, {"domain", "dds", "listen-ms"}, {});
+  const cli::Args args(argc, argv, first, {"domain", "dds", "listen-ms", "timeout-ms"}, {});
   const Target target = target_from(args);
   const auto listen = std::chrono::milliseconds(args.integer("listen-ms", 1500, 1, 600000));
+  const auto timeout = std::chrono::milliseconds(args.integer("timeout-ms", 10000, 1, 600000));
   auto dds = transport::open_participant(target.vendor, target.domain);
   std::mutex mutex;
   std::map<int, wire::ChannelStats> channel;
@@ -120,13 +153,19 @@ int stats_command(int argc, char** argv, int first) {
     std::lock_guard<std::mutex> lock(mutex);
     scouts[s.scout] = s;
   });
-  std::this_thread::sleep_for(listen);
-  std::lock_guard<std::mutex> lock(mutex);
-  if (channel.empty() && scouts.empty()) {
+  const bool heard = poll(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return !channel.empty() || !scouts.empty();
+      },
+      timeout);
+  if (!heard) {
     std::fprintf(stderr, "gsctl stats: nothing heard on domain %d (%s) in %lld ms\n", target.domain,
-                 target.vendor.c_str(), static_cast<long long>(listen.count()));
+                 target.vendor.c_str(), static_cast<long long>(timeout.count()));
     return 1;
   }
+  std::this_thread::sleep_for(listen);
+  std::lock_guard<std::mutex> lock(mutex);
   std::printf("%-6s %-16s %10s %12s %12s %10s %10s %10s %8s %4s\n", "scout", "channel", "frames", "bits", "flipped",
               "BER", "voted", "failed", "failed%", "V");
   std::map<int, bool> ids;

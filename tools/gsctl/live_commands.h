@@ -4,5 +4,11 @@ namespace gs {
 
 int noise_command(int argc, char** argv, int first);
 int stats_command(int argc, char** argv, int first);
+extern const char* const kNoiseUsage;  // what `gsctl noise --help` prints
+extern const char* const kStatsUsage;
+
+// Unless the caller has set them, the DDS profiles launch/run gives its processes
+// (loopback, launch/dds/*.xml), so that gsctl finds a run with --domain and --dds alone.
+void use_launch_profiles();
 
 }  // namespace gs
