@@ -130,7 +130,7 @@ int run(int argc, char** argv) {
     node::log(inbox.closed() ? "stopped before the run started" : "gave up: not every process became ready in 60 s");
     return inbox.closed() ? 130 : 3;
   }
-  node::log("all %zu processes ready; running", expected.size());
+  node::log("all %zu processes ready; running", expected.size() + 1);  // the others and this one
 
   // Our own control messages would come back to this process's reader, synchronously,
   // from inside the handler: READY was all we read, so stop reading.

@@ -201,3 +201,8 @@ endforeach()
 # files written; a rerun trains nothing (issue 15, item 6).
 add_test(NAME System.SweepTrainsRanksAndResumes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.py ${gs_bin})
 set_tests_properties(System.SweepTrainsRanksAndResumes PROPERTIES LABELS integration TIMEOUT 600)
+
+# What a newcomer types (issue 14): GS_DDS and GS_DOMAIN for launch/run, the layout in
+# results.json, gsctl stats with the README's flags alone, a bad config in one line.
+add_test(NAME System.ConventionsANewcomerExpects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conventions_test.py ${gs_bin} 110)
+set_tests_properties(System.ConventionsANewcomerExpects PROPERTIES LABELS integration TIMEOUT 240)
