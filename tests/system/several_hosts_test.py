@@ -43,7 +43,10 @@ if probe.returncode != 0:
     sys.exit(77)
 sh("ip", "netns", "del", f"{tag}probe")
 
-try:
+
+
+def make_hosts():
+    """Three namespaces on one bridge: the hosts."""
     sh("ip", "link", "add", bridge, "type", "bridge")
     sh("ip", "link", "set", bridge, "up")
     for h, n in hosts.items():
@@ -54,6 +57,19 @@ try:
         sh("ip", "netns", "exec", ns, "ip", "addr", "add", f"10.77.{net}.{n}/24", "dev", "eth0")
         sh("ip", "netns", "exec", ns, "ip", "link", "set", "eth0", "up")
         sh("ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up")
+
+
+# A container or chroot may let namespaces be made but not wired (no bridges, no veth
+# pairs, no addresses): that is the machine's limit, not a failure of ours.
+try:
+    make_hosts()
+except subprocess.CalledProcessError as e:
+    cleanup()
+    print(f"SKIPPED: network namespaces can be made here but not configured: `{' '.join(e.cmd)}` failed: "
+          f"{(e.stderr or '').strip()}")
+    sys.exit(77)
+
+try:
     peers = "".join(f'<Peer address="10.77.{net}.{n}"/>' for n in hosts.values())
     work = tempfile.mkdtemp(prefix="gs-hosts-")
     xml = os.path.join(work, "cyclone_hosts.xml")
