@@ -15,11 +15,11 @@ scouts do. docs/PYTHON.md walks through training and evaluation.
 from ._core import ACTIONS, MODES, Config
 from .configs import load_config, resolve_config
 from .evaluation import evaluate, play_episodes
-from .model_files import save_model, write_safetensors
+from .model_files import read_safetensors, save_model, write_safetensors
 from .parallel import ParallelEnv, parallel_env
 from .policy import Policy, load_policy
 from .vector import VectorEnv, vector_env
 
 __all__ = ["ACTIONS", "MODES", "Config", "ParallelEnv", "Policy", "VectorEnv", "evaluate", "load_config",
-           "load_policy", "parallel_env", "play_episodes", "resolve_config", "save_model", "vector_env",
-           "write_safetensors"]
+           "load_policy", "parallel_env", "play_episodes", "read_safetensors", "resolve_config", "save_model",
+           "vector_env", "write_safetensors"]

@@ -25,6 +25,23 @@ def write_safetensors(path, tensors, metadata=None):
     os.replace(path + ".tmp", path)
 
 
+def read_safetensors(path):
+    """{name: float32 array} of a safetensors file (the format's three parts: an 8-byte
+    little-endian header length, a JSON header, the data)."""
+    with open(path, "rb") as f:
+        size = struct.unpack("<Q", f.read(8))[0]
+        header = json.loads(f.read(size))
+        data = f.read()
+    header.pop("__metadata__", None)
+    out = {}
+    for name, entry in header.items():
+        if entry["dtype"] != "F32":
+            raise ValueError(f"{path}: tensor {name} is {entry['dtype']}, not F32")
+        begin, end = entry["data_offsets"]
+        out[name] = np.frombuffer(data[begin:end], dtype="<f4").reshape(entry["shape"]).copy()
+    return out
+
+
 def save_model(folder, scouts_layers, config, input_scale=1.0):
     """scouts_layers: per scout, its Linear layers as (weight [out, in], bias [out])
     pairs, ReLU between them, acting on coordinates times input_scale (folded into
