@@ -17,7 +17,7 @@ target_link_libraries(gs-train PRIVATE gs_learn gs_config gs_cli gs_plot gs_warn
 add_executable(gs-eval gs-eval/main.cpp)
 target_link_libraries(gs-eval PRIVATE gs_sim gs_config gs_cli gs_plot gs_warnings)
 
-add_executable(gs-sweep gs-sweep/main.cpp)
+add_executable(gs-sweep gs-sweep/main.cpp gs-sweep/slurm.cpp)
 target_link_libraries(gs-sweep PRIVATE gs_sim gs_config gs_cli gs_plot gs_warnings)
 
 add_executable(gs-floor gs-floor/main.cpp)

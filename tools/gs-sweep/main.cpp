@@ -3,6 +3,11 @@
 // OpenBLAS is not re-entrant, so training never shares a process), evaluates
 // each in-process in norm mode, ranks them, and evaluates the best three under
 // the CRC handling at the report's p values (Figures 6 and 10).
+//
+// Two backends train the grid: local (N gs-train children at once) and slurm (one
+// Slurm array job, a task per grid point: `gs-sweep --slurm-task` in the task picks
+// its point from SLURM_ARRAY_TASK_ID and runs the very command the local backend
+// would, train_command()). Both feed the same collection and ranking.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/stat.h>
@@ -30,6 +35,7 @@
 #include "gs/config/config.h"
 #include "gs/sim/evaluation.h"
 #include "plot/svg_plot.h"
+#include "slurm.h"
 
 extern char** environ;
 
@@ -40,13 +46,20 @@ using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage =
     "usage: gs-sweep --config BASE.yaml --out DIR [--quick] [--jobs N] [--episodes N] [--eval-episodes N]\n"
+    "                [--backend local|slurm] [--partition P] [--sbatch-args 'ARGS']\n"
     "  trains the report's grid for the base config's scenario (FindingTreat: 240 configs of\n"
     "  100,000 episodes; Spread: 120 of 150,000), N gs-train processes at once (default: the\n"
     "  cores), into DIR/<name>/; ranks them by norm mean steps (--eval-episodes, default 1000)\n"
     "  and evaluates the top 3 with CRC handling at p 0 .. 0.4. --quick: 4 configs (lr 1e-4, 1e-3;\n"
     "  tau 5e-3, 1e-2; the base's B) of 3,000 episodes, lambda = episodes / 5. --episodes: per\n"
     "  config. A finished config is skipped, an interrupted one resumed, so rerunning continues.\n"
-    "  Writes DIR/sweep.csv, DIR/sweep.json and DIR/top3.svg.\n";
+    "  Writes DIR/sweep.csv, DIR/sweep.json and DIR/top3.svg.\n"
+    "  --backend slurm: the configs to train go to Slurm as one array job (sbatch; a task per\n"
+    "  config, 1 CPU each, DIR on a file system the nodes share); --partition and --sbatch-args\n"
+    "  (more sbatch options, e.g. '--time=2:00:00 --mem=2G') go to sbatch, --jobs N becomes the\n"
+    "  array's %N limit. gs-sweep waits for the job, then evaluates and ranks in-process as the\n"
+    "  local backend does (the default). Slurm's own output: DIR/slurm/<job>_<task>.out.\n"
+    "  (--slurm-task POINTS: what each array task runs; not for use by hand.)\n";
 
 const std::vector<double> kPs = {0, 0.001, 0.01, 0.1, 0.2, 0.3, 0.4};
 constexpr int kTopEpisodes = 100;
@@ -120,38 +133,78 @@ void make_folder(const std::string& dir) {
 
 bool exists(const std::string& path) { return ::access(path.c_str(), F_OK) == 0; }
 
-// gs-train lies beside this executable.
-std::string sibling_gs_train() {
+// This executable, from /proc/self/exe.
+std::string self_path() {
   char self[4096];
   const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
   if (n <= 0) throw std::runtime_error(std::string("cannot read /proc/self/exe: ") + std::strerror(errno));
-  std::string path(self, static_cast<size_t>(n));
+  return std::string(self, static_cast<size_t>(n));
+}
+
+// gs-train lies beside this executable.
+std::string sibling_gs_train() {
+  std::string path = self_path();
   path = path.substr(0, path.find_last_of('/')) + "/gs-train";
   if (::access(path.c_str(), X_OK) != 0) throw std::runtime_error(path + ": gs-train not found beside gs-sweep");
   return path;
 }
 
-// Starts gs-train on the run's train.yaml, its output to train.log; resumes an interrupted run.
-pid_t start_training(const std::string& gs_train, const Run& run) {
+std::string absolute(const std::string& path) {
+  char* real = ::realpath(path.c_str(), nullptr);
+  if (!real) throw std::runtime_error(path + ": " + std::strerror(errno));
+  std::string result(real);
+  std::free(real);
+  return result;
+}
+
+// The grid point's folder and its train.yaml: what its training reads. Written by the
+// sweep before the training starts, on this machine, whichever backend runs it.
+void write_point(const Run& run) {
   make_folder(run.dir);
   write_file_atomic(run.dir + "/train.yaml", "# gs-sweep grid point " + run.name + ", from " + run.config.source +
                                                  "\n" + to_yaml(run.config));
-  const bool resume = exists(run.dir + "/checkpoint.safetensors");
-  std::vector<std::string> args = {gs_train, "--config", run.dir + "/train.yaml", "--out", run.dir};
-  if (resume) args.push_back("--resume");
+}
+
+// A grid point's training, whichever backend runs it: gs-train on the folder's
+// train.yaml into the folder, its output to train.log; an interrupted run (a
+// checkpoint left) resumes, its log appended to.
+struct TrainCommand {
+  std::vector<std::string> argv;
+  std::string log;
+  bool resume = false;
+};
+
+TrainCommand train_command(const std::string& gs_train, const std::string& dir) {
+  TrainCommand c;
+  c.resume = exists(dir + "/checkpoint.safetensors");
+  c.argv = {gs_train, "--config", dir + "/train.yaml", "--out", dir};
+  if (c.resume) c.argv.push_back("--resume");
+  c.log = dir + "/train.log";
+  return c;
+}
+
+// Starts a grid point's training (train_command) as a child process.
+pid_t spawn_training(const std::string& gs_train, const std::string& dir) {
+  TrainCommand c = train_command(gs_train, dir);
   std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
+  for (std::string& a : c.argv) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
-  const std::string log = run.dir + "/train.log";
-  posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | (resume ? O_APPEND : O_TRUNC), 0644);
+  posix_spawn_file_actions_addopen(&files, 1, c.log.c_str(), O_WRONLY | O_CREAT | (c.resume ? O_APPEND : O_TRUNC),
+                                   0644);
   posix_spawn_file_actions_adddup2(&files, 1, 2);
   pid_t pid = 0;
   const int error = posix_spawn(&pid, gs_train.c_str(), &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
   if (error != 0) throw std::runtime_error(gs_train + ": cannot start (" + std::strerror(error) + ")");
   return pid;
+}
+
+// The local backend's start of a grid point.
+pid_t start_training(const std::string& gs_train, const Run& run) {
+  write_point(run);
+  return spawn_training(gs_train, run.dir);
 }
 
 std::string log_tail(const std::string& path, size_t lines) {
@@ -282,37 +335,17 @@ void print_top(const std::vector<Run*>& top) {
   if (any_capped) std::printf("* some episodes hit the 5000-step cap\n");
 }
 
-int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, {"config", "out", "jobs", "episodes", "eval-episodes"}, {"quick", "help"});
-  if (args.flag("help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
-  const Config base = load_config(args.required("config"));
-  const std::string out = args.required("out");
-  const bool quick = args.flag("quick");
-  const int jobs = static_cast<int>(args.integer("jobs", std::max(1u, std::thread::hardware_concurrency()), 1, 256));
-  const int eval_episodes = static_cast<int>(args.integer("eval-episodes", 1000, 1, 100000000));
-  const long episodes =
-      args.integer("episodes", quick ? 3000 : report_grid(base.world.scenario).episodes, 1, 1000000000L);
-  Grid grid = quick ? quick_grid(base, episodes) : report_grid(base.world.scenario);
-  grid.episodes = episodes;
-  std::vector<Run> runs = make_runs(base, grid, out);
-  const std::string gs_train = sibling_gs_train();
-  if (::mkdir(out.c_str(), 0755) != 0 && errno != EEXIST)
-    throw cli::UsageError("--out " + out + ": cannot create folder (" + std::strerror(errno) + ")");
-
-  struct sigaction sa {};  // no SA_RESTART: a signal wakes waitpid()
-  sa.sa_handler = on_signal;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-
-  const auto start = Clock::now();
+// What both backends share: the grid's runs, and what happens when one is done.
+struct Sweep {
+  std::vector<Run>& runs;
+  std::string out;
+  int eval_episodes;
+  Clock::time_point start = Clock::now();
   size_t finished = 0, trained = 0, to_train = 0;
   bool any_failed = false;
+
   // A run gs-train is done with: evaluate it unless it failed, and report progress.
-  auto finish = [&](Run& r, const std::string& how) {
+  void finish(Run& r, const std::string& how) {
     try {
       if (!r.failed) r.norm = evaluate_run(r, EvalMode::Norm, {0.0}, eval_episodes, 1)[0];
     } catch (const std::exception& e) {
@@ -329,28 +362,28 @@ int run(int argc, char** argv) {
     std::printf("  | elapsed %s, ETA %s\n", duration(elapsed).c_str(),
                 trained || !to_train ? duration(eta).c_str() : "-");
     write_csv(out + "/sweep.csv", runs);  // after each, so a long sweep shows its results as it goes
-  };
+  }
 
-  // A run whose last scout file exists was trained by an earlier sweep: gs-train writes them at its end.
-  auto trained_before = [](const Run& r) { return exists(scout_model_path(r.dir, r.config.world.scouts - 1)); };
-  std::vector<size_t> pending;
-  for (size_t i = 0; i < runs.size(); ++i)
-    if (!trained_before(runs[i])) pending.push_back(i);
-  to_train = pending.size();
-  std::printf("gs-sweep: %zu configs of %ld episodes, %zu to train, %d at a time -> %s\n", runs.size(), grid.episodes,
-              to_train, jobs, out.c_str());
-  for (Run& r : runs)
-    if (trained_before(r)) {
-      r.train_seconds = recorded_train_seconds(r.dir);
-      finish(r, "(trained before)");
-    }
+  // A run whose training failed: recorded as failed, the end of its log shown.
+  void fail(Run& r, const std::string& how, const std::string& log) {
+    r.failed = true;
+    finish(r, "FAILED: " + how);
+    std::printf("  the end of %s:\n%s", log.c_str(), log_tail(log, 10).c_str());
+  }
+};
 
+// A run whose last scout file exists was trained: gs-train writes them at its end.
+bool trained_before(const Run& r) { return exists(scout_model_path(r.dir, r.config.world.scouts - 1)); }
+
+// The local backend: `jobs` gs-train children at once. False when interrupted (the
+// children are stopped, each checkpointed).
+bool train_local(Sweep& sweep, const std::vector<size_t>& pending, const std::string& gs_train, int jobs) {
   std::map<pid_t, std::pair<size_t, Clock::time_point>> running;  // child -> its run, when it started
   size_t next = 0;
   while (!g_stop && (next < pending.size() || !running.empty())) {
     while (!g_stop && running.size() < static_cast<size_t>(jobs) && next < pending.size()) {
       const size_t i = pending[next++];
-      running[start_training(gs_train, runs[i])] = {i, Clock::now()};
+      running[start_training(gs_train, sweep.runs[i])] = {i, Clock::now()};
     }
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, 0);
@@ -360,24 +393,269 @@ int run(int argc, char** argv) {
     }
     const auto [i, started] = running.at(pid);
     running.erase(pid);
-    Run& r = runs[i];
-    ++trained;
+    Run& r = sweep.runs[i];
+    ++sweep.trained;
     if (g_stop) break;  // it was interrupted with the rest, not failed
     r.train_seconds = std::chrono::duration<double>(Clock::now() - started).count();
-    r.failed = !WIFEXITED(status) || WEXITSTATUS(status) != 0;
-    if (!r.failed) {
-      finish(r, "trained in " + duration(r.train_seconds));
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+      sweep.finish(r, "trained in " + duration(r.train_seconds));
     } else {
-      finish(r, "FAILED: gs-train " + (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                                          : "signal " + std::to_string(WTERMSIG(status))));
-      std::printf("  the end of %s/train.log:\n%s", r.dir.c_str(), log_tail(r.dir + "/train.log", 10).c_str());
+      sweep.fail(r, "gs-train " + (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
+                                                     : "signal " + std::to_string(WTERMSIG(status))),
+                 r.dir + "/train.log");
     }
   }
-  if (g_stop) {  // gs-train checkpoints on SIGTERM; a rerun resumes each from there
-    for (const auto& child : running) ::kill(child.first, SIGTERM);
-    for (const auto& child : running) ::waitpid(child.first, nullptr, 0);
+  if (!g_stop) return true;
+  for (const auto& child : running) ::kill(child.first, SIGTERM);  // gs-train checkpoints on SIGTERM
+  for (const auto& child : running) ::waitpid(child.first, nullptr, 0);
+  return false;
+}
+
+struct SlurmOptions {
+  std::string partition;
+  std::vector<std::string> extra;  // --sbatch-args
+  int max_running = 0;             // --jobs, when given
+};
+
+void pause_briefly(double seconds) {  // a signal ends it early
+  timespec t{static_cast<time_t>(seconds), static_cast<long>((seconds - std::floor(seconds)) * 1e9)};
+  ::nanosleep(&t, nullptr);
+}
+
+// The slurm backend: the pending runs as one array job, task k trains pending[k]
+// (its folder is line k of DIR/slurm/points.txt). Waits for every task, polling
+// scontrol, and finishes each run as it ends, as the local backend does. False
+// when interrupted (the job cancelled: gs-train checkpoints on Slurm's SIGTERM).
+bool train_slurm(Sweep& sweep, const std::vector<size_t>& pending, const SlurmOptions& options) {
+  if (pending.empty()) return true;
+  const std::string out = absolute(sweep.out);
+  const std::string slurm_dir = out + "/slurm";
+  make_folder(slurm_dir);
+  std::string points;
+  for (size_t i : pending) {
+    const Run& r = sweep.runs[i];
+    write_point(r);
+    points += out + "/" + r.name + "\n";
+  }
+  const std::string points_file = slurm_dir + "/points.txt";
+  write_file_atomic(points_file, points);
+  const std::string script = slurm_dir + "/sweep.sbatch";
+  write_file_atomic(script, "#!/bin/sh\n# gs-sweep --backend slurm: array task k trains the grid point whose folder is "
+                            "line k (from 0) of points.txt\nexec " +
+                                slurm::shell_quote(self_path()) + " --slurm-task " + slurm::shell_quote(points_file) +
+                                "\n");
+  char cwd[4096];
+  if (!::getcwd(cwd, sizeof cwd)) throw std::runtime_error(std::string("getcwd: ") + std::strerror(errno));
+  slurm::ArraySubmit spec;
+  spec.script = script;
+  spec.tasks = static_cast<int>(pending.size());
+  spec.max_running = options.max_running;
+  spec.job_name = "gs-sweep";
+  spec.workdir = cwd;
+  spec.output = slurm_dir + "/%A_%a.out";
+  spec.partition = options.partition;
+  spec.extra = options.extra;
+  const std::string job = slurm::submit_array(spec);
+  const size_t n = pending.size();
+  std::printf("gs-sweep: Slurm array job %s: %zu tasks (0-%zu), one per config to train (%s)\n", job.c_str(), n,
+              n - 1, points_file.c_str());
+  auto slurm_log = [&](int k) { return slurm_dir + "/" + job + "_" + std::to_string(k) + ".out"; };
+
+  const auto submitted = Clock::now();
+  std::vector<bool> collected(n, false);
+  size_t done = 0;
+  std::string last_progress;
+  auto last_print = Clock::now();
+  std::optional<Clock::time_point> unreachable_since;
+  while (done < n && !g_stop) {
+    std::string error;
+    bool gone = false;
+    const std::optional<slurm::ArrayState> state = slurm::query_array(job, error, gone);
+    if (!state && gone) {  // Slurm forgot it: whatever did not end before is lost
+      for (size_t k = 0; k < n; ++k)
+        if (!collected[k]) {
+          Run& r = sweep.runs[pending[k]];
+          ++sweep.trained;
+          std::fprintf(stderr, "gs-sweep: grid point %s: Slurm no longer knows job %s (task %zu); log: %s/train.log\n",
+                       r.name.c_str(), job.c_str(), k, r.dir.c_str());
+          sweep.fail(r, "job " + job + " vanished from Slurm", r.dir + "/train.log");
+        }
+      break;
+    }
+    if (!state) {  // slurmctld unreachable, say: keep trying for a while
+      if (!unreachable_since) {
+        unreachable_since = Clock::now();
+        std::fprintf(stderr, "gs-sweep: %s (retrying)\n", error.c_str());
+      } else if (Clock::now() - *unreachable_since > std::chrono::minutes(2)) {
+        throw slurm::SlurmError("cannot query Slurm job " + job + " for 2 minutes: " + error +
+                                "; its tasks may still run (scancel " + job + ")");
+      }
+      pause_briefly(1.0);
+      continue;
+    }
+    unreachable_since.reset();
+    size_t running = 0;
+    for (const auto& [k, task] : state->tasks) {
+      if (k < 0 || static_cast<size_t>(k) >= n) continue;
+      if (!task.final()) {
+        running += task.state == "RUNNING" ? 1 : 0;
+        continue;
+      }
+      if (collected[static_cast<size_t>(k)]) continue;
+      collected[static_cast<size_t>(k)] = true;
+      ++done;
+      Run& r = sweep.runs[pending[static_cast<size_t>(k)]];
+      ++sweep.trained;
+      r.train_seconds = recorded_train_seconds(r.dir);
+      if (r.train_seconds <= 0) r.train_seconds = task.run_seconds;
+      const std::string where = "Slurm task " + job + "_" + std::to_string(k);
+      if (task.succeeded() && trained_before(r)) {
+        sweep.finish(r, "trained in " + duration(r.train_seconds) + " (" + where + ")");
+        continue;
+      }
+      const std::string why =
+          task.succeeded() ? where + " completed, but gs-train wrote no model"
+                           : where + " " + task.state + ", exit code " + task.exit_code +
+                                 (task.reason.empty() || task.reason == "None" ? "" : " (" + task.reason + ")");
+      const bool has_log = exists(r.dir + "/train.log");
+      std::fprintf(stderr, "gs-sweep: grid point %s failed: %s; its log: %s (Slurm's output: %s)\n", r.name.c_str(),
+                   why.c_str(), has_log ? (r.dir + "/train.log").c_str() : "none", slurm_log(k).c_str());
+      sweep.fail(r, why, has_log ? r.dir + "/train.log" : slurm_log(k));
+    }
+    const double elapsed = std::chrono::duration<double>(Clock::now() - submitted).count();
+    const size_t waiting = n - done - std::min(running, n - done);
+    const std::string progress = std::to_string(done) + "/" + std::to_string(n) + " done, " + std::to_string(running) +
+                                 " running, " + std::to_string(waiting) + " pending" +
+                                 (waiting && !state->pending_reason.empty() && state->pending_reason != "None"
+                                      ? " (" + state->pending_reason + ")"
+                                      : "");
+    if (progress != last_progress || Clock::now() - last_print > std::chrono::seconds(15)) {
+      const double eta = done ? elapsed / static_cast<double>(done) * static_cast<double>(n - done) : 0;
+      std::fprintf(stderr, "gs-sweep: Slurm job %s: %s | elapsed %s, ETA %s\n", job.c_str(), progress.c_str(),
+                   duration(elapsed).c_str(), done ? duration(eta).c_str() : "-");
+      last_progress = progress;
+      last_print = Clock::now();
+    }
+    if (done < n) pause_briefly(0.5);
+  }
+  if (!g_stop) return true;
+  std::fprintf(stderr, "gs-sweep: interrupted: cancelling Slurm job %s (gs-train checkpoints on its SIGTERM)\n",
+               job.c_str());
+  g_stop = 0;  // so that the waits below are not cut short
+  slurm::cancel(job);
+  for (const auto until = Clock::now() + std::chrono::seconds(90); Clock::now() < until;) {
+    std::string error;
+    bool gone = false;
+    const auto state = slurm::query_array(job, error, gone);
+    if (gone || (state && state->all_final)) break;
+    pause_briefly(0.5);
+  }
+  return false;
+}
+
+// What an array task runs (--slurm-task POINTS): the grid point on line
+// SLURM_ARRAY_TASK_ID of POINTS, trained by train_command() as the local backend
+// trains it. Its exit status is gs-train's.
+int slurm_task(const std::string& points_file) {
+  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+  if (!id) throw cli::UsageError("--slurm-task is what a Slurm array task runs: SLURM_ARRAY_TASK_ID is not set");
+  const long k = cli::parse_integer(id, "SLURM_ARRAY_TASK_ID", 0, 1000000);
+  std::ifstream in(points_file);
+  if (!in) throw std::runtime_error(points_file + ": cannot read it");
+  std::vector<std::string> dirs;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) dirs.push_back(line);
+  if (static_cast<size_t>(k) >= dirs.size())
+    throw std::runtime_error("task " + std::to_string(k) + ": " + points_file + " has " + std::to_string(dirs.size()) +
+                             " grid points");
+  const std::string& dir = dirs[static_cast<size_t>(k)];
+  const std::string gs_train = sibling_gs_train();
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  const TrainCommand c = train_command(gs_train, dir);
+  std::printf("gs-sweep: array task %ld on %s: %s%s, its output in %s\n", k, dir.c_str(), gs_train.c_str(),
+              c.resume ? " --resume" : "", c.log.c_str());
+  std::fflush(stdout);
+  const pid_t pid = spawn_training(gs_train, dir);
+  bool forwarded = false;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    if (g_stop && !forwarded) {  // Slurm signals the whole task, but it may signal the batch shell only
+      ::kill(pid, SIGTERM);
+      forwarded = true;
+    }
+  }
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  std::printf("gs-sweep: array task %ld: gs-train %s %d\n", k, WIFEXITED(status) ? "exit status" : "signal",
+              WIFEXITED(status) ? code : WTERMSIG(status));
+  return code;
+}
+
+int run(int argc, char** argv) {
+  const cli::Args args(argc, argv, 1,
+                       {"config", "out", "jobs", "episodes", "eval-episodes", "backend", "partition", "sbatch-args",
+                        "slurm-task"},
+                       {"quick", "help"});
+  if (args.flag("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
+  if (const auto points = args.value("slurm-task")) return slurm_task(*points);
+  const std::string backend = args.value_or("backend", "local");
+  if (backend != "local" && backend != "slurm")
+    throw cli::UsageError("--backend " + backend + ": expected local or slurm");
+  SlurmOptions slurm_options;
+  if (backend != "slurm" && (args.value("partition") || args.value("sbatch-args")))
+    throw cli::UsageError("--partition and --sbatch-args go with --backend slurm");
+  slurm_options.partition = args.value_or("partition", "");
+  try {
+    slurm_options.extra = slurm::split_words(args.value_or("sbatch-args", ""));
+  } catch (const slurm::SlurmError& e) {
+    throw cli::UsageError(e.what());
+  }
+  const Config base = load_config(args.required("config"));
+  const std::string out = args.required("out");
+  const bool quick = args.flag("quick");
+  const int jobs = static_cast<int>(args.integer("jobs", std::max(1u, std::thread::hardware_concurrency()), 1, 256));
+  if (args.value("jobs")) slurm_options.max_running = jobs;
+  const int eval_episodes = static_cast<int>(args.integer("eval-episodes", 1000, 1, 100000000));
+  const long episodes =
+      args.integer("episodes", quick ? 3000 : report_grid(base.world.scenario).episodes, 1, 1000000000L);
+  Grid grid = quick ? quick_grid(base, episodes) : report_grid(base.world.scenario);
+  grid.episodes = episodes;
+  std::vector<Run> runs = make_runs(base, grid, out);
+  const std::string gs_train = sibling_gs_train();
+  if (::mkdir(out.c_str(), 0755) != 0 && errno != EEXIST)
+    throw cli::UsageError("--out " + out + ": cannot create folder (" + std::strerror(errno) + ")");
+
+  struct sigaction sa {};  // no SA_RESTART: a signal wakes waitpid()
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  Sweep sweep{runs, out, eval_episodes};
+  std::vector<size_t> pending;
+  for (size_t i = 0; i < runs.size(); ++i)
+    if (!trained_before(runs[i])) pending.push_back(i);
+  sweep.to_train = pending.size();
+  const std::string how = backend == "slurm" ? "on Slurm (one array job)" : std::to_string(jobs) + " at a time";
+  std::printf("gs-sweep: %zu configs of %ld episodes, %zu to train, %s -> %s\n", runs.size(), grid.episodes,
+              sweep.to_train, how.c_str(), out.c_str());
+  for (Run& r : runs)
+    if (trained_before(r)) {
+      r.train_seconds = recorded_train_seconds(r.dir);
+      sweep.finish(r, "(trained before)");
+    }
+
+  const bool complete = backend == "slurm" ? train_slurm(sweep, pending, slurm_options)
+                                            : train_local(sweep, pending, gs_train, jobs);
+  if (!complete) {
     std::printf("gs-sweep: interrupted; %zu of %zu configs done, the rest checkpointed. Rerun the same command to "
-                "resume.\n", finished, runs.size());
+                "resume.\n", sweep.finished, runs.size());
     return 130;
   }
 
@@ -388,7 +666,7 @@ int run(int argc, char** argv) {
     return std::tie(a->norm.mean_steps, a->norm.capped) < std::tie(b->norm.mean_steps, b->norm.capped);
   });
   ranked.resize(std::min<size_t>(ranked.size(), 3));
-  for (Run* r : ranked)  // training is over, so the cores are free for the evaluation
+  for (Run* r : ranked)  // training is over, so the cores are free for the evaluation (in-process, either backend)
     r->crc = evaluate_run(*r, EvalMode::Crc, kPs, kTopEpisodes, jobs);
   write_csv(out + "/sweep.csv", runs);
   write_json(out + "/sweep.json", base, eval_episodes, runs, ranked);
@@ -396,11 +674,11 @@ int run(int argc, char** argv) {
     write_top_plot(out + "/top3.svg", ranked);
     print_top(ranked);
   }
-  const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  const double elapsed = std::chrono::duration<double>(Clock::now() - sweep.start).count();
   std::printf("gs-sweep: %zu configs in %s; wrote %s/sweep.csv, sweep.json%s\n", runs.size(), duration(elapsed).c_str(),
               out.c_str(), ranked.empty() ? "" : ", top3.svg");
-  if (any_failed) std::printf("gs-sweep: some configs failed (status \"failed\" in sweep.csv)\n");
-  return any_failed ? 1 : 0;
+  if (sweep.any_failed) std::printf("gs-sweep: some configs failed (status \"failed\" in sweep.csv)\n");
+  return sweep.any_failed ? 1 : 0;
 }
 
 }  // namespace
