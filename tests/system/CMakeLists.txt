@@ -206,3 +206,10 @@ set_tests_properties(System.SweepTrainsRanksAndResumes PROPERTIES LABELS integra
 # results.json, gsctl stats with the README's flags alone, a bad config in one line.
 add_test(NAME System.ConventionsANewcomerExpects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conventions_test.py ${gs_bin} 110)
 set_tests_properties(System.ConventionsANewcomerExpects PROPERTIES LABELS integration TIMEOUT 240)
+
+# gs-sweep --backend slurm on a one-node Slurm started inside the test (munged,
+# slurmctld, slurmd in a temporary folder): the --quick grid as an array job ranks as
+# the local backend does; a failing grid point and a refused job are named (issue 14,
+# item 4). Skipped (77, with the reason) where Slurm cannot start.
+add_test(NAME System.SlurmSweepRanksAsLocal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.py ${gs_bin})
+set_tests_properties(System.SlurmSweepRanksAsLocal PROPERTIES LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)
