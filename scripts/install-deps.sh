@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libfec-dev
   libgtest-dev libgmock-dev
   clang libclang-rt-14-dev
-  iproute2 openssl
+  iproute2 openssl slurm-wlm munge
   python3 python3-dev pybind11-dev python3-yaml python3-torch python3-numpy
 )
 
