@@ -52,6 +52,13 @@ set_tests_properties(System.ShortSpreadEvaluation PROPERTIES LABELS integration 
 add_test(NAME System.NoiseChangesAtRuntime
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/noise_at_runtime_test.py ${gs_bin} 75 cyclonedds)
 set_tests_properties(System.NoiseChangesAtRuntime PROPERTIES LABELS integration TIMEOUT 120)
+# ... on Fast DDS, and on mixed vendors with gsctl on Fast DDS (issue 15, item 6).
+add_test(NAME System.NoiseChangesAtRuntime.fastdds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/noise_at_runtime_test.py ${gs_bin} 115 fastdds)
+add_test(NAME System.NoiseChangesAtRuntime.mixed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/noise_at_runtime_test.py ${gs_bin} 116 mixed fastdds)
+set_tests_properties(System.NoiseChangesAtRuntime.fastdds System.NoiseChangesAtRuntime.mixed
+                     PROPERTIES LABELS integration TIMEOUT 150)
 
 # A process killed mid-run: launch/run stops the rest, shows its log, exits non-zero.
 add_test(NAME System.ProcessDeathStopsTheRun
@@ -206,6 +213,14 @@ set_tests_properties(System.SweepTrainsRanksAndResumes PROPERTIES LABELS integra
 # results.json, gsctl stats with the README's flags alone, a bad config in one line.
 add_test(NAME System.ConventionsANewcomerExpects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conventions_test.py ${gs_bin} 110)
 set_tests_properties(System.ConventionsANewcomerExpects PROPERTIES LABELS integration TIMEOUT 240)
+
+# docs/PROCESSES.md is every program's --help, as the programs say it now.
+add_test(NAME System.ProcessesDocIsCurrent COMMAND ${PROJECT_SOURCE_DIR}/scripts/processes-doc ${gs_bin} --check)
+set_tests_properties(System.ProcessesDocIsCurrent PROPERTIES LABELS unit TIMEOUT 60)
+
+# The README's Python snippets run as written; every plot is shown in a doc.
+add_test(NAME System.ReadmeSnippetsRun COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py ${PROJECT_BINARY_DIR})
+set_tests_properties(System.ReadmeSnippetsRun PROPERTIES LABELS unit TIMEOUT 120)
 
 # gs-sweep --backend slurm on a one-node Slurm started inside the test (munged,
 # slurmctld, slurmd in a temporary folder): the --quick grid as an array job ranks as

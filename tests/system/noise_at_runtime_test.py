@@ -8,7 +8,8 @@ of the bits and most frames failing at 0.3, about 0.2 in Gilbert-Elliott bursts 
 in erasures, and
 no new flips once back at 0.
 
-usage: noise_at_runtime_test.py BIN_DIR DOMAIN VENDOR
+usage: noise_at_runtime_test.py BIN_DIR DOMAIN VENDOR [GSCTL_VENDOR]
+  VENDOR: the run's layout (fastdds, cyclonedds or mixed); GSCTL_VENDOR: gsctl's (default VENDOR)
 """
 import os
 import re
@@ -19,7 +20,8 @@ import tempfile
 import time
 
 from harness import ROOT, read_pids  # noqa: E402
-bin_dir, domain, vendor = sys.argv[1], sys.argv[2], sys.argv[3]
+bin_dir, domain, layout = sys.argv[1], sys.argv[2], sys.argv[3]
+vendor = sys.argv[4] if len(sys.argv) > 4 else layout  # gsctl's
 gsctl = os.path.join(bin_dir, "gsctl")
 env = dict(os.environ)
 env["CYCLONEDDS_URI"] = "file://" + os.path.join(ROOT, "launch", "dds", "cyclone_lo.xml")
@@ -58,7 +60,7 @@ def noise(p, *model):
 
 run_dir = tempfile.mkdtemp(prefix="gs-noise-")
 system = subprocess.Popen([os.path.join(ROOT, "launch", "run"), "--episodes", "100000", "--p", "0", "--mode", "crc",
-                           "--dds", vendor, "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir,
+                           "--dds", layout, "--domain", domain, "--run-dir", run_dir, "--bin-dir", bin_dir,
                            "--restart", "--restart-delay", "1"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                           text=True)
 proxy_pid = read_pids(system, ["channel_proxy"])["channel_proxy"]

@@ -31,10 +31,10 @@ const char* const kNoiseUsage =
 const char* const kStatsUsage =
     "usage: gsctl stats [options]\n"
     "  Each scout's frames, bits, flipped bits, bit error rate, voted frames, check failures and\n"
-    "  V, as the proxy and the scouts publish them. Waits for the run's first report (discovery\n"
-    "  takes a few seconds on Fast DDS), then listens a while longer for the others.\n"
+    "  V, as the proxy and the scouts publish them. Waits until the proxy and every scout have\n"
+    "  reported (discovery takes a few seconds on Fast DDS), then listens a while longer.\n"
     "  Exit status: 0; 1 when nothing is heard; 2 on bad input.\n"
-    "  --timeout-ms MS  how long to wait for the first report (default 10000)\n"
+    "  --timeout-ms MS  how long to wait for every report (default 10000; then it shows what came)\n"
     "  --listen-ms MS   how long to listen after it (default 1500)\n"
     "  --domain D       the run's DDS domain (default 0)\n"
     "  --dds V          fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
@@ -153,12 +153,21 @@ int stats_command(int argc, char** argv, int first) {
     std::lock_guard<std::mutex> lock(mutex);
     scouts[s.scout] = s;
   });
-  const bool heard = poll(
+  // Discovery reaches each publisher at its own time (seconds apart on Fast DDS): wait
+  // until every scout the proxy reports has reported too, and the other way round.
+  poll(
       [&] {
         std::lock_guard<std::mutex> lock(mutex);
-        return !channel.empty() || !scouts.empty();
+        if (channel.size() != scouts.size() || channel.empty()) return false;
+        for (const auto& [id, unused] : channel)
+          if (!scouts.count(id)) return false;
+        return true;
       },
       timeout);
+  const bool heard = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return !channel.empty() || !scouts.empty();
+  }();
   if (!heard) {
     std::fprintf(stderr, "gsctl stats: nothing heard on domain %d (%s) in %lld ms\n", target.domain,
                  target.vendor.c_str(), static_cast<long long>(timeout.count()));
