@@ -28,6 +28,7 @@ import time
 from harness import ROOT
 
 SKIP = 77
+keep = False  # the temporary folder, after a failure: its logs and sweeps
 bin_dir = sys.argv[1]
 gs_sweep = os.path.join(bin_dir, "gs-sweep")
 base = os.path.join(ROOT, "models", "finding_treat", "config.yaml")
@@ -206,7 +207,6 @@ def ranking(out):
     return [strip(c) for c in order], [strip(c) for c in s["top3"]]
 
 
-passed = False
 try:
     start_slurm()
     print(f"one-node Slurm idle after {time.monotonic() - t_start:.1f} s", flush=True)
@@ -251,10 +251,12 @@ try:
     print("gs-sweep --backend slurm: " + ", ".join(f"{c['name']} {c['norm_mean_steps']:.2f}" for c in on_slurm[0]))
     print(f"gs-sweep --backend slurm ranks as --backend local; a failed point and a refused job each named in one "
           f"line; in {time.monotonic() - t_start:.0f} s")
-    passed = True
+except BaseException as e:
+    keep = not (isinstance(e, SystemExit) and e.code == SKIP)
+    raise
 finally:
     stop_all()
-    if passed:
-        shutil.rmtree(T, ignore_errors=True)
-    else:
+    if keep:
         print(f"(the test's Slurm, logs and sweeps are kept in {T})")
+    else:
+        shutil.rmtree(T, ignore_errors=True)
