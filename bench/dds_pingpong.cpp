@@ -20,6 +20,15 @@ namespace {
 using namespace gs;
 using Clock = std::chrono::steady_clock;
 
+constexpr const char* kUsage =
+    "usage: dds_pingpong --role ping|pong [--dds V] [--domain D] [--count N]\n"
+    "  Round trips over the transport seam: pong echoes, ping measures (median and p99, as JSON).\n"
+    "  --role R     ping or pong (required)\n"
+    "  --dds V      fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n"
+    "  --domain D   the DDS domain (default 0)\n"
+    "  --count N    round trips (default 20000)\n"
+    "  --help, --version\n";
+
 int run(int argc, char** argv) {
   const cli::Args args(argc, argv, 1, {"role", "dds", "domain", "count"}, {});
   const std::string role = args.required("role");
@@ -79,4 +88,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return gs::cli::main_guard("dds_pingpong", argc, argv, run); }
+int main(int argc, char** argv) { return gs::cli::main_guard({"dds_pingpong", kUsage}, argc, argv, run); }

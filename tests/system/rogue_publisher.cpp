@@ -15,6 +15,16 @@ namespace {
 
 using namespace gs;
 
+constexpr const char* kUsage =
+    "usage: rogue_publisher [--dds V] [--domain D] [--seconds S] [--scouts M] [--forge-shutdown]\n"
+    "  Floods every topic of a run with malformed samples (a test's outsider).\n"
+    "  --dds V            fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n"
+    "  --domain D         the run's DDS domain (default 0)\n"
+    "  --seconds S        how long to flood (default 3)\n"
+    "  --scouts M         the run's scouts, for their per-scout topics (default 2)\n"
+    "  --forge-shutdown   instead, write one SHUTDOWN on gs/episode/control\n"
+    "  --help, --version\n";
+
 int run(int argc, char** argv) {
   const cli::Args args(argc, argv, 1, {"dds", "domain", "seconds", "scouts"}, {"forge-shutdown"});
   auto dds = transport::open_participant(transport::choose_vendor(args.value("dds")),
@@ -92,4 +102,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return gs::cli::main_guard("rogue_publisher", argc, argv, run); }
+int main(int argc, char** argv) { return gs::cli::main_guard({"rogue_publisher", kUsage}, argc, argv, run); }

@@ -31,11 +31,6 @@ int main_guard(const Program& program, int argc, char** argv, int (*run)(int arg
     std::fputs(program.usage, stdout);
     return 0;
   }
-  return main_guard(program.name, argc, argv, run);
-}
-
-int main_guard(const char* name, int argc, char** argv, int (*run)(int argc, char** argv)) {
-  const Program program{name, ""};
   if (asks(argc, argv, "--version")) {
     std::printf("%s\n", version_line(program.name));
     return 0;

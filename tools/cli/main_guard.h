@@ -11,8 +11,6 @@ struct Program {
 };
 
 int main_guard(const Program& program, int argc, char** argv, int (*run)(int argc, char** argv));
-// A program that answers --help itself (gs-sweep, until it moves to the form above).
-int main_guard(const char* program, int argc, char** argv, int (*run)(int argc, char** argv));
 
 // "gs-eval (guidescout) 0.1.0", what --version prints.
 const char* version_line(const char* program);

@@ -45,21 +45,29 @@ using namespace gs;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage =
-    "usage: gs-sweep --config BASE.yaml --out DIR [--quick] [--jobs N] [--episodes N] [--eval-episodes N]\n"
-    "                [--backend local|slurm] [--partition P] [--sbatch-args 'ARGS']\n"
-    "  trains the report's grid for the base config's scenario (FindingTreat: 240 configs of\n"
-    "  100,000 episodes; Spread: 120 of 150,000), N gs-train processes at once (default: the\n"
-    "  cores), into DIR/<name>/; ranks them by norm mean steps (--eval-episodes, default 1000)\n"
-    "  and evaluates the top 3 with CRC handling at p 0 .. 0.4. --quick: 4 configs (lr 1e-4, 1e-3;\n"
-    "  tau 5e-3, 1e-2; the base's B) of 3,000 episodes, lambda = episodes / 5. --episodes: per\n"
-    "  config. A finished config is skipped, an interrupted one resumed, so rerunning continues.\n"
+    "usage: gs-sweep --config BASE.yaml --out DIR [options]\n"
+    "  The report's hyper-parameter study: trains its grid for the base config's scenario\n"
+    "  (FindingTreat: 240 configs of 100,000 episodes; Spread: 120 of 150,000) into DIR/<name>/,\n"
+    "  ranks them by norm mean steps and evaluates the top 3 with CRC handling at p 0 .. 0.4.\n"
+    "  A finished config is skipped, an interrupted one resumed, so rerunning continues.\n"
     "  Writes DIR/sweep.csv, DIR/sweep.json and DIR/top3.svg.\n"
-    "  --backend slurm: the configs to train go to Slurm as one array job (sbatch; a task per\n"
-    "  config, 1 CPU each, DIR on a file system the nodes share); --partition and --sbatch-args\n"
-    "  (more sbatch options, e.g. '--time=2:00:00 --mem=2G') go to sbatch, --jobs N becomes the\n"
-    "  array's %N limit. gs-sweep waits for the job, then evaluates and ranks in-process as the\n"
-    "  local backend does (the default). Slurm's own output: DIR/slurm/<job>_<task>.out.\n"
-    "  (--slurm-task POINTS: what each array task runs; not for use by hand.)\n";
+    "  Exit status: 0 when every config ranked; 1 when one failed (named, with its log); 2 on bad input.\n"
+    "options:\n"
+    "  --config FILE        the base config (required)\n"
+    "  --out DIR            where the configs train (required)\n"
+    "  --quick              4 configs (lr 1e-4, 1e-3; tau 5e-3, 1e-2; the base's B) of 3,000 episodes,\n"
+    "                       lambda = episodes / 5 (default: the report's whole grid)\n"
+    "  --episodes N         training episodes per config (default the grid's)\n"
+    "  --eval-episodes N    norm episodes each config is ranked on (default 1000)\n"
+    "  --jobs N             gs-train processes at once (default: the cores; slurm: the array's %N limit)\n"
+    "  --backend B          local (processes here) or slurm: the configs to train as one Slurm array job\n"
+    "                       (a task per config, 1 CPU each, DIR on a file system the nodes share),\n"
+    "                       waited for, then evaluated and ranked here as local does (default local)\n"
+    "  --partition P        slurm: the partition (default Slurm's)\n"
+    "  --sbatch-args ARGS   slurm: more sbatch options, e.g. '--time=2:00:00 --mem=2G' (default none)\n"
+    "  --slurm-task POINTS  what each array task runs; not for use by hand\n"
+    "  --help, --version\n"
+    "  Slurm's own output: DIR/slurm/<job>_<task>.out.\n";
 
 const std::vector<double> kPs = {0, 0.001, 0.01, 0.1, 0.2, 0.3, 0.4};
 constexpr int kTopEpisodes = 100;
@@ -598,11 +606,7 @@ int run(int argc, char** argv) {
   const cli::Args args(argc, argv, 1,
                        {"config", "out", "jobs", "episodes", "eval-episodes", "backend", "partition", "sbatch-args",
                         "slurm-task"},
-                       {"quick", "help"});
-  if (args.flag("help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
+                       {"quick"});
   if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
   if (const auto points = args.value("slurm-task")) return slurm_task(*points);
   const std::string backend = args.value_or("backend", "local");
@@ -685,5 +689,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  return gs::cli::main_guard("gs-sweep", argc, argv, run);
+  return gs::cli::main_guard({"gs-sweep", kUsage}, argc, argv, run);
 }
