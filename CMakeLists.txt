@@ -32,6 +32,7 @@ find_package(CycloneDDS REQUIRED)
 find_package(Torch REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 # Debian's python3 (with python3-torch and numpy): a machine may put another first on PATH.
@@ -63,6 +64,7 @@ add_subdirectory(learn)
 add_subdirectory(transport)
 add_subdirectory(node)
 add_subdirectory(tools)
+add_subdirectory(record)
 add_subdirectory(python)
 add_subdirectory(bench)
 add_subdirectory(tests)
@@ -78,5 +80,5 @@ configure_package_config_file(cmake/guidescoutConfig.cmake.in ${PROJECT_BINARY_D
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/guidescoutConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/guidescoutConfig.cmake ${PROJECT_BINARY_DIR}/guidescoutConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guidescout COMPONENT development)
-install(TARGETS gs-env-server gs-guide gs-scout gs-channel-proxy gs-eval gs-train gs-sweep gs-floor gsctl
+install(TARGETS gs-env-server gs-guide gs-scout gs-channel-proxy gs-eval gs-train gs-sweep gs-floor gsctl gs-record gs-replay
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -8,7 +8,7 @@ packages=(
   libfastrtps-dev fastddsgen fastdds-tools
   cyclonedds-dev cyclonedds-tools
   libtorch-dev libopenblas0-serial
-  libeigen3-dev libyaml-cpp-dev libfec-dev
+  libeigen3-dev libyaml-cpp-dev libfec-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev
   clang libclang-rt-14-dev
   iproute2 openssl slurm-wlm munge

@@ -1,6 +1,6 @@
 # Unit tests, labelled `unit`: one GoogleTest executable per *_test.cpp; those
 # under unit/ link the core only, learn/ also the LibTorch learner, node/ the
-# processes' shared code.
+# processes' shared code, record/ the MCAP library.
 include(GoogleTest)
 function(gs_unit_tests folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
@@ -17,6 +17,7 @@ endfunction()
 gs_unit_tests(unit)
 gs_unit_tests(learn gs_learn)
 gs_unit_tests(node gs_node)
+gs_unit_tests(record gs_record nlohmann_json::nlohmann_json)
 # The env server's journal is its own, not node's: its test compiles it in.
 target_sources(journal_test PRIVATE ${PROJECT_SOURCE_DIR}/env_server/journal.cpp)
 target_include_directories(journal_test PRIVATE ${PROJECT_SOURCE_DIR}/env_server)

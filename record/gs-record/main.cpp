@@ -1,0 +1,192 @@
+// gs-record: every topic of a running system into one MCAP file (JSON messages
+// with a JSON Schema per wire type), for Foxglove, any MCAP reader, and gs-replay.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "cli/cli.h"
+#include "cli/main_guard.h"
+#include "gs/base/atomic_file.h"
+#include "gs/config/config.h"
+#include "gs/record/mcap.h"
+#include "gs/record/run_topics.h"
+#include "gs/record/wire_json.h"
+#include "gs/record/wire_type.h"
+#include "gs/sim/evaluation.h"
+#include "gs/transport/topics.h"
+#include "node.h"
+
+namespace gs {
+namespace {
+
+const char* const kUsage =
+    "usage: gs-record --out FILE.mcap --config FILE [options]\n"
+    "  Records every topic of a run into one MCAP file: a JSON Schema per wire type (encoding\n"
+    "  jsonschema), a channel per topic, each sample JSON-encoded (messageEncoding json) with\n"
+    "  log time = publish time = its receive time (ns since the epoch; no sample carries a time\n"
+    "  of its own). Written to FILE.mcap.tmp and renamed to FILE.mcap when it stops: on the env\n"
+    "  server's SHUTDOWN (after --linger-ms), on SIGINT or SIGTERM. launch/run --record starts it.\n"
+    "  Topics: reads gs/world/state, gs/link/tx, gs/link/rx/<i>, gs/link/feedback/<i>,\n"
+    "  gs/scout/action, gs/link/copy_adjust, gs/episode/control, gs/channel/control,\n"
+    "  gs/channel/stats, gs/scout/stats (i = 1..scouts of the config); writes nothing.\n"
+    "  Exit status: 0 the file is written; 1 an error (the file cannot be written); 2 bad input.\n"
+    "  --out FILE        the MCAP file to write (required)\n"
+    "  --config FILE     the run's config: its scout count (required)\n"
+    "  --mode M          the run's mode: belief scouts also write gs/link/feedback/<i> (default crc)\n"
+    "  --ready-file F    written once every writer of the guide, the proxy and the scouts is\n"
+    "                    matched (launch/run starts the env server then; default none)\n"
+    "  --linger-ms MS    how long to go on recording after SHUTDOWN (default 300)\n"
+    "  --progress-s S    a progress line every S seconds (default 10)\n"
+    "  --domain D        the run's DDS domain (default 0)\n"
+    "  --dds V           fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
+
+using Clock = std::chrono::steady_clock;
+
+uint64_t now_ns() {
+  return static_cast<uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+// The file being written: samples from any DDS thread, one at a time.
+class Recording {
+ public:
+  Recording(const std::string& path) : path_(path), tmp_(path + ".tmp"), out_(tmp_, std::ios::binary | std::ios::trunc) {
+    if (!out_) throw std::runtime_error(tmp_ + ": cannot create");
+    writer_.emplace(out_, record::Header{"guidescout", cli::version_line("gs-record")});
+  }
+  uint16_t channel(const record::RunTopic& t) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& schema = schemas_[static_cast<int>(t.type)];
+    if (!schema) schema = writer_->add_schema(record::schema_name(t.type), "jsonschema", record::json_schema(t.type));
+    // The QoS travels with the channel: gs-replay writes with the same.
+    return writer_->add_channel(schema, t.name, "json",
+                                {{"reliable", t.qos.reliable ? "true" : "false"},
+                                 {"transient_local", t.qos.transient_local ? "true" : "false"},
+                                 {"depth", std::to_string(t.qos.depth)}});
+  }
+  void add(uint16_t channel, const std::string& json) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (closed_) return;
+    // Log times never go back, even if the wall clock does: readers expect them ordered.
+    last_ = std::max(last_, now_ns());
+    writer_->write(channel, last_, last_, json);
+  }
+  uint64_t messages() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return writer_->statistics().message_count;
+  }
+  // The summary and footer, then the rename: a reader never sees half a file.
+  void finish() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closed_ = true;
+    writer_->close();
+    out_.close();
+    if (!out_) throw std::runtime_error(tmp_ + ": cannot write");
+    if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw std::runtime_error(tmp_ + ": cannot rename to " + path_);
+  }
+
+ private:
+  std::string path_, tmp_;
+  std::ofstream out_;
+  std::mutex mutex_;
+  std::optional<record::McapWriter> writer_;
+  std::map<int, uint16_t> schemas_;
+  uint64_t last_ = 0;
+  bool closed_ = false;
+};
+
+struct Stop {
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool signalled = false;
+  std::optional<Clock::time_point> shutdown_at;  // when the env server's SHUTDOWN came
+};
+
+int run(int argc, char** argv) {
+  const cli::Args args(argc, argv, 1, {"out", "config", "mode", "ready-file", "linger-ms", "progress-s", "domain", "dds"}, {});
+  const std::string out = args.required("out");
+  const Config config = load_config(args.required("config"));
+  EvalMode mode = EvalMode::Crc;
+  if (!parse_mode(args.value_or("mode", "crc"), mode)) throw cli::UsageError("--mode: '" + args.value_or("mode", "") + "' is not a mode");
+  const auto linger = std::chrono::milliseconds(args.integer("linger-ms", 300, 0, 600000));
+  const auto progress_every = std::chrono::seconds(args.integer("progress-s", 10, 1, 86400));
+  const int domain = static_cast<int>(args.integer("domain", 0, 0, 232));
+  std::string vendor;
+  try {
+    vendor = transport::choose_vendor(args.value("dds"));
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(e.what());
+  }
+  node::init_log("gs-record");
+  Stop stop;
+  node::handle_termination([&] {
+    std::lock_guard<std::mutex> lock(stop.mutex);
+    stop.signalled = true;
+    stop.cv.notify_all();
+  });
+
+  Recording recording(out);
+  const auto topics = record::run_topics(config.world.scouts, mode_locks(mode));
+  auto dds = transport::open_participant(vendor, domain);
+  node::log("vendor %s, domain %d, %zu topics, %d scouts, into %s", dds->vendor(), domain, topics.size(),
+            config.world.scouts, out.c_str());
+  std::vector<std::unique_ptr<transport::Subscription>> subs;
+  for (const auto& t : topics) {
+    const uint16_t channel = recording.channel(t);
+    subs.push_back(record::with_wire_type(t.type, [&](auto* type) {
+      using T = std::remove_pointer_t<decltype(type)>;
+      return dds->subscribe<T>(t.name, t.qos, [&recording, &stop, channel](const T& sample) {
+        recording.add(channel, record::to_json(sample));  // encoded here: DDS threads encode in parallel
+        if constexpr (std::is_same_v<T, wire::EpisodeControl>) {
+          if (sample.kind == static_cast<uint8_t>(wire::ControlKind::Shutdown) && sample.sender == node::kRoleEnvServer) {
+            std::lock_guard<std::mutex> lock(stop.mutex);
+            if (!stop.shutdown_at) stop.shutdown_at = Clock::now();
+            stop.cv.notify_all();
+          }
+        }
+      });
+    }));
+  }
+
+  // Whether every writer the run puts on each topic is matched (with the env server's or not).
+  auto matched_all = [&](bool env_server) {
+    for (size_t i = 0; i < topics.size(); ++i)
+      if (subs[i]->matched() < topics[i].writers + (env_server ? topics[i].env_server_writers : 0)) return false;
+    return true;
+  };
+  const auto ready_file = args.value("ready-file");
+  bool ready = false, env_server = false;
+  auto last_progress = Clock::now();
+  std::unique_lock<std::mutex> lock(stop.mutex);
+  while (!stop.signalled && !(stop.shutdown_at && Clock::now() >= *stop.shutdown_at + linger)) {
+    stop.cv.wait_for(lock, std::chrono::milliseconds(10));
+    if (!ready && matched_all(false)) {
+      ready = true;
+      node::log("matched every writer of the guide, the proxy and the scouts");
+      if (ready_file) write_file_atomic(*ready_file, "matched\n");
+    }
+    if (ready && !env_server && matched_all(true)) {
+      env_server = true;
+      node::log("matched the env server's writers too: recording the whole run");
+    }
+    if (Clock::now() - last_progress >= progress_every) {
+      last_progress = Clock::now();
+      node::log("%llu messages so far", static_cast<unsigned long long>(recording.messages()));
+    }
+  }
+  lock.unlock();
+  subs.clear();  // no callback runs past this point
+  recording.finish();
+  node::log("wrote %s: %llu messages on %zu channels", out.c_str(), static_cast<unsigned long long>(recording.messages()),
+            topics.size());
+  return 0;
+}
+
+}  // namespace
+}  // namespace gs
+
+int main(int argc, char** argv) { return gs::cli::main_guard({"gs-record", gs::kUsage}, argc, argv, gs::run); }

@@ -1,0 +1,222 @@
+#include "gs/record/wire_json.h"
+
+#include <limits>
+#include <stdexcept>
+#include <type_traits>
+
+#include <nlohmann/json.hpp>
+
+#include "gs/record/wire_type.h"
+
+namespace gs::record {
+
+using nlohmann::json;
+
+namespace {
+
+// Each wire type's fields once, by name: the encoder, the decoder and the schema
+// below all walk this list, so the three cannot disagree. `S` is const or not.
+template <class S, class V> void fields(S& s, V&& v, wire::LinkFrame*) {
+  v("episode", s.episode), v("step", s.step), v("sender", s.sender), v("receiver", s.receiver);
+  v("copies", s.copies), v("bit_length", s.bit_length), v("bits", s.bits), v("erased", s.erased);
+}
+template <class S, class V> void fields(S& s, V&& v, wire::WorldState*) {
+  v("episode", s.episode), v("step", s.step), v("reward", s.reward), v("items_in_play", s.items_in_play);
+  v("fields", s.fields);
+}
+template <class S, class V> void fields(S& s, V&& v, wire::ScoutAction*) {
+  v("episode", s.episode), v("step", s.step), v("scout", s.scout), v("action", s.action);
+}
+template <class S, class V> void fields(S& s, V&& v, wire::CopyAdjust*) {
+  v("episode", s.episode), v("step", s.step), v("scout", s.scout), v("check_passed", s.check_passed);
+  v("copies", s.copies), v("locked", s.locked);
+}
+template <class S, class V> void fields(S& s, V&& v, wire::EpisodeControl*) {
+  v("kind", s.kind), v("sender", s.sender), v("episode", s.episode), v("seed", s.seed), v("steps", s.steps);
+  v("capped", s.capped), v("team_return", s.team_return), v("missed_actions", s.missed_actions);
+}
+template <class S, class V> void fields(S& s, V&& v, wire::ChannelControl*) {
+  v("sequence", s.sequence), v("model", s.model), v("p", s.p), v("burst", s.burst), v("depth", s.depth);
+  v("period", s.period), v("seed", s.seed);
+}
+template <class S, class V> void fields(S& s, V&& v, wire::ChannelStats*) {
+  v("scout", s.scout), v("frames", s.frames), v("bits", s.bits), v("flipped", s.flipped), v("model", s.model);
+}
+template <class S, class V> void fields(S& s, V&& v, wire::ScoutStats*) {
+  v("scout", s.scout), v("frames", s.frames), v("check_failures", s.check_failures), v("copies", s.copies);
+}
+template <class S, class V> void each_field(S& s, V&& v) {
+  fields(s, v, static_cast<std::remove_const_t<S>*>(nullptr));
+}
+
+// WorldState.fields are small numbers a reader wants to see as numbers; frame bits
+// are a bit string, shorter and clearer in hex.
+bool as_hex(const char* name) { return std::string(name) == "bits" || std::string(name) == "erased"; }
+
+std::string hex(const std::vector<uint8_t>& v) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  out.reserve(v.size() * 2);
+  for (uint8_t b : v) out += digits[b >> 4], out += digits[b & 15];
+  return out;
+}
+
+int nibble(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+struct Encode {
+  json& j;
+  template <class T> void operator()(const char* name, const T& value) const {
+    if constexpr (std::is_same_v<T, std::vector<uint8_t>>) {
+      if (as_hex(name)) j[name] = hex(value);
+      else j[name] = value;
+    } else {
+      j[name] = value;
+    }
+  }
+};
+
+struct Decode {
+  const json& j;
+  const char* type;
+  [[noreturn]] void fail(const char* name, const std::string& what) const {
+    throw std::invalid_argument(std::string(type) + "." + name + ": " + what);
+  }
+  template <class T> void operator()(const char* name, T& out) const {
+    const auto it = j.find(name);
+    if (it == j.end()) fail(name, "missing");
+    const json& v = *it;
+    if constexpr (std::is_same_v<T, bool>) {
+      if (!v.is_boolean()) fail(name, "not true or false");
+      out = v.get<bool>();
+    } else if constexpr (std::is_integral_v<T>) {
+      if (!v.is_number_integer()) fail(name, "not an integer");
+      if (v.is_number_unsigned()) {
+        if (v.get<uint64_t>() > static_cast<uint64_t>(std::numeric_limits<T>::max())) fail(name, v.dump() + " is out of range");
+        out = static_cast<T>(v.get<uint64_t>());
+      } else {  // negative: json keeps non-negative integers unsigned
+        if (v.get<int64_t>() < static_cast<int64_t>(std::numeric_limits<T>::min())) fail(name, v.dump() + " is out of range");
+        out = static_cast<T>(v.get<int64_t>());
+      }
+    } else if constexpr (std::is_floating_point_v<T>) {
+      if (!v.is_number()) fail(name, "not a number");
+      out = v.get<T>();
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (!v.is_string()) fail(name, "not a string");
+      out = v.get<std::string>();
+    } else {
+      static_assert(std::is_same_v<T, std::vector<uint8_t>>);
+      out.clear();
+      if (as_hex(name)) {
+        if (!v.is_string() || v.get_ref<const std::string&>().size() % 2) fail(name, "not a hex string of whole bytes");
+        const auto& s = v.get_ref<const std::string&>();
+        for (size_t i = 0; i < s.size(); i += 2) {
+          const int hi = nibble(s[i]), lo = nibble(s[i + 1]);
+          if (hi < 0 || lo < 0) fail(name, "not a hex string of whole bytes");
+          out.push_back(static_cast<uint8_t>(hi * 16 + lo));
+        }
+      } else {
+        if (!v.is_array()) fail(name, "not an array");
+        for (const auto& e : v) {
+          if (!e.is_number_unsigned() || e.get<uint64_t>() > 255) fail(name, "an element is not a byte (0 to 255)");
+          out.push_back(static_cast<uint8_t>(e.get<uint64_t>()));
+        }
+      }
+    }
+  }
+};
+
+struct Describe {
+  json& properties;
+  json& required;
+  template <class T> void operator()(const char* name, const T&) const {
+    json p;
+    if constexpr (std::is_same_v<T, bool>) {
+      p["type"] = "boolean";
+    } else if constexpr (std::is_integral_v<T>) {
+      p = {{"type", "integer"}, {"minimum", std::numeric_limits<T>::min()}, {"maximum", std::numeric_limits<T>::max()}};
+    } else if constexpr (std::is_floating_point_v<T>) {
+      p["type"] = "number";
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      p["type"] = "string";
+    } else if (as_hex(name)) {
+      p = {{"type", "string"}, {"pattern", "^([0-9a-f]{2})*$"}, {"description", "bytes in hex, MSB first"}};
+    } else {
+      p = {{"type", "array"}, {"items", {{"type", "integer"}, {"minimum", 0}, {"maximum", 255}}}};
+    }
+    properties[name] = p;
+    required.push_back(name);
+  }
+};
+
+template <class T> const char* type_name();
+template <> const char* type_name<wire::LinkFrame>() { return "LinkFrame"; }
+template <> const char* type_name<wire::WorldState>() { return "WorldState"; }
+template <> const char* type_name<wire::ScoutAction>() { return "ScoutAction"; }
+template <> const char* type_name<wire::CopyAdjust>() { return "CopyAdjust"; }
+template <> const char* type_name<wire::EpisodeControl>() { return "EpisodeControl"; }
+template <> const char* type_name<wire::ChannelControl>() { return "ChannelControl"; }
+template <> const char* type_name<wire::ChannelStats>() { return "ChannelStats"; }
+template <> const char* type_name<wire::ScoutStats>() { return "ScoutStats"; }
+
+template <class T> std::string encode(const T& s) {
+  json j = json::object();
+  each_field(s, Encode{j});
+  return j.dump();
+}
+
+template <class T> std::string schema_of() {
+  json properties = json::object(), required = json::array();
+  const T sample{};
+  each_field(sample, Describe{properties, required});
+  return json{{"$schema", "https://json-schema.org/draft/2020-12/schema"},
+              {"title", std::string("gs.wire.") + type_name<T>()},
+              {"type", "object"},
+              {"properties", properties},
+              {"required", required}}
+      .dump();
+}
+
+}  // namespace
+
+std::string schema_name(transport::WireType type) {
+  return with_wire_type(type, [](auto* t) { return std::string("gs.wire.") + type_name<std::remove_pointer_t<decltype(t)>>(); });
+}
+
+std::string json_schema(transport::WireType type) {
+  return with_wire_type(type, [](auto* t) { return schema_of<std::remove_pointer_t<decltype(t)>>(); });
+}
+
+std::string to_json(const wire::LinkFrame& s) { return encode(s); }
+std::string to_json(const wire::WorldState& s) { return encode(s); }
+std::string to_json(const wire::ScoutAction& s) { return encode(s); }
+std::string to_json(const wire::CopyAdjust& s) { return encode(s); }
+std::string to_json(const wire::EpisodeControl& s) { return encode(s); }
+std::string to_json(const wire::ChannelControl& s) { return encode(s); }
+std::string to_json(const wire::ChannelStats& s) { return encode(s); }
+std::string to_json(const wire::ScoutStats& s) { return encode(s); }
+
+template <class T>
+T from_json(const std::string& text) {
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded()) throw std::invalid_argument(std::string(type_name<T>()) + ": not valid JSON");
+  if (!j.is_object()) throw std::invalid_argument(std::string(type_name<T>()) + ": not a JSON object");
+  T s{};
+  each_field(s, Decode{j, type_name<T>()});
+  return s;
+}
+
+template wire::LinkFrame from_json<wire::LinkFrame>(const std::string&);
+template wire::WorldState from_json<wire::WorldState>(const std::string&);
+template wire::ScoutAction from_json<wire::ScoutAction>(const std::string&);
+template wire::CopyAdjust from_json<wire::CopyAdjust>(const std::string&);
+template wire::EpisodeControl from_json<wire::EpisodeControl>(const std::string&);
+template wire::ChannelControl from_json<wire::ChannelControl>(const std::string&);
+template wire::ChannelStats from_json<wire::ChannelStats>(const std::string&);
+template wire::ScoutStats from_json<wire::ScoutStats>(const std::string&);
+
+}  // namespace gs::record

@@ -1,0 +1,83 @@
+// The wire types' JSON form: round trips, hex frames, schemas, checked decoding.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "gs/record/run_topics.h"
+#include "gs/record/wire_json.h"
+
+namespace gs::record {
+namespace {
+
+TEST(WireJson, LinkFrameBitsAreHex) {
+  wire::LinkFrame f{3, 4, 0, 2, 5, 12, {0xAB, 0x01}, {}};
+  EXPECT_EQ(to_json(f),
+            R"({"bit_length":12,"bits":"ab01","copies":5,"episode":3,"erased":"","receiver":2,"sender":0,"step":4})");
+  const auto back = from_json<wire::LinkFrame>(to_json(f));
+  EXPECT_EQ(back.bits, f.bits);
+  EXPECT_EQ(back.copies, 5);
+  EXPECT_EQ(back.receiver, 2);
+}
+
+TEST(WireJson, EveryTypeRoundTrips) {
+  wire::WorldState s{1, 2, -3, 4, {5, 6}};
+  EXPECT_EQ(to_json(from_json<wire::WorldState>(to_json(s))), to_json(s));
+  EXPECT_EQ(to_json(s), R"({"episode":1,"fields":[5,6],"items_in_play":4,"reward":-3,"step":2})");
+  wire::ScoutAction a{1, 2, 3, 4};
+  EXPECT_EQ(to_json(from_json<wire::ScoutAction>(to_json(a))), to_json(a));
+  wire::CopyAdjust c{1, 2, 3, true, 7, false};
+  EXPECT_EQ(to_json(from_json<wire::CopyAdjust>(to_json(c))), to_json(c));
+  wire::EpisodeControl e{1, 901, 3, 1ull << 40, 5, true, -6, 7};
+  EXPECT_EQ(to_json(from_json<wire::EpisodeControl>(to_json(e))), to_json(e));
+  wire::ChannelControl n{1, "bsc", 0.25, 32, 0.1, 64, 9};
+  EXPECT_EQ(to_json(from_json<wire::ChannelControl>(to_json(n))), to_json(n));
+  wire::ChannelStats cs{1, 2, 3, 4, "bsc(p=0.1)"};
+  EXPECT_EQ(to_json(from_json<wire::ChannelStats>(to_json(cs))), to_json(cs));
+  wire::ScoutStats ss{1, 2, 3, 4};
+  EXPECT_EQ(to_json(from_json<wire::ScoutStats>(to_json(ss))), to_json(ss));
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    from_json<wire::ScoutAction>(text);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(WireJson, DecodingNamesTheField) {
+  EXPECT_EQ(error_of("{"), "ScoutAction: not valid JSON");
+  EXPECT_EQ(error_of("[1]"), "ScoutAction: not a JSON object");
+  EXPECT_EQ(error_of(R"({"episode":1,"step":2,"scout":3})"), "ScoutAction.action: missing");
+  EXPECT_EQ(error_of(R"({"episode":1,"step":2,"scout":3,"action":256})"), "ScoutAction.action: 256 is out of range");
+  EXPECT_EQ(error_of(R"({"episode":-1,"step":2,"scout":3,"action":2})"), "ScoutAction.episode: -1 is out of range");
+  EXPECT_EQ(error_of(R"({"episode":1.5,"step":2,"scout":3,"action":2})"), "ScoutAction.episode: not an integer");
+  try {
+    from_json<wire::LinkFrame>(R"({"episode":1,"step":2,"sender":0,"receiver":1,"copies":1,"bit_length":8,"bits":"zz","erased":""})");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "LinkFrame.bits: not a hex string of whole bytes");
+  }
+}
+
+TEST(WireJson, SchemasDescribeEveryField) {
+  const auto schema = nlohmann::json::parse(json_schema(transport::WireType::LinkFrame));
+  EXPECT_EQ(schema["title"], "gs.wire.LinkFrame");
+  EXPECT_EQ(schema["properties"]["copies"]["maximum"], 255);
+  EXPECT_EQ(schema["properties"]["bits"]["type"], "string");
+  EXPECT_EQ(schema["required"].size(), 8u);
+  EXPECT_EQ(schema_name(transport::WireType::ScoutStats), "gs.wire.ScoutStats");
+}
+
+TEST(RunTopics, EveryTopicOnceWithItsWriters) {
+  const auto t = run_topics(2, false);
+  EXPECT_EQ(t.size(), 12u);  // state, tx, 2 rx, 2 feedback, action, adjust, control, channel control, 2 stats
+  int writers = 0;
+  for (const auto& x : t) writers += x.writers + x.env_server_writers;
+  EXPECT_EQ(writers, 1 + 1 + 2 + 2 + 2 + 5 + 1 + 2);
+  EXPECT_EQ(t[0].name, "gs/world/state");
+}
+
+}  // namespace
+}  // namespace gs::record
