@@ -78,7 +78,7 @@ int run(int argc, char** argv) {
   auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
   auto stats = dds->writer<wire::ChannelStats>(topics::kChannelStats, topics::stats_qos());
   auto tx = inbox.subscribe<wire::LinkFrame>(*dds, topics::kLinkTx, topics::data_qos());
-  auto controls = inbox.subscribe<wire::EpisodeControl>(*dds, topics::kEpisodeControl, topics::control_qos());
+  auto controls = inbox.subscribe_control(*dds);
   auto channel_control = inbox.subscribe<wire::ChannelControl>(*dds, topics::kChannelControl, topics::channel_control_qos());
   const bool matched = node::wait_until(
       [&] {
@@ -167,6 +167,8 @@ int run(int argc, char** argv) {
                 channel->describe().c_str(), static_cast<unsigned long long>(noise_seed), last_episode, last_step);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
       if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) inbox.close();
+    } else if (auto* r = std::get_if<node::RefusedControl>(&event)) {
+      drops.drop(topics::kEpisodeControl, r->why);
     }
   });
   inbox.wait_closed(stats_every, [&] {

@@ -52,7 +52,7 @@ int run(int argc, char** argv) {
   auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
   auto states = inbox.subscribe<wire::WorldState>(*dds, topics::kWorldState, topics::data_qos());
   auto adjusts = inbox.subscribe<wire::CopyAdjust>(*dds, topics::kCopyAdjust, topics::data_qos());
-  auto controls = inbox.subscribe<wire::EpisodeControl>(*dds, topics::kEpisodeControl, topics::control_qos());
+  auto controls = inbox.subscribe_control(*dds);
   const bool matched = node::wait_until(
       [&] { return tx.matched() >= 1 && states->matched() >= 1 && adjusts->matched() >= scouts && controls->matched() >= 1; },
       [&] {
@@ -149,6 +149,8 @@ int run(int argc, char** argv) {
       roll.heard(a->scout);
     } else if (auto* c = std::get_if<wire::EpisodeControl>(&event)) {
       if (c->kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) inbox.close();
+    } else if (auto* r = std::get_if<node::RefusedControl>(&event)) {
+      return drops.drop(topics::kEpisodeControl, r->why);
     }
     try_send(false);
   });

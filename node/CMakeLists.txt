@@ -1,5 +1,5 @@
 # What the four processes share: options, log, signals, inbox, readiness, frame packing, roll calls.
-add_library(gs_node STATIC node.cpp link_wire.cpp drop_log.cpp roll.cpp)
+add_library(gs_node STATIC node.cpp link_wire.cpp drop_log.cpp roll.cpp control_gate.cpp)
 target_include_directories(gs_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gs_node PUBLIC gs_sim gs_config gs_cli gs_transport Threads::Threads PRIVATE gs_warnings)
 

@@ -81,6 +81,17 @@ void handle_termination(std::function<void()> on_signal) {
   }).detach();
 }
 
+std::unique_ptr<transport::Subscription> Inbox::subscribe_control(transport::Participant& p) {
+  auto gate = std::make_shared<ControlGate>();  // one per subscription: its samples arrive one at a time
+  return p.subscribe_with_origin<wire::EpisodeControl>(
+      topics::kEpisodeControl, topics::control_qos(),
+      [this, gate](const wire::EpisodeControl& c, const transport::SampleOrigin& from) {
+        std::string why = gate->admit(c, from);
+        if (why.empty()) push(c);
+        else push(RefusedControl{std::move(why)});
+      });
+}
+
 void Inbox::push(Event e) {
   {
     std::lock_guard<std::recursive_mutex> lock(mutex_);

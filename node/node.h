@@ -19,6 +19,7 @@
 #include "gs/sim/evaluation.h"
 #include "gs/transport/participant.h"
 #include "gs/transport/topics.h"
+#include "control_gate.h"
 
 namespace gs::node {
 
@@ -53,7 +54,7 @@ void handle_termination(std::function<void()> on_signal);
 
 // Everything a process receives, in arrival order.
 using Event = std::variant<wire::LinkFrame, wire::WorldState, wire::ScoutAction, wire::CopyAdjust,
-                           wire::EpisodeControl, wire::ChannelControl>;
+                           wire::EpisodeControl, wire::ChannelControl, RefusedControl>;
 
 // Until dispatch() is called, events queue for pop(). After it, each event is
 // handled at once on the DDS thread that delivers it, one at a time: a step then
@@ -81,6 +82,8 @@ class Inbox {
                                                      const transport::TopicQos& qos) {
     return p.subscribe<T>(topic, qos, [this](const T& s) { push(s); });
   }
+  // Episode control through a ControlGate: what it refuses arrives as RefusedControl.
+  std::unique_ptr<transport::Subscription> subscribe_control(transport::Participant& p);
 
  private:
   // Recursive: a write inside a handler may deliver to a reader of this very

@@ -80,7 +80,7 @@ int run(int argc, char** argv) {
   auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
   auto stats = dds->writer<wire::ScoutStats>(topics::kScoutStats, topics::stats_qos());
   auto frames = inbox.subscribe<wire::LinkFrame>(*dds, topics::link_rx(id), topics::data_qos());
-  auto controls = inbox.subscribe<wire::EpisodeControl>(*dds, topics::kEpisodeControl, topics::control_qos());
+  auto controls = inbox.subscribe_control(*dds);
   // Belief: this scout's feedback to its peers, and theirs, on per-scout topics.
   std::optional<transport::Writer<wire::CopyAdjust>> feedback_out;
   std::vector<std::unique_ptr<transport::Subscription>> peers;
@@ -242,6 +242,8 @@ int run(int argc, char** argv) {
       } else if (kind == wire::ControlKind::Shutdown) {
         inbox.close();
       }
+    } else if (auto* r = std::get_if<node::RefusedControl>(&event)) {
+      drops.drop(topics::kEpisodeControl, r->why);
     }
   });
   auto last_stats = std::chrono::steady_clock::now();

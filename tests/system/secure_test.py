@@ -68,7 +68,8 @@ def rogue(identity=None):
     return r
 
 
-# Without security: the payload is in clear text and the forged SHUTDOWN works.
+# Without security: the payload is in clear text and the forged SHUTDOWN reaches every
+# process (which refuses it: it is not from the env server's writer, node/control_gate.h).
 plain_dir = tempfile.mkdtemp(prefix="gs-plain-")
 plain = start(plain_dir, 1000000, secure=False)
 time.sleep(3)
@@ -80,8 +81,9 @@ time.sleep(1)
 scout_log = open(os.path.join(plain_dir, "scout1.log")).read()
 plain.terminate()
 plain.communicate(timeout=30)
-assert "stopped:" in scout_log, "without security the forged SHUTDOWN should have stopped scout 1"
-print("plain: clear text on the wire, forged SHUTDOWN obeyed (as expected without security)")
+assert "gs/episode/control: writer: a SHUTDOWN not from the env server's writer" in scout_log, \
+    "without security the forged SHUTDOWN should have reached scout 1 (and been refused there)"
+print("plain: clear text on the wire, the forged SHUTDOWN delivered (and refused by the control gate)")
 
 # With security.
 secure_dir = tempfile.mkdtemp(prefix="gs-secure-")

@@ -225,7 +225,7 @@ template <class B> class CycloneWriter final : public RawWriter {
 template <class B> class CycloneReader final : public Subscription {
  public:
   CycloneReader(std::shared_ptr<CycloneDomain> domain, const std::string& topic, const TopicQos& qos,
-                std::function<void(const void*)> on_sample)
+                RawCallback on_sample)
       : domain_(std::move(domain)), topic_(topic), on_sample_(std::move(on_sample)) {
     dds_entity_t t = domain_->topic(topic_, B::descriptor());
     dds_listener_t* listener = dds_create_listener(this);
@@ -259,6 +259,7 @@ template <class B> class CycloneReader final : public Subscription {
         if (!infos[i].valid_data) continue;
         auto& v = *static_cast<typename B::vendor_t*>(samples[i]);
         seam::deliver<typename B::wire_t>(self->topic_, self->drops_, self->on_sample_,
+                                          SampleOrigin{infos[i].publication_handle},
                                           [&](auto& w) { fields(w, v, FromVendor{self->topic_}); });
       }
       dds_return_loan(reader, samples, n);
@@ -268,7 +269,7 @@ template <class B> class CycloneReader final : public Subscription {
 
   std::shared_ptr<CycloneDomain> domain_;
   std::string topic_;
-  std::function<void(const void*)> on_sample_;
+  RawCallback on_sample_;
   seam::DropCounter drops_;
   dds_entity_t reader_ = 0;
 };

@@ -15,6 +15,8 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <cstring>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -246,10 +248,18 @@ template <class B> class FastWriter final : public RawWriter {
   dds::DataWriter* writer_ = nullptr;
 };
 
+// The sample's writer: its publication handle (the writer's GUID, 16 bytes) folded to 64 bits.
+SampleOrigin origin_of(const dds::SampleInfo& info) {
+  uint64_t hi = 0, lo = 0;
+  std::memcpy(&hi, info.publication_handle.value, 8);
+  std::memcpy(&lo, info.publication_handle.value + 8, 8);
+  return SampleOrigin{hi * 0x9E3779B97F4A7C15ULL ^ lo};
+}
+
 template <class B> class FastReader final : public Subscription, private dds::DataReaderListener {
  public:
   FastReader(std::shared_ptr<FastDomain> domain, const std::string& topic, const TopicQos& qos,
-             std::function<void(const void*)> on_sample)
+             RawCallback on_sample)
       : domain_(std::move(domain)), topic_(topic), on_sample_(std::move(on_sample)) {
     dds::DataReaderQos q = domain_->subscriber()->get_default_datareader_qos();
     apply_qos(q, qos);
@@ -275,13 +285,14 @@ template <class B> class FastReader final : public Subscription, private dds::Da
     // A payload that does not deserialize is removed by take_next_sample itself.
     while (reader->take_next_sample(&v, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      seam::deliver<typename B::wire_t>(topic_, drops_, on_sample_, [&](auto& w) { fields(w, v, FromVendor{topic_}); });
+      seam::deliver<typename B::wire_t>(topic_, drops_, on_sample_, origin_of(info),
+                                        [&](auto& w) { fields(w, v, FromVendor{topic_}); });
     }
   }
 
   std::shared_ptr<FastDomain> domain_;
   std::string topic_;
-  std::function<void(const void*)> on_sample_;
+  RawCallback on_sample_;
   seam::DropCounter drops_;
   dds::DataReader* reader_ = nullptr;
 };

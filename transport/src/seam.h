@@ -47,7 +47,7 @@ class DropCounter {
 // std::length_error past a bound) and hands it to on_sample. Nothing escapes: this
 // runs on a DDS thread, under C frames for Cyclone.
 template <class Wire, class Convert>
-void deliver(const std::string& topic, DropCounter& drops, const std::function<void(const void*)>& on_sample,
+void deliver(const std::string& topic, DropCounter& drops, const RawCallback& on_sample, const SampleOrigin& origin,
              Convert&& convert) noexcept {
   Wire sample;
   try {
@@ -57,7 +57,7 @@ void deliver(const std::string& topic, DropCounter& drops, const std::function<v
     return;
   }
   try {
-    on_sample(&sample);
+    on_sample(&sample, origin);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gs transport: on_sample for '%s' threw: %s\n", topic.c_str(), e.what());
   } catch (...) {
@@ -85,7 +85,7 @@ template <class V> class VendorParticipant final : public Participant {
     });
   }
   std::unique_ptr<Subscription> make_reader(WireType type, const std::string& topic, const TopicQos& qos,
-                                            std::function<void(const void*)> on_sample) override {
+                                            RawCallback on_sample) override {
     check_depth(topic, qos);
     return V::with_binding(type, [&](auto b) -> std::unique_ptr<Subscription> {
       return std::make_unique<typename V::template Reader<decltype(b)>>(domain_, topic, qos, std::move(on_sample));

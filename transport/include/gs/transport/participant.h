@@ -3,6 +3,7 @@
 // and nothing vendor-specific. One backend per vendor (Fast DDS, Cyclone DDS) is
 // built into every binary; the vendor is picked per process at start, as ROS 2
 // picks its RMW implementation.
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -32,6 +33,16 @@ template <> struct WireTypeOf<wire::EpisodeControl> { static constexpr WireType 
 template <> struct WireTypeOf<wire::ChannelControl> { static constexpr WireType value = WireType::ChannelControl; };
 template <> struct WireTypeOf<wire::ChannelStats> { static constexpr WireType value = WireType::ChannelStats; };
 template <> struct WireTypeOf<wire::ScoutStats> { static constexpr WireType value = WireType::ScoutStats; };
+
+// Which writer a received sample came from: the vendor's handle of that remote writer,
+// the same for all of its samples on this reader (not comparable across readers or
+// processes). Enough to tell a peer's samples from an outsider's on one topic.
+struct SampleOrigin {
+  uint64_t writer = 0;
+  friend bool operator==(SampleOrigin a, SampleOrigin b) { return a.writer == b.writer; }
+  friend bool operator!=(SampleOrigin a, SampleOrigin b) { return a.writer != b.writer; }
+};
+using RawCallback = std::function<void(const void* sample, const SampleOrigin& origin)>;
 
 struct TopicQos {
   bool reliable = true;
@@ -79,13 +90,21 @@ class Participant {
   std::unique_ptr<Subscription> subscribe(const std::string& topic, const TopicQos& qos,
                                           std::function<void(const T&)> on_sample) {
     return make_reader(WireTypeOf<T>::value, topic, qos,
-                       [f = std::move(on_sample)](const void* s) { f(*static_cast<const T*>(s)); });
+                       [f = std::move(on_sample)](const void* s, const SampleOrigin&) { f(*static_cast<const T*>(s)); });
+  }
+  // The same, with the writer each sample came from.
+  template <class T>
+  std::unique_ptr<Subscription> subscribe_with_origin(const std::string& topic, const TopicQos& qos,
+                                                      std::function<void(const T&, const SampleOrigin&)> on_sample) {
+    return make_reader(WireTypeOf<T>::value, topic, qos, [f = std::move(on_sample)](const void* s, const SampleOrigin& o) {
+      f(*static_cast<const T*>(s), o);
+    });
   }
 
  protected:
   virtual std::unique_ptr<RawWriter> make_writer(WireType type, const std::string& topic, const TopicQos& qos) = 0;
   virtual std::unique_ptr<Subscription> make_reader(WireType type, const std::string& topic, const TopicQos& qos,
-                                                    std::function<void(const void*)> on_sample) = 0;
+                                                    RawCallback on_sample) = 0;
 };
 
 // "fastdds" or "cyclonedds"; throws std::invalid_argument naming the valid ones.
