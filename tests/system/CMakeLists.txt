@@ -138,9 +138,9 @@ foreach(run cyclonedds:56 fastdds:57)
   string(REPLACE ":" ";" parts ${run})
   list(GET parts 0 dds)
   list(GET parts 1 domain)
-  add_test(NAME System.ForgedShutdownStopsTheRunLoudly.${dds}
+  add_test(NAME System.ForgedShutdownIsRefused.${dds}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forged_shutdown_test.py ${gs_bin} ${domain} ${dds})
-  set_tests_properties(System.ForgedShutdownStopsTheRunLoudly.${dds} PROPERTIES LABELS integration TIMEOUT 120)
+  set_tests_properties(System.ForgedShutdownIsRefused.${dds} PROPERTIES LABELS integration TIMEOUT 120)
 endforeach()
 
 # The tools' documented behaviours through their command lines: gsctl frame's exit
