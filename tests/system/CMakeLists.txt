@@ -132,8 +132,9 @@ add_test(NAME System.AbortPolicyEndsTheEpisodeOfAMissingScout
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abort_policy_test.py ${gs_bin} 67)
 set_tests_properties(System.AbortPolicyEndsTheEpisodeOfAMissingScout PROPERTIES LABELS integration TIMEOUT 200)
 
-# A forged SHUTDOWN (no --secure) stops the processes cleanly: launch/run takes that as
-# a death and exits non-zero, instead of waiting for ever (issue 15, item 7).
+# A forged SHUTDOWN (no --secure) is refused by every process (not the env server's
+# writer) and the run ends as gs-eval's; a clean early exit (SIGTERM) is still a death
+# for launch/run, which exits non-zero instead of waiting for ever (issue 15, item 7).
 foreach(run cyclonedds:56 fastdds:57)
   string(REPLACE ":" ";" parts ${run})
   list(GET parts 0 dds)
