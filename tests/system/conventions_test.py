@@ -4,7 +4,8 @@
     results.json names the layout and each process's vendor; launch/run counts every
     process it reports ready;
   gsctl stats finds a running system with only --domain and --dds, in a clean environment
-    (no DDS profile variables), on both vendors, Fast DDS's slower discovery included;
+    (no DDS profile variables), on both vendors, Fast DDS's slower discovery included, and
+    --watch refreshes the table with each interval's bit error rate and frame rate;
   a bad config stops launch/run with one line naming the file and line, exit 2, no traceback.
 
 usage: conventions_test.py BIN_DIR FIRST_DOMAIN
@@ -53,6 +54,9 @@ for k, vendor in enumerate(("fastdds", "cyclonedds")):
     started = time.time()
     stats = subprocess.run([os.path.join(bin_dir, "gsctl"), "stats", "--domain", str(domain), "--dds", vendor],
                            capture_output=True, text=True, env=clean_env, timeout=60)
+    watch = subprocess.run([os.path.join(bin_dir, "gsctl"), "stats", "--domain", str(domain), "--dds", vendor, "--watch",
+                            "--count", "3", "--every-ms", "500"], capture_output=True, text=True, env=clean_env,
+                           timeout=60)
     run.terminate()
     run.wait(30)
     assert stats.returncode == 0, f"gsctl stats on {vendor}: exit {stats.returncode}: {stats.stderr}"
@@ -61,6 +65,14 @@ for k, vendor in enumerate(("fastdds", "cyclonedds")):
     ber = [float(r[5]) for r in rows]
     assert all(0.15 < b < 0.25 for b in ber), f"BER {ber} at p = 0.2"
     print(f"gsctl stats on {vendor}: both scouts heard in {time.time() - started:.1f} s, BER {ber}")
+    assert watch.returncode == 0, f"gsctl stats --watch on {vendor}: exit {watch.returncode}: {watch.stderr}"
+    tables = watch.stdout.split("gsctl stats --watch:")[1:]
+    assert len(tables) == 3, watch.stdout
+    for table in tables:  # scout ... V, BER now, frames/s: the last interval's rate and speed
+        rows = [line.split() for line in table.splitlines()[2:] if line.strip()]
+        assert sorted(r[0] for r in rows) == ["1", "2"], table
+        assert all(0.1 < float(r[-2]) < 0.3 and float(r[-1]) > 0 for r in rows), table
+    print(f"gsctl stats --watch on {vendor}: 3 tables, each with the interval's BER and frames/s")
 
 # A bad config: one clear line, exit 2.
 bad = os.path.join(tmp, "bad.yaml")

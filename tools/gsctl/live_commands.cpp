@@ -1,6 +1,10 @@
 #include "live_commands.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <cstdio>
 #include <map>
@@ -35,6 +39,10 @@ const char* const kStatsUsage =
     "  reported (discovery takes a few seconds on Fast DDS), then listens a while longer.\n"
     "  Exit status: 0; 1 when nothing is heard; 2 on bad input.\n"
     "  --timeout-ms MS  how long to wait for every report (default 10000; then it shows what came)\n"
+    "  --watch          print the table again every --every-ms (in place on a terminal), with each\n"
+    "                   scout's bit error rate and frames per second since the last, until Ctrl-C\n"
+    "  --every-ms MS    --watch: how often (default 1000)\n"
+    "  --count N        --watch: stop after N tables (default 0: until Ctrl-C)\n"
     "  --listen-ms MS   how long to listen after it (default 1500)\n"
     "  --domain D       the run's DDS domain (default 0)\n"
     "  --dds V          fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
@@ -136,15 +144,59 @@ int noise_command(int argc, char** argv, int first) {
   return 0;
 }
 
+namespace {
+
+using ChannelRows = std::map<int, wire::ChannelStats>;
+using ScoutRows = std::map<int, wire::ScoutStats>;
+
+// The table, a row per scout; with `before` (--watch), also the bit error rate and
+// the frames per second since that snapshot.
+void print_stats(const ChannelRows& channel, const ScoutRows& scouts, const ChannelRows* before, double seconds) {
+  std::printf("%-6s %-16s %10s %12s %12s %10s %10s %10s %8s %4s", "scout", "channel", "frames", "bits", "flipped",
+              "BER", "voted", "failed", "failed%", "V");
+  std::printf(before ? " %10s %9s\n" : "\n", "BER now", "frames/s");
+  std::map<int, bool> ids;
+  for (const auto& [id, s] : channel) ids[id] = true;
+  for (const auto& [id, s] : scouts) ids[id] = true;
+  for (const auto& [id, unused] : ids) {
+    const auto c = channel.count(id) ? channel.at(id) : wire::ChannelStats{};
+    const auto s = scouts.count(id) ? scouts.at(id) : wire::ScoutStats{};
+    const double ber = c.bits ? static_cast<double>(c.flipped) / static_cast<double>(c.bits) : 0;
+    const double fail = s.frames ? static_cast<double>(s.check_failures) / static_cast<double>(s.frames) : 0;
+    std::printf("%-6d %-16s %10llu %12llu %12llu %10.6f %10llu %10llu %7.1f%% %4u", id, c.model.c_str(),
+                static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.bits),
+                static_cast<unsigned long long>(c.flipped), ber,
+                static_cast<unsigned long long>(s.frames), static_cast<unsigned long long>(s.check_failures),
+                100 * fail, s.copies);
+    if (!before) {
+      std::printf("\n");
+      continue;
+    }
+    const auto p = before->count(id) ? before->at(id) : wire::ChannelStats{};
+    const bool same_run = c.frames >= p.frames;  // a restarted proxy counts from zero again
+    const double bits = same_run ? static_cast<double>(c.bits - p.bits) : static_cast<double>(c.bits);
+    const double flipped = same_run ? static_cast<double>(c.flipped - p.flipped) : static_cast<double>(c.flipped);
+    const double frames = same_run ? static_cast<double>(c.frames - p.frames) : static_cast<double>(c.frames);
+    std::printf(" %10.6f %9.0f\n", bits > 0 ? flipped / bits : 0, seconds > 0 ? frames / seconds : 0);
+  }
+}
+
+std::atomic<bool> g_watching{true};
+extern "C" void stop_watching(int) { g_watching.store(false); }
+
+}  // namespace
+
 int stats_command(int argc, char** argv, int first) {
-  const cli::Args args(argc, argv, first, {"domain", "dds", "listen-ms", "timeout-ms"}, {});
+  const cli::Args args(argc, argv, first, {"domain", "dds", "listen-ms", "timeout-ms", "every-ms", "count"}, {"watch"});
   const Target target = target_from(args);
   const auto listen = std::chrono::milliseconds(args.integer("listen-ms", 1500, 1, 600000));
   const auto timeout = std::chrono::milliseconds(args.integer("timeout-ms", 10000, 1, 600000));
+  const auto every = std::chrono::milliseconds(args.integer("every-ms", 1000, 50, 600000));
+  const long count = args.integer("count", 0, 0, 1000000000);
   auto dds = transport::open_participant(target.vendor, target.domain);
   std::mutex mutex;
-  std::map<int, wire::ChannelStats> channel;
-  std::map<int, wire::ScoutStats> scouts;
+  ChannelRows channel;
+  ScoutRows scouts;
   auto a = dds->subscribe<wire::ChannelStats>(topics::kChannelStats, topics::stats_qos(), [&](const wire::ChannelStats& s) {
     std::lock_guard<std::mutex> lock(mutex);
     channel[s.scout] = s;
@@ -173,23 +225,36 @@ int stats_command(int argc, char** argv, int first) {
                  target.vendor.c_str(), static_cast<long long>(timeout.count()));
     return 1;
   }
-  std::this_thread::sleep_for(listen);
-  std::lock_guard<std::mutex> lock(mutex);
-  std::printf("%-6s %-16s %10s %12s %12s %10s %10s %10s %8s %4s\n", "scout", "channel", "frames", "bits", "flipped",
-              "BER", "voted", "failed", "failed%", "V");
-  std::map<int, bool> ids;
-  for (const auto& [id, s] : channel) ids[id] = true;
-  for (const auto& [id, s] : scouts) ids[id] = true;
-  for (const auto& [id, unused] : ids) {
-    const auto c = channel.count(id) ? channel[id] : wire::ChannelStats{};
-    const auto s = scouts.count(id) ? scouts[id] : wire::ScoutStats{};
-    const double ber = c.bits ? static_cast<double>(c.flipped) / static_cast<double>(c.bits) : 0;
-    const double fail = s.frames ? static_cast<double>(s.check_failures) / static_cast<double>(s.frames) : 0;
-    std::printf("%-6d %-16s %10llu %12llu %12llu %10.6f %10llu %10llu %7.1f%% %4u\n", id, c.model.c_str(),
-                static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.bits),
-                static_cast<unsigned long long>(c.flipped), ber,
-                static_cast<unsigned long long>(s.frames), static_cast<unsigned long long>(s.check_failures),
-                100 * fail, s.copies);
+  if (!args.flag("watch")) {
+    std::this_thread::sleep_for(listen);
+    std::lock_guard<std::mutex> lock(mutex);
+    print_stats(channel, scouts, nullptr, 0);
+    return 0;
+  }
+  // --watch: the table again every --every-ms, in place on a terminal, until Ctrl-C or --count tables.
+  std::signal(SIGINT, stop_watching);
+  std::signal(SIGTERM, stop_watching);
+  const bool terminal = isatty(STDOUT_FILENO);
+  ChannelRows before;
+  auto last = Clock::now();
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    before = channel;
+  }
+  for (long shown = 0; g_watching.load() && (count == 0 || shown < count); ++shown) {
+    for (auto waited = std::chrono::milliseconds(0); waited < every && g_watching.load();
+         waited += std::chrono::milliseconds(50))
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto now = Clock::now();
+    std::lock_guard<std::mutex> lock(mutex);
+    if (terminal) std::printf("\033[H\033[2J");
+    std::printf("gsctl stats --watch: domain %d (%s), every %lld ms (Ctrl-C to stop)\n", target.domain,
+                target.vendor.c_str(), static_cast<long long>(every.count()));
+    print_stats(channel, scouts, &before, std::chrono::duration<double>(now - last).count());
+    std::printf("\n");
+    std::fflush(stdout);
+    before = channel;
+    last = now;
   }
   return 0;
 }
