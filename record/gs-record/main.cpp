@@ -37,8 +37,13 @@ const char* const kUsage =
     "  --out FILE        the MCAP file to write (required)\n"
     "  --config FILE     the run's config: its scout count (required)\n"
     "  --mode M          the run's mode: belief scouts also write gs/link/feedback/<i> (default crc)\n"
-    "  --ready-file F    written once every writer of the guide, the proxy and the scouts is\n"
-    "                    matched (launch/run starts the env server then; default none)\n"
+    "  --ready-file F    written once every writer of the run but --later's is matched and\n"
+    "                    --settle-ms have passed (launch/run starts that party then; default none)\n"
+    "  --later P         the party started after the ready file: env_server, guide,\n"
+    "                    channel_proxy or scouts (default scouts)\n"
+    "  --settle-ms MS    how long to wait after matching before the ready file: a match seen\n"
+    "                    here may not yet be seen by the writer, which delivers only once it is\n"
+    "                    (default 500)\n"
     "  --linger-ms MS    how long to go on recording after SHUTDOWN (default 300)\n"
     "  --progress-s S    a progress line every S seconds (default 10)\n"
     "  --domain D        the run's DDS domain (default 0)\n"
@@ -107,14 +112,21 @@ struct Stop {
 };
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, {"out", "config", "mode", "ready-file", "linger-ms", "progress-s", "domain", "dds"}, {});
+  const cli::Args args(argc, argv, 1, {"out", "config", "mode", "ready-file", "later", "settle-ms", "linger-ms", "progress-s", "domain", "dds"}, {});
   const std::string out = args.required("out");
   const Config config = load_config(args.required("config"));
   EvalMode mode = EvalMode::Crc;
   if (!parse_mode(args.value_or("mode", "crc"), mode)) throw cli::UsageError("--mode: '" + args.value_or("mode", "") + "' is not a mode");
   const auto linger = std::chrono::milliseconds(args.integer("linger-ms", 300, 0, 600000));
+  const auto settle = std::chrono::milliseconds(args.integer("settle-ms", 500, 0, 600000));
   const auto progress_every = std::chrono::seconds(args.integer("progress-s", 10, 1, 86400));
   const int domain = static_cast<int>(args.integer("domain", 0, 0, 232));
+  record::Party later = record::Party::Scouts;
+  try {
+    later = record::parse_party(args.value_or("later", "scouts"));
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(std::string("--later: ") + e.what());
+  }
   std::string vendor;
   try {
     vendor = transport::choose_vendor(args.value("dds"));
@@ -152,26 +164,28 @@ int run(int argc, char** argv) {
     }));
   }
 
-  // Whether every writer the run puts on each topic is matched (with the env server's or not).
-  auto matched_all = [&](bool env_server) {
+  // Whether every writer the run puts on each topic is matched (but the later party's, or all).
+  auto matched_all = [&](std::optional<record::Party> left_out) {
     for (size_t i = 0; i < topics.size(); ++i)
-      if (subs[i]->matched() < topics[i].writers + (env_server ? topics[i].env_server_writers : 0)) return false;
+      if (subs[i]->matched() < topics[i].writers_but(left_out)) return false;
     return true;
   };
   const auto ready_file = args.value("ready-file");
-  bool ready = false, env_server = false;
+  bool ready = false, all = false;
+  std::optional<Clock::time_point> matched_at;
   auto last_progress = Clock::now();
   std::unique_lock<std::mutex> lock(stop.mutex);
   while (!stop.signalled && !(stop.shutdown_at && Clock::now() >= *stop.shutdown_at + linger)) {
     stop.cv.wait_for(lock, std::chrono::milliseconds(10));
-    if (!ready && matched_all(false)) {
+    if (!matched_at && matched_all(later)) matched_at = Clock::now();
+    if (!ready && matched_at && Clock::now() >= *matched_at + settle) {
       ready = true;
-      node::log("matched every writer of the guide, the proxy and the scouts");
+      node::log("matched every writer but the %s's", record::party_name(later));
       if (ready_file) write_file_atomic(*ready_file, "matched\n");
     }
-    if (ready && !env_server && matched_all(true)) {
-      env_server = true;
-      node::log("matched the env server's writers too: recording the whole run");
+    if (ready && !all && matched_all(std::nullopt)) {
+      all = true;
+      node::log("matched the %s's writers too: every writer of the run", record::party_name(later));
     }
     if (Clock::now() - last_progress >= progress_every) {
       last_progress = Clock::now();

@@ -15,10 +15,10 @@ using bytes::put_string;
 
 std::string op_name(uint8_t op) {
   static const std::map<uint8_t, const char*> names = {
-      {0x01, "Header"},       {0x02, "Footer"},     {0x03, "Schema"},           {0x04, "Channel"},
-      {0x05, "Message"},      {0x06, "Chunk"},      {0x07, "MessageIndex"},     {0x08, "ChunkIndex"},
-      {0x09, "Attachment"},   {0x0A, "Metadata"},   {0x0B, "DataEnd"},          {0x0C, "AttachmentIndex"},
-      {0x0D, "MetadataIndex"}, {0x0E, "Statistics"}, {0x0F, "SummaryOffset"}};
+      {0x01, "Header"},     {0x02, "Footer"},          {0x03, "Schema"},     {0x04, "Channel"},
+      {0x05, "Message"},    {0x06, "Chunk"},           {0x07, "MessageIndex"}, {0x08, "ChunkIndex"},
+      {0x09, "Attachment"}, {0x0A, "AttachmentIndex"}, {0x0B, "Statistics"}, {0x0C, "Metadata"},
+      {0x0D, "MetadataIndex"}, {0x0E, "SummaryOffset"}, {0x0F, "DataEnd"}};
   char hex[8];
   std::snprintf(hex, sizeof hex, "0x%02X", op);
   const auto it = names.find(op);

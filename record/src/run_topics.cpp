@@ -1,25 +1,52 @@
 #include "gs/record/run_topics.h"
 
+#include <stdexcept>
+
 #include "gs/transport/topics.h"
 
 namespace gs::record {
 
+const char* party_name(Party p) {
+  switch (p) {
+    case Party::EnvServer: return "env_server";
+    case Party::Guide: return "guide";
+    case Party::Proxy: return "channel_proxy";
+    case Party::Scouts: return "scouts";
+  }
+  return "?";
+}
+
+Party parse_party(const std::string& name) {
+  for (Party p : {Party::EnvServer, Party::Guide, Party::Proxy, Party::Scouts})
+    if (name == party_name(p)) return p;
+  throw std::invalid_argument("'" + name + "' is not env_server, guide, channel_proxy or scouts");
+}
+
+int RunTopic::writers_but(std::optional<Party> left_out) const {
+  int n = 0;
+  for (const auto& [party, count] : writers)
+    if (party != left_out) n += count;
+  return n;
+}
+
 std::vector<RunTopic> run_topics(int scouts, bool belief) {
   using W = transport::WireType;
+  using P = Party;
   std::vector<RunTopic> t = {
-      {topics::kWorldState, W::WorldState, topics::data_qos(), 0, 1},
-      {topics::kLinkTx, W::LinkFrame, topics::data_qos(), 1, 0},
+      {topics::kWorldState, W::WorldState, topics::data_qos(), {{P::EnvServer, 1}}},
+      {topics::kLinkTx, W::LinkFrame, topics::data_qos(), {{P::Guide, 1}}},
   };
-  for (int i = 1; i <= scouts; ++i) t.push_back({topics::link_rx(i), W::LinkFrame, topics::data_qos(), 1, 0});
+  for (int i = 1; i <= scouts; ++i) t.push_back({topics::link_rx(i), W::LinkFrame, topics::data_qos(), {{P::Proxy, 1}}});
   for (int i = 1; i <= scouts; ++i)
-    t.push_back({topics::link_feedback(i), W::CopyAdjust, topics::data_qos(), belief ? 1 : 0, 0});
-  t.push_back({topics::kScoutAction, W::ScoutAction, topics::data_qos(), scouts, 0});
-  t.push_back({topics::kCopyAdjust, W::CopyAdjust, topics::data_qos(), scouts, 0});
+    t.push_back({topics::link_feedback(i), W::CopyAdjust, topics::data_qos(), {{P::Scouts, belief ? 1 : 0}}});
+  t.push_back({topics::kScoutAction, W::ScoutAction, topics::data_qos(), {{P::Scouts, scouts}}});
+  t.push_back({topics::kCopyAdjust, W::CopyAdjust, topics::data_qos(), {{P::Scouts, scouts}}});
   // READY from the guide, the proxy and each scout; START, END and SHUTDOWN from the env server.
-  t.push_back({topics::kEpisodeControl, W::EpisodeControl, topics::control_qos(), scouts + 2, 1});
-  t.push_back({topics::kChannelControl, W::ChannelControl, topics::channel_control_qos(), 0, 0});  // gsctl noise, when used
-  t.push_back({topics::kChannelStats, W::ChannelStats, topics::stats_qos(), 1, 0});
-  t.push_back({topics::kScoutStats, W::ScoutStats, topics::stats_qos(), scouts, 0});
+  t.push_back({topics::kEpisodeControl, W::EpisodeControl, topics::control_qos(),
+               {{P::EnvServer, 1}, {P::Guide, 1}, {P::Proxy, 1}, {P::Scouts, scouts}}});
+  t.push_back({topics::kChannelControl, W::ChannelControl, topics::channel_control_qos(), {}});  // gsctl noise, when used
+  t.push_back({topics::kChannelStats, W::ChannelStats, topics::stats_qos(), {{P::Proxy, 1}}});
+  t.push_back({topics::kScoutStats, W::ScoutStats, topics::stats_qos(), {{P::Scouts, scouts}}});
   return t;
 }
 

@@ -45,7 +45,7 @@ TEST(Mcap, SchemaAndChannelBytes) {
 TEST(Mcap, DataEndBytes) {
   std::string out;
   append_data_end(out, 0x11223344);
-  EXPECT_EQ(out, std::string("\x0b", 1) + u64le(4) + "\x44\x33\x22\x11");
+  EXPECT_EQ(out, std::string("\x0f", 1) + u64le(4) + "\x44\x33\x22\x11");
 }
 
 std::string sample_file(size_t chunk_bytes = 100) {

@@ -31,9 +31,13 @@ enum class Op : uint8_t {
   Chunk = 0x06,
   MessageIndex = 0x07,
   ChunkIndex = 0x08,
-  DataEnd = 0x0B,
-  Statistics = 0x0E,
-  SummaryOffset = 0x0F,
+  Attachment = 0x09,
+  AttachmentIndex = 0x0A,
+  Statistics = 0x0B,
+  Metadata = 0x0C,
+  MetadataIndex = 0x0D,
+  SummaryOffset = 0x0E,
+  DataEnd = 0x0F,
 };
 // "Chunk (0x06)", or "unknown (0x42)": how errors name a record.
 std::string op_name(uint8_t op);

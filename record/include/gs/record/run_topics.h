@@ -2,6 +2,8 @@
 // Every topic of a run (gs/transport/topics.h) with its wire type, QoS and how
 // many writers the run's processes put on it: what gs-record subscribes to, and
 // how it knows it has found every writer before the episodes start.
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,12 +11,18 @@
 
 namespace gs::record {
 
+// The processes of a run that write, as launch/run names them.
+enum class Party { EnvServer, Guide, Proxy, Scouts };
+// "env_server", "guide", "channel_proxy", "scouts"; parse_party throws std::invalid_argument.
+const char* party_name(Party p);
+Party parse_party(const std::string& name);
+
 struct RunTopic {
   std::string name;
   transport::WireType type;
   transport::TopicQos qos;
-  int writers = 0;             // by the guide, the proxy and the scouts
-  int env_server_writers = 0;  // by the env server (gs/world/state, gs/episode/control)
+  std::map<Party, int> writers;  // how many writers each party puts on it
+  int writers_but(std::optional<Party> left_out) const;
 };
 
 // A run of `scouts` scouts; `belief` (mode belief) adds the scouts' feedback topics'
