@@ -15,6 +15,20 @@ packages=(
   python3 python3-dev pybind11-dev python3-yaml python3-torch python3-numpy
 )
 
+# The web tests' npm clients (tests/web: @mcap/core), exactly as package-lock.json pins
+# them, whenever the lock is newer than what is installed. Without node or npm (or the
+# registry) those tests skip and say why; nothing else needs them.
+web_clients() {
+  local web
+  web="$(cd "$(dirname "$0")/.." && pwd)/tests/web"
+  if ! command -v npm >/dev/null 2>&1; then
+    echo "install-deps: npm not found: the MCAP recording test will skip (apt-get install nodejs npm)"
+  elif [ ! -f "$web/node_modules/.package-lock.json" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
+    (cd "$web" && npm ci --no-audit --no-fund --loglevel=error) || echo "install-deps: npm ci failed in tests/web: the MCAP recording test will skip"
+  fi
+}
+web_clients
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -39,6 +39,11 @@ const char* const kUsage =
     "  --dds V           fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
 
 using Clock = std::chrono::steady_clock;
+
+// A recording that cannot be replayed (truncated, corrupt, not gs-record's): exit 2.
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 using Sample = std::variant<wire::LinkFrame, wire::WorldState, wire::ScoutAction, wire::CopyAdjust, wire::EpisodeControl,
                             wire::ChannelControl, wire::ChannelStats, wire::ScoutStats>;
 
@@ -57,7 +62,7 @@ struct Item {
 transport::WireType type_of_schema(const std::string& name, const std::string& topic) {
   for (int t = 0; t <= static_cast<int>(transport::WireType::ScoutStats); ++t)
     if (record::schema_name(static_cast<transport::WireType>(t)) == name) return static_cast<transport::WireType>(t);
-  throw cli::UsageError("channel " + topic + ": schema '" + name + "' is not a guidescout wire type (gs.wire.*)");
+  throw BadInput("channel " + topic + ": schema '" + name + "' is not a guidescout wire type (gs.wire.*)");
 }
 
 transport::TopicQos qos_of(const record::Channel& c) {
@@ -97,8 +102,8 @@ std::vector<Item> load(const std::string& path, const std::set<std::string>& wan
     in_file.insert(c.topic);
     if (!wanted.empty() && !wanted.count(c.topic)) return;
     const auto s = schemas.find(c.schema_id);
-    if (s == schemas.end()) throw cli::UsageError("channel " + c.topic + " has no schema");
-    if (c.message_encoding != "json") throw cli::UsageError("channel " + c.topic + ": encoding '" + c.message_encoding + "', not json");
+    if (s == schemas.end()) throw BadInput(path + ": channel " + c.topic + " has no schema");
+    if (c.message_encoding != "json") throw BadInput(path + ": channel " + c.topic + ": encoding '" + c.message_encoding + "', not json");
     channel_topic[c.id] = topics.size();
     topics.push_back({c.topic, type_of_schema(s->second.name, c.topic), qos_of(c)});
   };
@@ -111,13 +116,13 @@ std::vector<Item> load(const std::string& path, const std::set<std::string>& wan
                          return Sample(record::from_json<std::remove_pointer_t<decltype(type)>>(m.data));
                        })});
     } catch (const std::invalid_argument& e) {
-      throw cli::UsageError(path + ": " + t.name + " message " + std::to_string(m.sequence) + ": " + e.what());
+      throw BadInput(path + ": " + t.name + " message " + std::to_string(m.sequence) + ": " + e.what());
     }
   };
   try {
     record::read_mcap_file(path, v);
   } catch (const record::McapError& e) {
-    throw cli::UsageError(e.what());
+    throw BadInput(e.what());
   }
   for (const auto& name : wanted)
     if (!in_file.count(name)) {
@@ -145,7 +150,13 @@ int run(int argc, char** argv) {
     throw cli::UsageError(e.what());
   }
   std::vector<Topic> topics;
-  const std::vector<Item> items = load(path, wanted_topics(args), topics);
+  std::vector<Item> items;
+  try {
+    items = load(path, wanted_topics(args), topics);
+  } catch (const BadInput& e) {
+    std::fprintf(stderr, "gs-replay: %s\n", e.what());
+    return 2;
+  }
   node::init_log("gs-replay");
   std::atomic<bool> stopped{false};
   node::handle_termination([&] { stopped = true; });

@@ -229,3 +229,12 @@ set_tests_properties(System.ReadmeSnippetsRun PROPERTIES LABELS unit TIMEOUT 120
 # item 4). Skipped (77, with the reason) where Slurm cannot start.
 add_test(NAME System.SlurmSweepRanksAsLocal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.py ${gs_bin})
 set_tests_properties(System.SlurmSweepRanksAsLocal PROPERTIES LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# launch/run --record (300 episodes, crc): @mcap/core (npm, tests/web) reads one channel per
+# topic with the run's message counts; gs-replay feeds the noisy frames to fresh scouts on
+# domain 151, which give the recorded actions; a cut and a corrupt file are refused (exit 2).
+# Skipped (77), saying why, without node or the npm package.
+add_test(NAME System.RecordingReadByMcapCoreAndReplayed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/record_replay_test.py ${gs_bin} 150)
+set_tests_properties(System.RecordingReadByMcapCoreAndReplayed PROPERTIES LABELS integration TIMEOUT 120
+                     SKIP_RETURN_CODE 77)
