@@ -1,6 +1,7 @@
 # libFuzzer targets with ASan and UBSan, built by clang on their own (scripts/fuzz):
 # the frame decoder and the wire frame unpacker, the vote/check/recover path, the
-# YAML config loader, the coded frame (gather, Viterbi, compact decode). They compile the core's sources directly.
+# YAML config loader, the coded frame (gather, Viterbi, compact decode), the MCAP reader with
+# the wire types' JSON decoders (record/). They compile the sources directly.
 cmake_minimum_required(VERSION 3.22)
 project(guidescout_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -23,6 +24,16 @@ target_link_libraries(fuzz_core PUBLIC yaml-cpp Eigen3::Eigen ${FEC_LIBRARY})
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
 target_compile_options(fuzz_core PUBLIC ${sanitizers} -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_core PUBLIC -fsanitize=address,undefined)
+# record/'s reader and JSON decoders: no DDS, nlohmann's header only.
+add_library(fuzz_record STATIC ${root}/record/src/mcap_reader.cpp ${root}/record/src/mcap_writer.cpp
+            ${root}/record/src/wire_json.cpp)
+target_include_directories(fuzz_record PUBLIC ${root}/record/include ${root}/transport/include)
+target_compile_options(fuzz_record PUBLIC ${sanitizers} -fsanitize=fuzzer-no-link)
+target_link_options(fuzz_record PUBLIC -fsanitize=address,undefined)
+add_executable(fuzz_mcap_reader mcap_reader_fuzz.cpp)
+target_link_libraries(fuzz_mcap_reader PRIVATE fuzz_record)
+target_compile_options(fuzz_mcap_reader PRIVATE ${sanitizers} -fsanitize=fuzzer)
+target_link_options(fuzz_mcap_reader PRIVATE -fsanitize=fuzzer)
 foreach(target frame_decoder vote_recover config_loader coded_frame)
   add_executable(fuzz_${target} ${target}_fuzz.cpp)
   target_link_libraries(fuzz_${target} PRIVATE fuzz_core)
