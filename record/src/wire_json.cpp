@@ -68,14 +68,29 @@ int nibble(char c) {
   return -1;
 }
 
+// Written straight into a string, in the fields' order: a recorder encodes every
+// sample of the run, and building a json object first (a map node per field) cost
+// several times as much.
 struct Encode {
-  json& j;
+  std::string& out;
   template <class T> void operator()(const char* name, const T& value) const {
-    if constexpr (std::is_same_v<T, std::vector<uint8_t>>) {
-      if (as_hex(name)) j[name] = hex(value);
-      else j[name] = value;
+    out += out.size() > 1 ? ",\"" : "\"";
+    out += name;
+    out += "\":";
+    if constexpr (std::is_same_v<T, bool>) {
+      out += value ? "true" : "false";
+    } else if constexpr (std::is_integral_v<T>) {
+      out += std::to_string(value);
+    } else if constexpr (std::is_same_v<T, std::vector<uint8_t>>) {
+      if (as_hex(name)) {
+        out += '"' + hex(value) + '"';
+      } else {
+        out += '[';
+        for (size_t i = 0; i < value.size(); ++i) out += (i ? "," : "") + std::to_string(value[i]);
+        out += ']';
+      }
     } else {
-      j[name] = value;
+      out += json(value).dump();  // strings escaped, doubles in their shortest exact form
     }
   }
 };
@@ -164,9 +179,9 @@ template <> const char* type_name<wire::ChannelStats>() { return "ChannelStats";
 template <> const char* type_name<wire::ScoutStats>() { return "ScoutStats"; }
 
 template <class T> std::string encode(const T& s) {
-  json j = json::object();
-  each_field(s, Encode{j});
-  return j.dump();
+  std::string out = "{";
+  each_field(s, Encode{out});
+  return out + "}";
 }
 
 template <class T> std::string schema_of() {

@@ -12,7 +12,7 @@ namespace {
 TEST(WireJson, LinkFrameBitsAreHex) {
   wire::LinkFrame f{3, 4, 0, 2, 5, 12, {0xAB, 0x01}, {}};
   EXPECT_EQ(to_json(f),
-            R"({"bit_length":12,"bits":"ab01","copies":5,"episode":3,"erased":"","receiver":2,"sender":0,"step":4})");
+            R"({"episode":3,"step":4,"sender":0,"receiver":2,"copies":5,"bit_length":12,"bits":"ab01","erased":""})");
   const auto back = from_json<wire::LinkFrame>(to_json(f));
   EXPECT_EQ(back.bits, f.bits);
   EXPECT_EQ(back.copies, 5);
@@ -22,14 +22,16 @@ TEST(WireJson, LinkFrameBitsAreHex) {
 TEST(WireJson, EveryTypeRoundTrips) {
   wire::WorldState s{1, 2, -3, 4, {5, 6}};
   EXPECT_EQ(to_json(from_json<wire::WorldState>(to_json(s))), to_json(s));
-  EXPECT_EQ(to_json(s), R"({"episode":1,"fields":[5,6],"items_in_play":4,"reward":-3,"step":2})");
+  EXPECT_EQ(to_json(s), R"({"episode":1,"step":2,"reward":-3,"items_in_play":4,"fields":[5,6]})");
   wire::ScoutAction a{1, 2, 3, 4};
   EXPECT_EQ(to_json(from_json<wire::ScoutAction>(to_json(a))), to_json(a));
   wire::CopyAdjust c{1, 2, 3, true, 7, false};
   EXPECT_EQ(to_json(from_json<wire::CopyAdjust>(to_json(c))), to_json(c));
   wire::EpisodeControl e{1, 901, 3, 1ull << 40, 5, true, -6, 7};
   EXPECT_EQ(to_json(from_json<wire::EpisodeControl>(to_json(e))), to_json(e));
-  wire::ChannelControl n{1, "bsc", 0.25, 32, 0.1, 64, 9};
+  wire::ChannelControl n{1, "bsc \"q\"", 0.25, 32, 0.1, 64, 9};
+  EXPECT_EQ(to_json(n), R"({"sequence":1,"model":"bsc \"q\"","p":0.25,"burst":32.0,"depth":0.1,"period":64,"seed":9})");
+  EXPECT_TRUE(nlohmann::json::accept(to_json(n)));
   EXPECT_EQ(to_json(from_json<wire::ChannelControl>(to_json(n))), to_json(n));
   wire::ChannelStats cs{1, 2, 3, 4, "bsc(p=0.1)"};
   EXPECT_EQ(to_json(from_json<wire::ChannelStats>(to_json(cs))), to_json(cs));
