@@ -47,7 +47,8 @@ const char* const kUsage =
     "  --linger-ms MS    how long to go on recording after SHUTDOWN (default 300)\n"
     "  --progress-s S    a progress line every S seconds (default 10)\n"
     "  --domain D        the run's DDS domain (default 0)\n"
-    "  --dds V           fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
+    "  --dds V           fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n"
+    "  --help, --version\n";
 
 using Clock = std::chrono::steady_clock;
 

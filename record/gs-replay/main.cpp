@@ -36,7 +36,8 @@ const char* const kUsage =
     "  --linger-ms MS    how long to stay after the last message, for delivery (default 500)\n"
     "  --progress-s S    a progress line every S seconds (default 10)\n"
     "  --domain D        the DDS domain (default 0)\n"
-    "  --dds V           fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
+    "  --dds V           fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n"
+    "  --help, --version\n";
 
 using Clock = std::chrono::steady_clock;
 
