@@ -12,6 +12,7 @@
 #include "cli/main_guard.h"
 #include "gs/base/atomic_file.h"
 #include "gs/config/config.h"
+#include "gs/record/audit.h"
 #include "gs/record/mcap.h"
 #include "gs/record/run_topics.h"
 #include "gs/record/wire_json.h"
@@ -33,6 +34,8 @@ const char* const kUsage =
     "  Topics: reads gs/world/state, gs/link/tx, gs/link/rx/<i>, gs/link/feedback/<i>,\n"
     "  gs/scout/action, gs/link/copy_adjust, gs/episode/control, gs/channel/control,\n"
     "  gs/channel/stats, gs/scout/stats (i = 1..scouts of the config); writes nothing.\n"
+    "  At the end it says whether every state and action of each episode that ended is in the\n"
+    "  file (the END messages give the counts).\n"
     "  Exit status: 0 the file is written; 1 an error (the file cannot be written); 2 bad input.\n"
     "  --out FILE        the MCAP file to write (required)\n"
     "  --config FILE     the run's config: its scout count (required)\n"
@@ -45,6 +48,9 @@ const char* const kUsage =
     "                    here may not yet be seen by the writer, which delivers only once it is\n"
     "                    (default 500)\n"
     "  --linger-ms MS    how long to go on recording after SHUTDOWN (default 300)\n"
+    "  --repair-ms MS    and how much longer while an ended episode lacks states or actions:\n"
+    "                    a lost packet comes again at the writer's next heartbeat, 3 s apart\n"
+    "                    on Fast DDS (default 4000)\n"
     "  --progress-s S    a progress line every S seconds (default 10)\n"
     "  --domain D        the run's DDS domain (default 0)\n"
     "  --dds V           fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n"
@@ -113,13 +119,14 @@ struct Stop {
 };
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, {"out", "config", "mode", "ready-file", "later", "settle-ms", "linger-ms", "progress-s", "domain", "dds"}, {});
+  const cli::Args args(argc, argv, 1, {"out", "config", "mode", "ready-file", "later", "settle-ms", "linger-ms", "repair-ms", "progress-s", "domain", "dds"}, {});
   const std::string out = args.required("out");
   const Config config = load_config(args.required("config"));
   EvalMode mode = EvalMode::Crc;
   if (!parse_mode(args.value_or("mode", "crc"), mode)) throw cli::UsageError("--mode: '" + args.value_or("mode", "") + "' is not a mode");
   const auto linger = std::chrono::milliseconds(args.integer("linger-ms", 300, 0, 600000));
   const auto settle = std::chrono::milliseconds(args.integer("settle-ms", 500, 0, 600000));
+  const auto repair = std::chrono::milliseconds(args.integer("repair-ms", 4000, 0, 600000));
   const auto progress_every = std::chrono::seconds(args.integer("progress-s", 10, 1, 86400));
   const int domain = static_cast<int>(args.integer("domain", 0, 0, 232));
   record::Party later = record::Party::Scouts;
@@ -143,6 +150,7 @@ int run(int argc, char** argv) {
   });
 
   Recording recording(out);
+  record::RunAudit audit(config.world.scouts);
   const auto topics = record::run_topics(config.world.scouts, mode_locks(mode));
   auto dds = transport::open_participant(vendor, domain);
   node::log("vendor %s, domain %d, %zu topics, %d scouts, into %s", dds->vendor(), domain, topics.size(),
@@ -152,9 +160,12 @@ int run(int argc, char** argv) {
     const uint16_t channel = recording.channel(t);
     subs.push_back(record::with_wire_type(t.type, [&](auto* type) {
       using T = std::remove_pointer_t<decltype(type)>;
-      return dds->subscribe<T>(t.name, t.qos, [&recording, &stop, channel](const T& sample) {
+      return dds->subscribe<T>(t.name, t.qos, [&recording, &stop, &audit, channel](const T& sample) {
         recording.add(channel, record::to_json(sample));  // encoded here: DDS threads encode in parallel
+        if constexpr (std::is_same_v<T, wire::WorldState>) audit.state(sample);
+        if constexpr (std::is_same_v<T, wire::ScoutAction>) audit.action(sample);
         if constexpr (std::is_same_v<T, wire::EpisodeControl>) {
+          audit.control(sample);
           if (sample.kind == static_cast<uint8_t>(wire::ControlKind::Shutdown) && sample.sender == node::kRoleEnvServer) {
             std::lock_guard<std::mutex> lock(stop.mutex);
             if (!stop.shutdown_at) stop.shutdown_at = Clock::now();
@@ -176,7 +187,13 @@ int run(int argc, char** argv) {
   std::optional<Clock::time_point> matched_at;
   auto last_progress = Clock::now();
   std::unique_lock<std::mutex> lock(stop.mutex);
-  while (!stop.signalled && !(stop.shutdown_at && Clock::now() >= *stop.shutdown_at + linger)) {
+  // After SHUTDOWN: --linger-ms, then up to --repair-ms more until every ended episode is whole.
+  auto over = [&] {
+    if (!stop.shutdown_at) return false;
+    const auto now = Clock::now();
+    return now >= *stop.shutdown_at + linger + repair || (now >= *stop.shutdown_at + linger && audit.gaps().empty());
+  };
+  while (!stop.signalled && !over()) {
     stop.cv.wait_for(lock, std::chrono::milliseconds(10));
     if (!matched_at && matched_all(later)) matched_at = Clock::now();
     if (!ready && matched_at && Clock::now() >= *matched_at + settle) {
@@ -196,8 +213,11 @@ int run(int argc, char** argv) {
   lock.unlock();
   subs.clear();  // no callback runs past this point
   recording.finish();
-  node::log("wrote %s: %llu messages on %zu channels", out.c_str(), static_cast<unsigned long long>(recording.messages()),
-            topics.size());
+  const std::string gaps = audit.gaps();
+  node::log("wrote %s: %llu messages on %zu channels; %s", out.c_str(), static_cast<unsigned long long>(recording.messages()),
+            topics.size(),
+            (gaps.empty() ? "every state and action of the " + std::to_string(audit.episodes_ended()) + " episodes that ended"
+                          : "warning: the recording misses samples: " + gaps).c_str());
   return 0;
 }
 

@@ -132,6 +132,19 @@ class Reader {
     else message(f);
   }
 
+  // A repeated id must repeat the same record (the summary repeats them all); a new
+  // one is kept. True when it is new, to be reported.
+  template <class R, class Same>
+  static bool first_time(std::map<uint16_t, R>& seen, const R& r, Same same, const char* what, const Fields& f) {
+    const auto it = seen.find(r.id);
+    if (it == seen.end()) {
+      seen[r.id] = r;
+      return true;
+    }
+    if (!same(it->second, r)) f.fail(std::string(what) + " " + std::to_string(r.id) + " redefined differently");
+    return false;
+  }
+
   void schema(Fields& f) {
     Schema s;
     s.id = f.get<uint16_t>("id");
@@ -139,14 +152,10 @@ class Reader {
     s.encoding = f.string("encoding");
     s.data = f.string("data");
     if (s.id == 0) f.fail("schema id 0 is reserved");
-    if (const auto it = schemas_.find(s.id); it != schemas_.end()) {
-      const auto& o = it->second;
-      if (o.name != s.name || o.encoding != s.encoding || o.data != s.data)
-        f.fail("schema " + std::to_string(s.id) + " redefined differently");
-      return;
-    }
-    schemas_[s.id] = s;
-    if (v_.on_schema) v_.on_schema(s);
+    const auto same = [](const Schema& a, const Schema& b) {
+      return a.name == b.name && a.encoding == b.encoding && a.data == b.data;
+    };
+    if (first_time(schemas_, s, same, "schema", f) && v_.on_schema) v_.on_schema(s);
   }
 
   void channel(Fields& f) {
@@ -163,14 +172,11 @@ class Reader {
     }
     if (c.schema_id && !schemas_.count(c.schema_id))
       f.fail("channel " + std::to_string(c.id) + " names schema " + std::to_string(c.schema_id) + ", not defined before");
-    if (const auto it = channels_.find(c.id); it != channels_.end()) {
-      const auto& o = it->second;
-      if (o.schema_id != c.schema_id || o.topic != c.topic || o.message_encoding != c.message_encoding || o.metadata != c.metadata)
-        f.fail("channel " + std::to_string(c.id) + " redefined differently");
-      return;
-    }
-    channels_[c.id] = c;
-    if (v_.on_channel) v_.on_channel(c);
+    const auto same = [](const Channel& a, const Channel& b) {
+      return a.schema_id == b.schema_id && a.topic == b.topic && a.message_encoding == b.message_encoding &&
+             a.metadata == b.metadata;
+    };
+    if (first_time(channels_, c, same, "channel", f) && v_.on_channel) v_.on_channel(c);
   }
 
   void message(Fields& f) {

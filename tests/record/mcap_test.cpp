@@ -172,3 +172,19 @@ TEST(Mcap, MissingFileIsAClearError) {
 
 }  // namespace
 }  // namespace gs::record
+
+namespace gs::record {
+namespace {
+
+TEST(Mcap, ARepeatedIdMustRepeatTheSameRecord) {
+  std::string f(kMagic, kMagicSize);
+  append_header(f, {});
+  append_schema(f, {1, "A", "jsonschema", "{}"});
+  append_schema(f, {1, "A", "jsonschema", "{}"});  // as the summary repeats it: fine
+  const size_t at = f.size();
+  append_schema(f, {1, "B", "jsonschema", "{}"});
+  EXPECT_EQ(error_of(f), "f.mcap: record Schema (0x03) at offset " + std::to_string(at) + ": schema 1 redefined differently");
+}
+
+}  // namespace
+}  // namespace gs::record

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gs/record/audit.h"
 #include "gs/record/run_topics.h"
 #include "gs/record/wire_json.h"
 
@@ -84,6 +85,28 @@ TEST(RunTopics, EveryTopicOnceWithItsWriters) {
   EXPECT_EQ(parse_party("channel_proxy"), Party::Proxy);
   EXPECT_THROW(parse_party("proxy"), std::invalid_argument);
   EXPECT_EQ(t[0].name, "gs/world/state");
+}
+
+}  // namespace
+}  // namespace gs::record
+
+namespace gs::record {
+namespace {
+
+TEST(RunAudit, FindsEpisodesShortOfStatesOrActions) {
+  RunAudit audit(2);
+  for (uint32_t t = 0; t < 3; ++t) {
+    audit.state({0, t, 0, 0, {}});
+    audit.action({0, t, 1, 0});
+    audit.action({0, t, 2, 0});
+  }
+  audit.control({static_cast<uint8_t>(wire::ControlKind::End), 901, 0, 1, 3, false, 0, 0});
+  EXPECT_EQ(audit.gaps(), "");
+  audit.state({1, 1, 0, 0, {}});  // episode 1's first state and a missed action lost
+  audit.action({1, 1, 1, 0});
+  audit.control({static_cast<uint8_t>(wire::ControlKind::End), 901, 1, 1, 2, false, 0, 1});
+  EXPECT_EQ(audit.gaps(), "episode 1: 1 of 2 states, 1 of 3 actions");
+  EXPECT_EQ(audit.episodes_ended(), 2);
 }
 
 }  // namespace
