@@ -5,7 +5,8 @@
     process it reports ready;
   gsctl stats finds a running system with only --domain and --dds, in a clean environment
     (no DDS profile variables), on both vendors, Fast DDS's slower discovery included, and
-    --watch refreshes the table with each interval's bit error rate and frame rate;
+    --watch refreshes the table with each interval's bit error rate and frame rate, and
+    gsctl ls lists every process (by program and pid) and who writes and reads each topic;
   a bad config stops launch/run with one line naming the file and line, exit 2, no traceback.
 
 usage: conventions_test.py BIN_DIR FIRST_DOMAIN
@@ -49,7 +50,7 @@ for k, vendor in enumerate(("fastdds", "cyclonedds")):
     domain = first_domain + 2 + k
     run = start_run(["--episodes", 1000000, "--p", 0.2, "--dds", vendor, "--domain", domain,
                      "--run-dir", os.path.join(tmp, f"stats_{vendor}"), "--bin-dir", bin_dir, "--timeout", 120])
-    read_pids(run, ["env_server", "guide", "channel_proxy", "scout1", "scout2"])
+    pids = read_pids(run, ["env_server", "guide", "channel_proxy", "scout1", "scout2"])
     time.sleep(2)
     started = time.time()
     stats = subprocess.run([os.path.join(bin_dir, "gsctl"), "stats", "--domain", str(domain), "--dds", vendor],
@@ -57,8 +58,21 @@ for k, vendor in enumerate(("fastdds", "cyclonedds")):
     watch = subprocess.run([os.path.join(bin_dir, "gsctl"), "stats", "--domain", str(domain), "--dds", vendor, "--watch",
                             "--count", "3", "--every-ms", "500"], capture_output=True, text=True, env=clean_env,
                            timeout=60)
+    ls = subprocess.run([os.path.join(bin_dir, "gsctl"), "ls", "--domain", str(domain), "--dds", vendor],
+                        capture_output=True, text=True, env=clean_env, timeout=60)
     run.terminate()
     run.wait(30)
+    assert ls.returncode == 0, f"gsctl ls on {vendor}: exit {ls.returncode}: {ls.stderr}"
+    programs = {"env_server": "gs-env-server", "guide": "gs-guide", "channel_proxy": "gs-channel-proxy",
+                "scout1": "gs-scout", "scout2": "gs-scout"}
+    for name, pid in pids.items():
+        assert f"{programs[name]} pid {pid}" in ls.stdout, f"gsctl ls on {vendor} lacks {name}:\n{ls.stdout}"
+    tx = ls.stdout.split("  gs/link/tx  ")[1].split("\n  gs/")[0]
+    assert f"writers (1): gs-guide pid {pids['guide']}" in tx and \
+        f"readers (1): gs-channel-proxy pid {pids['channel_proxy']}" in tx, tx
+    actions = ls.stdout.split("  gs/scout/action  ")[1].split("\n  gs/")[0]
+    assert "writers (2)" in actions and f"readers (1): gs-env-server pid {pids['env_server']}" in actions, actions
+    print(f"gsctl ls on {vendor}: every process by name and pid, gs/link/tx guide -> proxy, actions 2 -> env server")
     assert stats.returncode == 0, f"gsctl stats on {vendor}: exit {stats.returncode}: {stats.stderr}"
     rows = [line.split() for line in stats.stdout.splitlines()[1:]]
     assert sorted(r[0] for r in rows) == ["1", "2"], stats.stdout

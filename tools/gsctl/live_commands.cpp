@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <mutex>
 #include <thread>
 
@@ -45,6 +46,16 @@ const char* const kStatsUsage =
     "  --count N        --watch: stop after N tables (default 0: until Ctrl-C)\n"
     "  --listen-ms MS   how long to listen after it (default 1500)\n"
     "  --domain D       the run's DDS domain (default 0)\n"
+    "  --dds V          fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
+
+const char* const kLsUsage =
+    "usage: gsctl ls [options]\n"
+    "  What DDS discovery finds on the domain (the DCPS built-in topics): every participant\n"
+    "  (GUID prefix and name: guidescout's processes name theirs \"PROGRAM pid N\"), then each\n"
+    "  topic with its type names and the participants that write and read it.\n"
+    "  Exit status: 0; 1 when no participant is found; 2 on bad input.\n"
+    "  --listen-ms MS   how long discovery runs before the listing (default 3000; Fast DDS needs a few s)\n"
+    "  --domain D       the DDS domain (default 0)\n"
     "  --dds V          fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
 
 void use_launch_profiles() {
@@ -255,6 +266,52 @@ int stats_command(int argc, char** argv, int first) {
     std::fflush(stdout);
     before = channel;
     last = now;
+  }
+  return 0;
+}
+
+int ls_command(int argc, char** argv, int first) {
+  const cli::Args args(argc, argv, first, {"domain", "dds", "listen-ms"}, {});
+  const Target target = target_from(args);
+  const auto listen = std::chrono::milliseconds(args.integer("listen-ms", 3000, 1, 600000));
+  auto dds = transport::open_participant(target.vendor, target.domain);
+  std::this_thread::sleep_for(listen);
+  const transport::Discovery found = dds->discovered();
+  if (found.participants.empty()) {
+    std::fprintf(stderr, "gsctl ls: no participant found on domain %d (%s) in %lld ms\n", target.domain,
+                 target.vendor.c_str(), static_cast<long long>(listen.count()));
+    return 1;
+  }
+  std::map<std::string, std::string> names;  // GUID prefix -> name
+  std::printf("participants on domain %d (%s, seen by gsctl in %lld ms):\n", target.domain, target.vendor.c_str(),
+              static_cast<long long>(listen.count()));
+  for (const auto& p : found.participants) {
+    names[p.guid] = p.name.empty() ? p.guid : p.name;
+    std::printf("  %s  %s\n", p.guid.c_str(), p.name.empty() ? "(no name)" : p.name.c_str());
+  }
+  // topic -> (types, writers, readers), each a sorted list of names
+  struct Topic {
+    std::set<std::string> types;
+    std::multiset<std::string> writers, readers;
+  };
+  std::map<std::string, Topic> topics;
+  for (const auto& e : found.endpoints) {
+    Topic& t = topics[e.topic];
+    t.types.insert(e.type);
+    const std::string who = names.count(e.participant) ? names[e.participant] : e.participant;
+    (e.writer ? t.writers : t.readers).insert(who);
+  }
+  std::printf("topics:\n");
+  auto list = [](const std::multiset<std::string>& who) {
+    std::string out;
+    for (const auto& w : who) out += (out.empty() ? "" : ", ") + w;
+    return out.empty() ? std::string("none") : out;
+  };
+  for (const auto& [name, t] : topics) {
+    std::string types;
+    for (const auto& type : t.types) types += (types.empty() ? "" : " | ") + type;
+    std::printf("  %s  [%s]\n    writers (%zu): %s\n    readers (%zu): %s\n", name.c_str(), types.c_str(),
+                t.writers.size(), list(t.writers).c_str(), t.readers.size(), list(t.readers).c_str());
   }
   return 0;
 }

@@ -22,6 +22,7 @@ const Command kCommands[] = {
     {"frame", "show a link frame bit by bit", &gs::kFrameUsage, gs::frame_command},
     {"noise", "change the running channel proxy's channel", &gs::kNoiseUsage, gs::noise_command},
     {"stats", "per-scout frames, bit error rate, check failures and V, live", &gs::kStatsUsage, gs::stats_command},
+    {"ls", "the participants and topics on a domain, with their writers and readers", &gs::kLsUsage, gs::ls_command},
 };
 
 void print_usage(FILE* out) {
@@ -69,6 +70,6 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::fprintf(stderr, "gsctl: unknown command '%s' (frame, noise, stats)\n", command.c_str());
+  std::fprintf(stderr, "gsctl: unknown command '%s' (frame, noise, stats, ls)\n", command.c_str());
   return 2;
 }

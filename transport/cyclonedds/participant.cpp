@@ -159,7 +159,10 @@ QosPtr make_qos(const TopicQos& t) {
 class CycloneDomain {
  public:
   explicit CycloneDomain(int domain_id) {
-    participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain_id), nullptr, nullptr);
+    dds_qos_t* qos = dds_create_qos();
+    dds_qset_entity_name(qos, participant_name().c_str());  // what gsctl ls shows for it
+    participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain_id), qos, nullptr);
+    dds_delete_qos(qos);
     if (participant_ < 0) fail("cannot create a participant on domain " + std::to_string(domain_id), participant_);
   }
   ~CycloneDomain() { dds_delete(participant_); }
@@ -167,6 +170,40 @@ class CycloneDomain {
   CycloneDomain& operator=(const CycloneDomain&) = delete;
 
   dds_entity_t participant() const { return participant_; }
+
+  // The built-in topics, read (not taken) whole each time: a reader created on them
+  // gets every entity known so far at once.
+  Discovery discovered() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!builtin_[0]) {
+      const dds_entity_t topics[3] = {DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, DDS_BUILTIN_TOPIC_DCPSPUBLICATION,
+                                      DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION};
+      for (int i = 0; i < 3; ++i)
+        if ((builtin_[i] = dds_create_reader(participant_, topics[i], nullptr, nullptr)) < 0)
+          fail("cannot read the built-in topics", builtin_[i]);
+    }
+    dds_guid_t self{};
+    dds_get_guid(participant_, &self);
+    const std::string own = hex_bytes(self.v, 12);
+    Discovery out;
+    read_alive(builtin_[0], [&](const void* s) {
+      const auto* p = static_cast<const dds_builtintopic_participant_t*>(s);
+      char* name = nullptr;
+      const std::string guid = hex_bytes(p->key.v, 12);
+      if (guid == own) return;
+      DiscoveredParticipant d{guid, ""};
+      if (dds_qget_entity_name(p->qos, &name) && name) d.name = name;
+      dds_free(name);
+      out.participants.push_back(d);
+    });
+    for (int i = 1; i < 3; ++i)
+      read_alive(builtin_[i], [&](const void* s) {
+        const auto* e = static_cast<const dds_builtintopic_endpoint_t*>(s);
+        const std::string participant = hex_bytes(e->participant_key.v, 12);
+        if (participant != own) out.endpoints.push_back({participant, e->topic_name, e->type_name, i == 1});
+      });
+    return out;
+  }
 
   // The topic `name` of type `desc`, created on first use and shared by the writers
   // and readers of this participant; kept until the participant goes.
@@ -190,7 +227,19 @@ class CycloneDomain {
     dds_entity_t entity;
     const dds_topic_descriptor_t* desc;
   };
+  // f(sample) for each alive sample of a built-in reader (loaned, returned after).
+  template <class F> static void read_alive(dds_entity_t reader, F&& f) {
+    constexpr size_t kMost = 512;
+    void* samples[kMost] = {nullptr};
+    dds_sample_info_t infos[kMost];
+    const dds_return_t n = dds_read(reader, samples, infos, kMost, kMost);
+    for (dds_return_t i = 0; i < n; ++i)
+      if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE) f(samples[i]);
+    if (n > 0) dds_return_loan(reader, samples, n);
+  }
+
   dds_entity_t participant_;
+  dds_entity_t builtin_[3] = {0, 0, 0};  // participants, publications, subscriptions: made by discovered()
   std::mutex mutex_;
   std::map<std::string, Topic> topics_;
 };

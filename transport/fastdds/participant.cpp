@@ -10,6 +10,7 @@
 // Writer outliving its Participant still writes.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -20,6 +21,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 
@@ -165,12 +167,58 @@ void apply_qos(dds::DataWriterQos& q, const TopicQos& t) {
 
 // ---- Entities.
 
+// What discovery reports, kept up to date from the participant's listener (Fast DDS
+// has no readers on the built-in topics): participants and endpoints by GUID.
+class DiscoveryLog final : public dds::DomainParticipantListener {
+ public:
+  Discovery snapshot() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Discovery out;
+    for (const auto& [guid, p] : participants_) out.participants.push_back(p);
+    for (const auto& [guid, e] : endpoints_) out.endpoints.push_back(e);
+    return out;
+  }
+
+  void on_participant_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+    const std::string guid = hex_bytes(info.info.m_guid.guidPrefix.value, 12);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT)
+      participants_.erase(guid);
+    else
+      participants_[guid] = {guid, info.info.m_participantName.to_string()};
+  }
+  void on_publisher_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    endpoint(info.info.guid(), info.info.topicName().to_string(), info.info.typeName().to_string(), true,
+             info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::REMOVED_WRITER);
+  }
+  void on_subscriber_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    endpoint(info.info.guid(), info.info.topicName().to_string(), info.info.typeName().to_string(), false,
+             info.status == eprosima::fastrtps::rtps::ReaderDiscoveryInfo::REMOVED_READER);
+  }
+
+ private:
+  void endpoint(const eprosima::fastrtps::rtps::GUID_t& guid, std::string topic, std::string type, bool writer, bool removed) {
+    const std::string key = hex_bytes(guid.guidPrefix.value, 12) + hex_bytes(guid.entityId.value, 4);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (removed) endpoints_.erase(key);
+    else endpoints_[key] = {hex_bytes(guid.guidPrefix.value, 12), std::move(topic), std::move(type), writer};
+  }
+
+  std::mutex mutex_;
+  std::map<std::string, DiscoveredParticipant> participants_;
+  std::map<std::string, DiscoveredEndpoint> endpoints_;
+};
+
 class FastDomain {
  public:
   explicit FastDomain(int domain_id) : factory_(dds::DomainParticipantFactory::get_shared_instance()) {
     factory_->load_profiles();  // FASTRTPS_DEFAULT_PROFILES_FILE; before the default QoS is read
-    participant_ = factory_->create_participant(static_cast<dds::DomainId_t>(domain_id),
-                                                factory_->get_default_participant_qos());
+    dds::DomainParticipantQos qos = factory_->get_default_participant_qos();
+    qos.name(participant_name());  // what gsctl ls shows for it
+    // The listener from the start, with no status of its own: only discovery reaches it.
+    participant_ = factory_->create_participant(static_cast<dds::DomainId_t>(domain_id), qos, &discovery_,
+                                                dds::StatusMask::none());
     if (participant_ == nullptr)
       throw std::runtime_error("fastdds: cannot create a participant on domain " + std::to_string(domain_id));
     publisher_ = participant_->create_publisher(participant_->get_default_publisher_qos());
@@ -186,6 +234,7 @@ class FastDomain {
   FastDomain& operator=(const FastDomain&) = delete;
 
   dds::Publisher* publisher() const { return publisher_; }
+  Discovery discovered() { return discovery_.snapshot(); }
   dds::Subscriber* subscriber() const { return subscriber_; }
 
   // The topic `name` of `type`, created on first use (a participant has one Topic per
@@ -212,6 +261,7 @@ class FastDomain {
     factory_->delete_participant(participant_);
   }
 
+  DiscoveryLog discovery_;  // declared first: it outlives the participant that calls it
   std::shared_ptr<dds::DomainParticipantFactory> factory_;  // outlives every participant, even at exit
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;

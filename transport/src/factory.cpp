@@ -1,4 +1,7 @@
 // open_participant and choose_vendor: the vendor-neutral entry to the seam.
+#include <unistd.h>
+
+#include <cerrno>  // program_invocation_short_name (glibc)
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -16,6 +19,20 @@ std::string unknown_vendor(const std::string& name) {
 }
 
 }  // namespace
+
+std::string participant_name() {
+  return std::string(program_invocation_short_name) + " pid " + std::to_string(getpid());
+}
+
+std::string hex_bytes(const uint8_t* bytes, size_t n) {
+  static const char* const kDigits = "0123456789abcdef";
+  std::string out;
+  for (size_t i = 0; i < n; ++i) {
+    out += kDigits[bytes[i] >> 4];
+    out += kDigits[bytes[i] & 15];
+  }
+  return out;
+}
 
 std::unique_ptr<Participant> open_participant(const std::string& vendor, int domain) {
   // RTPS ports are 7400 + 250 * domain + ...: past 232 they leave the port range (and

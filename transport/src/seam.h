@@ -76,6 +76,7 @@ template <class V> class VendorParticipant final : public Participant {
  public:
   explicit VendorParticipant(int domain_id) : domain_(std::make_shared<typename V::Domain>(domain_id)) {}
   const char* vendor() const override { return V::kName; }
+  Discovery discovered() override { return domain_->discovered(); }
 
  protected:
   std::unique_ptr<RawWriter> make_writer(WireType type, const std::string& topic, const TopicQos& qos) override {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gs/transport/wire.h"
 
@@ -44,6 +45,27 @@ struct SampleOrigin {
 };
 using RawCallback = std::function<void(const void* sample, const SampleOrigin& origin)>;
 
+// What a participant's discovery knows of the domain (the DCPS built-in topics): the
+// other participants, and every writer and reader on each topic, the vendors' own
+// names for things. gsctl ls prints it.
+struct DiscoveredParticipant {
+  std::string guid;  // its GUID prefix, hex
+  std::string name;  // its QoS name: "PROGRAM pid N" for guidescout's processes
+};
+struct DiscoveredEndpoint {
+  std::string participant;  // the GUID prefix of the participant it belongs to, hex
+  std::string topic, type;
+  bool writer = false;      // else a reader
+};
+struct Discovery {
+  std::vector<DiscoveredParticipant> participants;
+  std::vector<DiscoveredEndpoint> endpoints;
+};
+// The name this process gives its participants: "PROGRAM pid N".
+std::string participant_name();
+// Hex of n bytes, as GUIDs are shown.
+std::string hex_bytes(const uint8_t* bytes, size_t n);
+
 struct TopicQos {
   bool reliable = true;
   bool transient_local = false;  // late joiners get the last `depth` samples
@@ -78,6 +100,8 @@ class Participant {
  public:
   virtual ~Participant() = default;
   virtual const char* vendor() const = 0;  // "fastdds" or "cyclonedds"
+  // What discovery has found so far (not this participant itself).
+  virtual Discovery discovered() = 0;
 
   template <class T>
   Writer<T> writer(const std::string& topic, const TopicQos& qos) {
