@@ -29,10 +29,15 @@ subprocess.run([train, "--config", config, "--out", whole], check=True, capture_
 cut = os.path.join(tmp, "cut")
 run = subprocess.Popen([train, "--config", config, "--out", cut], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        text=True)
-time.sleep(4)
+# Its first line comes once its signal handler is in place (loading LibTorch alone can
+# take seconds on a busy machine; a SIGINT before then would just kill it).
+first = run.stdout.readline()
+assert first.startswith("gs-train: "), f"gs-train began with {first!r}"
+time.sleep(2)
 assert run.poll() is None, "the run ended before the interrupt: make it longer"
 run.send_signal(signal.SIGINT)
 out, _ = run.communicate(timeout=120)
+out = first + out
 assert run.returncode == 130, f"exit {run.returncode} after SIGINT (130 expected):\n{out[-800:]}"
 assert "interrupted at episode" in out and "--resume" in out, out[-800:]
 assert os.path.exists(os.path.join(cut, "checkpoint.safetensors")), "no checkpoint after SIGINT"
