@@ -35,7 +35,7 @@ Options parse_options(const cli::Args& args) {
   o.config = load_config(args.required("config"));
   const std::string mode = args.value_or("mode", "crc");
   if (!parse_mode(mode, o.mode))
-    throw cli::UsageError("--mode: '" + mode + "' is not a mode (norm, noised, crc, checksum, random, belief, coded)");
+    throw cli::UsageError("--mode: '" + mode + "' is not a mode (" + mode_names() + ")");
   o.p = args.real("p", o.config.channel.p, 0.0, 0.5);
   o.seed = static_cast<uint64_t>(args.integer("seed", static_cast<long>(o.config.seeds.eval), 0, INT64_MAX));
   o.domain = static_cast<int>(args.integer("domain", 0, 0, 232));

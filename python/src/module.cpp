@@ -50,7 +50,7 @@ std::vector<uint8_t> small_ints(const py::array_t<int64_t, py::array::c_style | 
 EvalMode mode_named(const std::string& name) {
   EvalMode mode{};
   if (!parse_mode(name, mode))
-    throw py::value_error("mode: '" + name + "' is not a mode (norm, noised, crc, checksum, random, belief, coded)");
+    throw py::value_error("mode: '" + name + "' is not a mode (" + mode_names() + ")");
   return mode;
 }
 
@@ -225,9 +225,7 @@ PYBIND11_MODULE(_core, m) {
     }
   });
   py::list modes;
-  for (EvalMode mode : {EvalMode::Norm, EvalMode::Noised, EvalMode::Crc, EvalMode::Checksum, EvalMode::Random,
-                        EvalMode::Belief, EvalMode::Coded})
-    modes.append(mode_name(mode));
+  for (EvalMode mode : all_modes()) modes.append(mode_name(mode));
   m.attr("MODES") = modes;
   m.attr("ACTIONS") = py::make_tuple("up", "left", "right", "down", "stay");
   m.attr("SOURCE_DIR") = GS_SOURCE_DIR;

@@ -153,7 +153,7 @@ int run(int argc, char** argv) {
     }
     EvalMode m{};
     if (!parse_mode(name, m))
-      throw cli::UsageError("--mode: '" + name + "' is not a mode (norm, noised, crc, checksum, random, belief, coded, all)");
+      throw cli::UsageError("--mode: '" + name + "' is not a mode (" + mode_names() + ", all)");
     spec.modes.push_back(m);
   }
   for (const std::string& p : split(args.value_or("p", "0,0.001,0.01,0.1,0.2,0.3,0.4")))

@@ -26,8 +26,20 @@ const char* mode_name(EvalMode m) {
   return "?";
 }
 
+const std::vector<EvalMode>& all_modes() {
+  static const std::vector<EvalMode> modes = {EvalMode::Norm,   EvalMode::Noised, EvalMode::Crc,  EvalMode::Checksum,
+                                              EvalMode::Random, EvalMode::Belief, EvalMode::Coded};
+  return modes;
+}
+
+std::string mode_names() {
+  std::string out;
+  for (EvalMode m : all_modes()) out += (out.empty() ? "" : ", ") + std::string(mode_name(m));
+  return out;
+}
+
 bool parse_mode(const std::string& name, EvalMode& out) {
-  for (EvalMode m : {EvalMode::Norm, EvalMode::Noised, EvalMode::Crc, EvalMode::Checksum, EvalMode::Random, EvalMode::Belief, EvalMode::Coded})
+  for (EvalMode m : all_modes())
     if (name == mode_name(m)) {
       out = m;
       return true;

@@ -30,6 +30,10 @@ enum class EvalMode : uint8_t {
 };
 const char* mode_name(EvalMode m);  // "norm", "noised", "crc", "checksum", "random"
 bool parse_mode(const std::string& name, EvalMode& out);
+// Every mode, in the order the docs list them: the one list the tools, the processes
+// and the Python module name them from.
+const std::vector<EvalMode>& all_modes();
+std::string mode_names();  // "norm, noised, crc, checksum, random, belief, coded"
 bool mode_needs_model(EvalMode m);
 
 bool mode_locks(EvalMode m);  // scouts exchange locks before acting (belief)
