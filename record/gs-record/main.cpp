@@ -37,7 +37,9 @@ const char* const kUsage =
     "  At the end it says whether every state and action of each episode that ended is in the\n"
     "  file (the END messages give the counts).\n"
     "  Exit status: 0 the file is written; 1 an error (the file cannot be written); 2 bad input.\n"
-    "  --out FILE        the MCAP file to write (required)\n"
+    "  --out FILE        the MCAP file to write (required unless --discard)\n"
+    "  --discard         receive everything, write nothing: what the DDS side of recording\n"
+    "                    costs a run (bench/record_bench.py)\n"
     "  --config FILE     the run's config: its scout count (required)\n"
     "  --mode M          the run's mode: belief scouts also write gs/link/feedback/<i> (default crc)\n"
     "  --ready-file F    written once every writer of the run but --later's is matched and\n"
@@ -87,10 +89,6 @@ class Recording {
     last_ = std::max(last_, now_ns());
     writer_->write(channel, last_, last_, json);
   }
-  uint64_t messages() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return writer_->statistics().message_count;
-  }
   // The summary and footer, then the rename: a reader never sees half a file.
   void finish() {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -119,8 +117,9 @@ struct Stop {
 };
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, {"out", "config", "mode", "ready-file", "later", "settle-ms", "linger-ms", "repair-ms", "progress-s", "domain", "dds"}, {});
-  const std::string out = args.required("out");
+  const cli::Args args(argc, argv, 1, {"out", "config", "mode", "ready-file", "later", "settle-ms", "linger-ms", "repair-ms", "progress-s", "domain", "dds"}, {"discard"});
+  const bool discard = args.flag("discard");
+  const std::string out = discard ? args.value_or("out", "") : args.required("out");
   const Config config = load_config(args.required("config"));
   EvalMode mode = EvalMode::Crc;
   if (!parse_mode(args.value_or("mode", "crc"), mode)) throw cli::UsageError("--mode: '" + args.value_or("mode", "") + "' is not a mode");
@@ -149,19 +148,22 @@ int run(int argc, char** argv) {
     stop.cv.notify_all();
   });
 
-  Recording recording(out);
+  std::optional<Recording> recording;
+  if (!discard) recording.emplace(out);
   record::RunAudit audit(config.world.scouts);
   const auto topics = record::run_topics(config.world.scouts, mode_locks(mode));
   auto dds = transport::open_participant(vendor, domain);
   node::log("vendor %s, domain %d, %zu topics, %d scouts, into %s", dds->vendor(), domain, topics.size(),
-            config.world.scouts, out.c_str());
+            config.world.scouts, discard ? "nothing (--discard)" : out.c_str());
+  std::atomic<uint64_t> received{0};
   std::vector<std::unique_ptr<transport::Subscription>> subs;
   for (const auto& t : topics) {
-    const uint16_t channel = recording.channel(t);
+    const uint16_t channel = recording ? recording->channel(t) : 0;
     subs.push_back(record::with_wire_type(t.type, [&](auto* type) {
       using T = std::remove_pointer_t<decltype(type)>;
-      return dds->subscribe<T>(t.name, t.qos, [&recording, &stop, &audit, channel](const T& sample) {
-        recording.add(channel, record::to_json(sample));  // encoded here: DDS threads encode in parallel
+      return dds->subscribe<T>(t.name, t.qos, [&recording, &stop, &audit, &received, channel](const T& sample) {
+        ++received;
+        if (recording) recording->add(channel, record::to_json(sample));  // encoded here: DDS threads encode in parallel
         if constexpr (std::is_same_v<T, wire::WorldState>) audit.state(sample);
         if constexpr (std::is_same_v<T, wire::ScoutAction>) audit.action(sample);
         if constexpr (std::is_same_v<T, wire::EpisodeControl>) {
@@ -207,15 +209,16 @@ int run(int argc, char** argv) {
     }
     if (Clock::now() - last_progress >= progress_every) {
       last_progress = Clock::now();
-      node::log("%llu messages so far", static_cast<unsigned long long>(recording.messages()));
+      node::log("%llu messages so far", static_cast<unsigned long long>(received.load()));
     }
   }
   lock.unlock();
   subs.clear();  // no callback runs past this point
-  recording.finish();
+  if (recording) recording->finish();
   const std::string gaps = audit.gaps();
-  node::log("wrote %s: %llu messages on %zu channels; %s", out.c_str(), static_cast<unsigned long long>(recording.messages()),
-            topics.size(),
+  const std::string what = discard ? std::string("received (--discard: nothing written)") : "wrote " + out;
+  node::log("%s: %llu messages on %zu channels; %s", what.c_str(),
+            static_cast<unsigned long long>(received.load()), topics.size(),
             (gaps.empty() ? "every state and action of the " + std::to_string(audit.episodes_ended()) + " episodes that ended"
                           : "warning: the recording misses samples: " + gaps).c_str());
   return 0;

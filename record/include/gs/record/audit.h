@@ -1,0 +1,37 @@
+#pragma once
+// Whether a recording holds every state and action of each episode it saw end. A
+// volatile topic keeps nothing for a reader matched late, so a recorder that joins
+// a run after it started misses its first samples; the env server's END says how
+// many steps ran and how many actions never came, which is enough to tell.
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "gs/transport/wire.h"
+
+namespace gs::record {
+
+class RunAudit {
+ public:
+  explicit RunAudit(int scouts) : scouts_(scouts) {}
+  void state(const wire::WorldState& s);
+  void action(const wire::ScoutAction& a);
+  void control(const wire::EpisodeControl& c);
+  // "" when every ended episode is whole, else the first gaps:
+  // "episode 0: 3 of 4 states, 6 of 8 actions (2 more episodes short)".
+  std::string gaps() const;
+  int episodes_ended() const;
+
+ private:
+  struct Episode {
+    uint32_t states = 0, actions = 0;
+    bool ended = false;
+    uint32_t steps = 0, missed = 0;
+  };
+  int scouts_;
+  mutable std::mutex mutex_;
+  std::map<uint32_t, Episode> episodes_;
+};
+
+}  // namespace gs::record

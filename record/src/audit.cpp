@@ -1,0 +1,47 @@
+#include "gs/record/audit.h"
+
+namespace gs::record {
+
+void RunAudit::state(const wire::WorldState& s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++episodes_[s.episode].states;
+}
+
+void RunAudit::action(const wire::ScoutAction& a) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++episodes_[a.episode].actions;
+}
+
+void RunAudit::control(const wire::EpisodeControl& c) {
+  if (c.kind != static_cast<uint8_t>(wire::ControlKind::End)) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  Episode& e = episodes_[c.episode];
+  e.ended = true;
+  e.steps = c.steps;
+  e.missed = c.missed_actions;
+}
+
+std::string RunAudit::gaps() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string first;
+  int short_episodes = 0;
+  for (const auto& [id, e] : episodes_) {
+    // A late action (after its step timed out) is published, and recorded, all the same.
+    const uint32_t actions = static_cast<uint32_t>(scouts_) * e.steps - e.missed;
+    if (!e.ended || (e.states == e.steps && e.actions >= actions)) continue;
+    if (short_episodes++ == 0)
+      first = "episode " + std::to_string(id) + ": " + std::to_string(e.states) + " of " + std::to_string(e.steps) +
+              " states, " + std::to_string(e.actions) + " of " + std::to_string(actions) + " actions";
+  }
+  if (short_episodes > 1) first += " (" + std::to_string(short_episodes - 1) + " more episodes short)";
+  return first;
+}
+
+int RunAudit::episodes_ended() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  int n = 0;
+  for (const auto& [id, e] : episodes_) n += e.ended;
+  return n;
+}
+
+}  // namespace gs::record
