@@ -5,11 +5,13 @@ namespace gs::record {
 void RunAudit::state(const wire::WorldState& s) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++episodes_[s.episode].states;
+  any_states_ = true;
 }
 
 void RunAudit::action(const wire::ScoutAction& a) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++episodes_[a.episode].actions;
+  any_actions_ = true;
 }
 
 void RunAudit::control(const wire::EpisodeControl& c) {
@@ -28,7 +30,8 @@ std::string RunAudit::gaps() const {
   for (const auto& [id, e] : episodes_) {
     // A late action (after its step timed out) is published, and recorded, all the same.
     const uint32_t actions = static_cast<uint32_t>(scouts_) * e.steps - e.missed;
-    if (!e.ended || (e.states == e.steps && e.actions >= actions)) continue;
+    // A stream that never came is not this recording's (a replay of frames records no states).
+    if (!e.ended || ((!any_states_ || e.states == e.steps) && (!any_actions_ || e.actions >= actions))) continue;
     if (short_episodes++ == 0)
       first = "episode " + std::to_string(id) + ": " + std::to_string(e.states) + " of " + std::to_string(e.steps) +
               " states, " + std::to_string(e.actions) + " of " + std::to_string(actions) + " actions";

@@ -109,5 +109,12 @@ TEST(RunAudit, FindsEpisodesShortOfStatesOrActions) {
   EXPECT_EQ(audit.episodes_ended(), 2);
 }
 
+TEST(RunAudit, AStreamThatNeverCameIsNotJudged) {
+  RunAudit audit(1);  // scouts fed by gs-replay: actions, no states
+  audit.action({0, 0, 1, 0});
+  audit.control({static_cast<uint8_t>(wire::ControlKind::End), 901, 0, 1, 1, false, 0, 0});
+  EXPECT_EQ(audit.gaps(), "");
+}
+
 }  // namespace
 }  // namespace gs::record

@@ -2,7 +2,8 @@
 // Whether a recording holds every state and action of each episode it saw end. A
 // volatile topic keeps nothing for a reader matched late, so a recorder that joins
 // a run after it started misses its first samples; the env server's END says how
-// many steps ran and how many actions never came, which is enough to tell.
+// many steps ran and how many actions never came, which is enough to tell. A stream
+// with no sample at all (states, when only scouts run under gs-replay) is not judged.
 #include <cstdint>
 #include <map>
 #include <mutex>
@@ -32,6 +33,7 @@ class RunAudit {
   int scouts_;
   mutable std::mutex mutex_;
   std::map<uint32_t, Episode> episodes_;
+  bool any_states_ = false, any_actions_ = false;
 };
 
 }  // namespace gs::record
