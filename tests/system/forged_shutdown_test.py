@@ -35,7 +35,9 @@ def started_run(run_dir, episodes, extra=()):
 
 # The forged SHUTDOWN, refused.
 run_dir = tempfile.mkdtemp(prefix="gs-forged-")
-run, pids, lines = started_run(run_dir, 6000, ["--compare"])
+# Long enough that the rogue speaks (3 s, after discovery) while the run goes on: Cyclone
+# DDS runs about 4,000 steps/s here, Fast DDS about 1,000.
+run, pids, lines = started_run(run_dir, 20000 if vendor == "cyclonedds" else 6000, ["--compare"])
 time.sleep(1)
 assert run.poll() is None, "the run ended before the forged SHUTDOWN"
 rogue = subprocess.run([os.path.join(bin_dir, "rogue_publisher"), "--dds", vendor, "--domain", domain,
