@@ -4,7 +4,6 @@ import numpy as np
 
 from . import render as _render
 from .session import checked_episode, checked_seed
-from .spaces import Box, Discrete
 from .vector import VectorEnv
 
 
@@ -37,8 +36,7 @@ class ParallelEnv:
         self.possible_agents = list(self._env.possible_agents)
         self.agents = []
         self._next_episode = None  # None: the fresh session's episode 0 is ready
-        size, high = self._env.single_observation_space.shape, 255 if obs == "decoded" else 1
-        self._spaces = {a: (Box(0, high, size, np.uint8), Discrete(5)) for a in self.possible_agents}
+        self._spaces = {a: self._env.new_spaces() for a in self.possible_agents}
 
     @property
     def unwrapped(self):

@@ -37,9 +37,12 @@ class VectorEnv:
         self._seed = self.config.eval_seed if seed is None else int(seed)
         self.num_envs = self._session.num_envs
         self.possible_agents = [f"scout_{i + 1}" for i in range(self._session.scouts)]
-        size = self._session.observation_size
-        self.single_observation_space = Box(0, 255 if obs == "decoded" else 1, (size,), np.uint8)
-        self.single_action_space = Discrete(5)
+        self.single_observation_space, self.single_action_space = self.new_spaces()
+
+    def new_spaces(self):
+        """(observation space, action space) of one scout, fresh objects (each seeded on its own)."""
+        high = 255 if self.obs == "decoded" else 1
+        return Box(0, high, (self._session.observation_size,), np.uint8), Discrete(5)
 
     @property
     def frame_bits(self):
