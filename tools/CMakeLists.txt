@@ -1,6 +1,8 @@
-add_library(gs_cli STATIC cli/cli.cpp cli/main_guard.cpp)
+# What every program shares: its command line, its main, and its JSON files
+# (cli/json_file.h, the one place JSON is laid out, written and read, with nlohmann).
+add_library(gs_cli STATIC cli/cli.cpp cli/main_guard.cpp cli/json_file.cpp)
 target_include_directories(gs_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gs_cli PRIVATE gs_config gs_warnings)
+target_link_libraries(gs_cli PUBLIC nlohmann_json::nlohmann_json PRIVATE gs_config gs_base gs_warnings)
 target_compile_definitions(gs_cli PRIVATE GS_VERSION="${PROJECT_VERSION}")
 
 add_executable(gsctl gsctl/main.cpp gsctl/frame_command.cpp gsctl/live_commands.cpp)
