@@ -1,6 +1,7 @@
 // The Cyclone DDS 0.10 backend (C API): one participant, a writer per Writer, a
 // reader with an on_data_available listener per Subscription. Types come from idlc
-// (gs_idl_* C structs); gs::wire::* are converted to and from them field by field.
+// (gs_idl_* C structs); gs::wire::* are converted to and from them field by field, by
+// each type's field table.
 // CYCLONEDDS_URI is read by the library itself when the domain is first created.
 //
 // Ownership: the Participant, every Writer and every Subscription hold a shared_ptr to
@@ -25,22 +26,24 @@ namespace {
   throw std::runtime_error("cyclonedds: " + what + ": " + dds_strretcode(rc));
 }
 
-// ---- Conversion. One field list per type, used in both directions: ToVendor copies
-// gs::wire -> gs_idl_* (and rejects what the IDL cannot carry), FromVendor the reverse.
+// ---- Conversion, generic over each type's field table (gs/transport/wire.h): the
+// generated C struct has a member named as each field. ToVendor copies gs::wire ->
+// gs_idl_* (and rejects what the IDL cannot carry), FromVendor the reverse; an
+// overload per kind of field, and a field whose two sides differ in type matches none.
 
 struct ToVendor {
   const std::string& topic;
-  template <class T> void operator()(const char*, const T& w, T& v) const { v = w; }
+  template <class F, class T> void operator()(const F&, const T& w, T& v) const { v = w; }
   // The sequence borrows the vector's bytes: the sample lives only for one dds_write.
-  void operator()(const char* field, const std::vector<uint8_t>& w, dds_sequence_uint8& v, size_t bound) const {
-    seam::check_bound(topic, field, w.size(), bound);
+  template <class F> void operator()(const F& f, const std::vector<uint8_t>& w, dds_sequence_uint8& v) const {
+    seam::check_bound(topic, f.name, w.size(), f.bound);
     v._buffer = const_cast<uint8_t*>(w.data());
     v._length = v._maximum = static_cast<uint32_t>(w.size());
     v._release = false;
   }
-  template <size_t N> void operator()(const char* field, const std::string& w, char (&v)[N], size_t bound) const {
+  template <class F, size_t N> void operator()(const F& f, const std::string& w, char (&v)[N]) const {
     static_assert(N > 0);
-    seam::check_bound(topic, field, w.size(), bound < N - 1 ? bound : N - 1);
+    seam::check_bound(topic, f.name, w.size(), f.bound < N - 1 ? f.bound : N - 1);
     std::memcpy(v, w.data(), w.size());
     v[w.size()] = '\0';
   }
@@ -48,91 +51,35 @@ struct ToVendor {
 
 struct FromVendor {
   const std::string& topic;
-  template <class T> void operator()(const char*, T& w, const T& v) const { w = v; }
-  void operator()(const char* field, std::vector<uint8_t>& w, const dds_sequence_uint8& v, size_t bound) const {
-    seam::check_bound(topic, field, v._length, bound);
+  template <class F, class T> void operator()(const F&, T& w, const T& v) const { w = v; }
+  template <class F> void operator()(const F& f, std::vector<uint8_t>& w, const dds_sequence_uint8& v) const {
+    seam::check_bound(topic, f.name, v._length, f.bound);
     w.assign(v._buffer, v._buffer + v._length);
   }
-  template <size_t N> void operator()(const char* field, std::string& w, const char (&v)[N], size_t bound) const {
+  template <class F, size_t N> void operator()(const F& f, std::string& w, const char (&v)[N]) const {
     size_t length = strnlen(v, N);  // N: unterminated, past any bound
-    seam::check_bound(topic, field, length, bound);
+    seam::check_bound(topic, f.name, length, f.bound);
     w.assign(v, length);
   }
 };
 
-// W is gs::wire::X or const gs::wire::X; the vendor type picks the overload.
-template <class W, class F> void fields(W& w, gs_idl_LinkFrame& v, F&& f) {
-  f("episode", w.episode, v.episode);
-  f("step", w.step, v.step);
-  f("sender", w.sender, v.sender);
-  f("receiver", w.receiver, v.receiver);
-  f("copies", w.copies, v.copies);
-  f("bit_length", w.bit_length, v.bit_length);
-  f("bits", w.bits, v.bits, wire::kMaxFrameBytes);
-  f("erased", w.erased, v.erased, wire::kMaxFrameBytes);
-}
-template <class W, class F> void fields(W& w, gs_idl_WorldState& v, F&& f) {
-  f("episode", w.episode, v.episode);
-  f("step", w.step, v.step);
-  f("reward", w.reward, v.reward);
-  f("items_in_play", w.items_in_play, v.items_in_play);
-  f("fields", w.fields, v.fields, wire::kMaxFields);
-}
-template <class W, class F> void fields(W& w, gs_idl_ScoutAction& v, F&& f) {
-  f("episode", w.episode, v.episode);
-  f("step", w.step, v.step);
-  f("scout", w.scout, v.scout);
-  f("action", w.action, v.action);
-}
-template <class W, class F> void fields(W& w, gs_idl_CopyAdjust& v, F&& f) {
-  f("episode", w.episode, v.episode);
-  f("step", w.step, v.step);
-  f("scout", w.scout, v.scout);
-  f("check_passed", w.check_passed, v.check_passed);
-  f("copies", w.copies, v.copies);
-  f("locked", w.locked, v.locked);
-}
-template <class W, class F> void fields(W& w, gs_idl_EpisodeControl& v, F&& f) {
-  f("kind", w.kind, v.kind);
-  f("sender", w.sender, v.sender);
-  f("episode", w.episode, v.episode);
-  f("seed", w.seed, v.seed);
-  f("steps", w.steps, v.steps);
-  f("capped", w.capped, v.capped);
-  f("team_return", w.team_return, v.team_return);
-  f("missed_actions", w.missed_actions, v.missed_actions);
-}
-template <class W, class F> void fields(W& w, gs_idl_ChannelControl& v, F&& f) {
-  f("sequence", w.sequence, v.sequence);
-  f("model", w.model, v.model, wire::kMaxModelName);
-  f("p", w.p, v.p);
-  f("burst", w.burst, v.burst);
-  f("depth", w.depth, v.depth);
-  f("period", w.period, v.period);
-  f("seed", w.seed, v.seed);
-}
-template <class W, class F> void fields(W& w, gs_idl_ChannelStats& v, F&& f) {
-  f("scout", w.scout, v.scout);
-  f("frames", w.frames, v.frames);
-  f("bits", w.bits, v.bits);
-  f("flipped", w.flipped, v.flipped);
-  f("model", w.model, v.model, wire::kMaxModelDescription);
-}
-template <class W, class F> void fields(W& w, gs_idl_ScoutStats& v, F&& f) {
-  f("scout", w.scout, v.scout);
-  f("frames", w.frames, v.frames);
-  f("check_failures", w.check_failures, v.check_failures);
-  f("copies", w.copies, v.copies);
+// op(field, w's member, v's member) for each field; W is gs::wire::X or const gs::wire::X.
+template <class W, class V, class Op> void fields(W& w, V& v, Op&& op) {
+  wire::for_each_field<std::remove_const_t<W>>([&](const auto& f) { op(f, w.*f.member, f.named(v)); });
 }
 
-// ---- One wire type bound to its generated type and its descriptor (the table of all
-// eight is Cyclone::with_binding, below).
+// ---- One wire type bound to its generated struct and its descriptor, by name
+// (gs_idl_X and gs_idl_X_desc), for every type of GS_WIRE_TYPES.
 
-template <class Wire, class Vendor, const dds_topic_descriptor_t* Desc> struct Binding {
-  using wire_t = Wire;
-  using vendor_t = Vendor;
-  static const dds_topic_descriptor_t* descriptor() { return Desc; }
-};
+template <class Wire> struct Binding;
+#define GS_CYCLONE_BINDING(T)                                                       \
+  template <> struct Binding<wire::T> {                                             \
+    using wire_t = wire::T;                                                         \
+    using vendor_t = gs_idl_##T;                                                    \
+    static const dds_topic_descriptor_t* descriptor() { return &gs_idl_##T##_desc; } \
+  };
+GS_WIRE_TYPES(GS_CYCLONE_BINDING)
+#undef GS_CYCLONE_BINDING
 
 // ---- QoS, set explicitly on writers and readers alike. A transient-local writer
 // keeps `depth` samples for late joiners: Cyclone takes that from durability_service
@@ -323,27 +270,14 @@ template <class B> class CycloneReader final : public Subscription {
   dds_entity_t reader_ = 0;
 };
 
-// ---- The backend, as seam::VendorParticipant uses it; with_binding is the type table.
+// ---- The backend, as seam::VendorParticipant uses it.
 struct Cyclone {
   static constexpr const char* kName = "cyclonedds";
   using Domain = CycloneDomain;
   template <class B> using Writer = CycloneWriter<B>;
   template <class B> using Reader = CycloneReader<B>;
   template <class F> static decltype(auto) with_binding(WireType type, F&& f) {
-    switch (type) {
-      case WireType::LinkFrame: return f(Binding<wire::LinkFrame, gs_idl_LinkFrame, &gs_idl_LinkFrame_desc>{});
-      case WireType::WorldState: return f(Binding<wire::WorldState, gs_idl_WorldState, &gs_idl_WorldState_desc>{});
-      case WireType::ScoutAction: return f(Binding<wire::ScoutAction, gs_idl_ScoutAction, &gs_idl_ScoutAction_desc>{});
-      case WireType::CopyAdjust: return f(Binding<wire::CopyAdjust, gs_idl_CopyAdjust, &gs_idl_CopyAdjust_desc>{});
-      case WireType::EpisodeControl:
-        return f(Binding<wire::EpisodeControl, gs_idl_EpisodeControl, &gs_idl_EpisodeControl_desc>{});
-      case WireType::ChannelControl:
-        return f(Binding<wire::ChannelControl, gs_idl_ChannelControl, &gs_idl_ChannelControl_desc>{});
-      case WireType::ChannelStats:
-        return f(Binding<wire::ChannelStats, gs_idl_ChannelStats, &gs_idl_ChannelStats_desc>{});
-      case WireType::ScoutStats: return f(Binding<wire::ScoutStats, gs_idl_ScoutStats, &gs_idl_ScoutStats_desc>{});
-    }
-    throw std::invalid_argument("cyclonedds: unknown wire type " + std::to_string(static_cast<int>(type)));
+    return with_wire_type(type, [&](auto* w) { return f(Binding<std::remove_pointer_t<decltype(w)>>{}); });
   }
 };
 

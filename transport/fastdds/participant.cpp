@@ -1,7 +1,7 @@
 // The Fast DDS 2.9 backend: one participant with one publisher and one subscriber,
 // a DataWriter per Writer, a DataReader with a listener per Subscription. Types come
 // from fastddsgen (gs::idl::*, without TypeObjects); gs::wire::* are converted to and
-// from them field by field.
+// from them field by field, by each type's field table.
 //
 // Ownership: the Participant, every Writer and every Subscription hold a shared_ptr to
 // one FastDomain (the DomainParticipant, its publisher, subscriber and topics, and the
@@ -35,109 +35,60 @@ namespace {
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-// ---- Conversion. One field list per type, used in both directions: ToVendor copies
-// gs::wire -> gs::idl (and rejects what the IDL cannot carry), FromVendor the reverse.
+// ---- Conversion, generic over each type's field table (gs/transport/wire.h): the
+// generated class has an accessor named as each field. ToVendor copies gs::wire ->
+// gs::idl (and rejects what the IDL cannot carry), FromVendor the reverse; an
+// overload per kind of field, and a field whose two sides differ in type matches none.
 
 struct ToVendor {
   const std::string& topic;
-  template <class T> void operator()(const char*, const T& w, T& v) const { v = w; }
-  void operator()(const char* field, const std::vector<uint8_t>& w, std::vector<uint8_t>& v, size_t bound) const {
-    seam::check_bound(topic, field, w.size(), bound);
+  template <class F, class T> void operator()(const F&, const T& w, T& v) const { v = w; }
+  template <class F> void operator()(const F& f, const std::vector<uint8_t>& w, std::vector<uint8_t>& v) const {
+    seam::check_bound(topic, f.name, w.size(), f.bound);
     v = w;
   }
-  template <size_t N>
-  void operator()(const char* field, const std::string& w, eprosima::fastrtps::fixed_string<N>& v, size_t bound) const {
-    seam::check_bound(topic, field, w.size(), bound);  // fixed_string would truncate silently
+  template <class F, size_t N>
+  void operator()(const F& f, const std::string& w, eprosima::fastrtps::fixed_string<N>& v) const {
+    seam::check_bound(topic, f.name, w.size(), f.bound);  // fixed_string would truncate silently
     v = w;
   }
 };
 
 struct FromVendor {
   const std::string& topic;
-  template <class T> void operator()(const char*, T& w, const T& v) const { w = v; }
-  void operator()(const char* field, std::vector<uint8_t>& w, const std::vector<uint8_t>& v, size_t bound) const {
-    seam::check_bound(topic, field, v.size(), bound);  // fastcdr does not check sequence bounds
+  template <class F, class T> void operator()(const F&, T& w, const T& v) const { w = v; }
+  template <class F> void operator()(const F& f, std::vector<uint8_t>& w, const std::vector<uint8_t>& v) const {
+    seam::check_bound(topic, f.name, v.size(), f.bound);  // fastcdr does not check sequence bounds
     w = v;
   }
-  template <size_t N>
-  void operator()(const char* field, std::string& w, const eprosima::fastrtps::fixed_string<N>& v, size_t bound) const {
-    seam::check_bound(topic, field, v.size(), bound);
+  template <class F, size_t N>
+  void operator()(const F& f, std::string& w, const eprosima::fastrtps::fixed_string<N>& v) const {
+    seam::check_bound(topic, f.name, v.size(), f.bound);
     w = v.to_string();
   }
 };
 
-// W is gs::wire::X or const gs::wire::X; the vendor type picks the overload.
-template <class W, class F> void fields(W& w, idl::LinkFrame& v, F&& f) {
-  f("episode", w.episode, v.episode());
-  f("step", w.step, v.step());
-  f("sender", w.sender, v.sender());
-  f("receiver", w.receiver, v.receiver());
-  f("copies", w.copies, v.copies());
-  f("bit_length", w.bit_length, v.bit_length());
-  f("bits", w.bits, v.bits(), wire::kMaxFrameBytes);
-  f("erased", w.erased, v.erased(), wire::kMaxFrameBytes);
-}
-template <class W, class F> void fields(W& w, idl::WorldState& v, F&& f) {
-  f("episode", w.episode, v.episode());
-  f("step", w.step, v.step());
-  f("reward", w.reward, v.reward());
-  f("items_in_play", w.items_in_play, v.items_in_play());
-  f("fields", w.fields, v.fields(), wire::kMaxFields);
-}
-template <class W, class F> void fields(W& w, idl::ScoutAction& v, F&& f) {
-  f("episode", w.episode, v.episode());
-  f("step", w.step, v.step());
-  f("scout", w.scout, v.scout());
-  f("action", w.action, v.action());
-}
-template <class W, class F> void fields(W& w, idl::CopyAdjust& v, F&& f) {
-  f("episode", w.episode, v.episode());
-  f("step", w.step, v.step());
-  f("scout", w.scout, v.scout());
-  f("check_passed", w.check_passed, v.check_passed());
-  f("copies", w.copies, v.copies());
-  f("locked", w.locked, v.locked());
-}
-template <class W, class F> void fields(W& w, idl::EpisodeControl& v, F&& f) {
-  f("kind", w.kind, v.kind());
-  f("sender", w.sender, v.sender());
-  f("episode", w.episode, v.episode());
-  f("seed", w.seed, v.seed());
-  f("steps", w.steps, v.steps());
-  f("capped", w.capped, v.capped());
-  f("team_return", w.team_return, v.team_return());
-  f("missed_actions", w.missed_actions, v.missed_actions());
-}
-template <class W, class F> void fields(W& w, idl::ChannelControl& v, F&& f) {
-  f("sequence", w.sequence, v.sequence());
-  f("model", w.model, v.model(), wire::kMaxModelName);
-  f("p", w.p, v.p());
-  f("burst", w.burst, v.burst());
-  f("depth", w.depth, v.depth());
-  f("period", w.period, v.period());
-  f("seed", w.seed, v.seed());
-}
-template <class W, class F> void fields(W& w, idl::ChannelStats& v, F&& f) {
-  f("scout", w.scout, v.scout());
-  f("frames", w.frames, v.frames());
-  f("bits", w.bits, v.bits());
-  f("flipped", w.flipped, v.flipped());
-  f("model", w.model, v.model(), wire::kMaxModelDescription);
-}
-template <class W, class F> void fields(W& w, idl::ScoutStats& v, F&& f) {
-  f("scout", w.scout, v.scout());
-  f("frames", w.frames, v.frames());
-  f("check_failures", w.check_failures, v.check_failures());
-  f("copies", w.copies, v.copies());
+// op(field, w's member, v's member) for each field; W is gs::wire::X or const gs::wire::X.
+template <class W, class V, class Op> void fields(W& w, V& v, Op&& op) {
+  wire::for_each_field<std::remove_const_t<W>>([&](const auto& f) { op(f, w.*f.member, f.named(v)); });
 }
 
-// ---- One wire type bound to its generated type and its TopicDataType (the table of all
-// eight is Fast::with_binding, below).
+// ---- One wire type bound to its generated class and its TopicDataType, by name
+// (gs::idl::X and gs::idl::XPubSubType), for every type of GS_WIRE_TYPES.
 
-template <class Wire, class Vendor, class PubSub> struct Binding {
+template <class Wire> struct Generated;
+#define GS_FAST_GENERATED(T)                   \
+  template <> struct Generated<wire::T> {      \
+    using vendor_t = idl::T;                   \
+    using pubsub_t = idl::T##PubSubType;       \
+  };
+GS_WIRE_TYPES(GS_FAST_GENERATED)
+#undef GS_FAST_GENERATED
+
+template <class Wire> struct Binding {
   using wire_t = Wire;
-  using vendor_t = Vendor;
-  using pubsub_t = PubSub;
+  using vendor_t = typename Generated<Wire>::vendor_t;
+  using pubsub_t = typename Generated<Wire>::pubsub_t;
 };
 
 // ---- QoS, set explicitly on writers and readers alike (Fast's defaults differ:
@@ -347,27 +298,14 @@ template <class B> class FastReader final : public Subscription, private dds::Da
   dds::DataReader* reader_ = nullptr;
 };
 
-// ---- The backend, as seam::VendorParticipant uses it; with_binding is the type table.
+// ---- The backend, as seam::VendorParticipant uses it.
 struct Fast {
   static constexpr const char* kName = "fastdds";
   using Domain = FastDomain;
   template <class B> using Writer = FastWriter<B>;
   template <class B> using Reader = FastReader<B>;
   template <class F> static decltype(auto) with_binding(WireType type, F&& f) {
-    switch (type) {
-      case WireType::LinkFrame: return f(Binding<wire::LinkFrame, idl::LinkFrame, idl::LinkFramePubSubType>{});
-      case WireType::WorldState: return f(Binding<wire::WorldState, idl::WorldState, idl::WorldStatePubSubType>{});
-      case WireType::ScoutAction: return f(Binding<wire::ScoutAction, idl::ScoutAction, idl::ScoutActionPubSubType>{});
-      case WireType::CopyAdjust: return f(Binding<wire::CopyAdjust, idl::CopyAdjust, idl::CopyAdjustPubSubType>{});
-      case WireType::EpisodeControl:
-        return f(Binding<wire::EpisodeControl, idl::EpisodeControl, idl::EpisodeControlPubSubType>{});
-      case WireType::ChannelControl:
-        return f(Binding<wire::ChannelControl, idl::ChannelControl, idl::ChannelControlPubSubType>{});
-      case WireType::ChannelStats:
-        return f(Binding<wire::ChannelStats, idl::ChannelStats, idl::ChannelStatsPubSubType>{});
-      case WireType::ScoutStats: return f(Binding<wire::ScoutStats, idl::ScoutStats, idl::ScoutStatsPubSubType>{});
-    }
-    throw std::invalid_argument("fastdds: unknown wire type " + std::to_string(static_cast<int>(type)));
+    return with_wire_type(type, [&](auto* w) { return f(Binding<std::remove_pointer_t<decltype(w)>>{}); });
   }
 };
 

@@ -11,29 +11,9 @@
 #include <vector>
 
 #include "gs/transport/wire.h"
+#include "gs/transport/wire_types.h"  // WireType, WireTypeOf, wire::Sample, with_wire_type
 
 namespace gs::transport {
-
-enum class WireType : uint8_t {
-  LinkFrame,
-  WorldState,
-  ScoutAction,
-  CopyAdjust,
-  EpisodeControl,
-  ChannelControl,
-  ChannelStats,
-  ScoutStats,
-};
-
-template <class T> struct WireTypeOf;
-template <> struct WireTypeOf<wire::LinkFrame> { static constexpr WireType value = WireType::LinkFrame; };
-template <> struct WireTypeOf<wire::WorldState> { static constexpr WireType value = WireType::WorldState; };
-template <> struct WireTypeOf<wire::ScoutAction> { static constexpr WireType value = WireType::ScoutAction; };
-template <> struct WireTypeOf<wire::CopyAdjust> { static constexpr WireType value = WireType::CopyAdjust; };
-template <> struct WireTypeOf<wire::EpisodeControl> { static constexpr WireType value = WireType::EpisodeControl; };
-template <> struct WireTypeOf<wire::ChannelControl> { static constexpr WireType value = WireType::ChannelControl; };
-template <> struct WireTypeOf<wire::ChannelStats> { static constexpr WireType value = WireType::ChannelStats; };
-template <> struct WireTypeOf<wire::ScoutStats> { static constexpr WireType value = WireType::ScoutStats; };
 
 // Which writer a received sample came from: the vendor's handle of that remote writer,
 // the same for all of its samples on this reader (not comparable across readers or

@@ -1,12 +1,55 @@
 #pragma once
 // The wire types as plain C++ structs: what the processes read and write. Each
-// mirrors one struct of idl/guidescout.idl field for field; the vendor backends
-// convert to and from their generated types, so no vendor type leaks past the seam.
+// mirrors one struct of idl/guidescout.idl field for field, and says so once, in its
+// table() (name, member, bound per field), which everything else walks: both vendor
+// backends' conversions, the recorder's JSON and its schemas, and the test that reads
+// the IDL and compares (tests/transport/wire_idl_test.cpp). GS_WIRE_TYPES, at the end,
+// lists the types; gs/transport/wire_types.h derives the rest from it (WireType,
+// wire::Sample, with_wire_type). docs/PROTOCOL.md, "Adding a wire type".
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <tuple>
+#include <type_traits>
 #include <vector>
 
 namespace gs::wire {
+
+// Bounds the IDL puts on sequences and strings; the seam rejects a sample past them.
+constexpr size_t kMaxFrameBytes = 8192;
+constexpr size_t kMaxFields = 64;
+constexpr size_t kMaxModelName = 16;
+constexpr size_t kMaxModelDescription = 64;
+
+// One field of wire struct S: its IDL name, its member, the IDL's bound (sequences and
+// strings; 0 for the rest), and `named`, which finds the field of the same name in
+// another struct: a data member (idlc's C structs) or an accessor (fastddsgen's
+// classes), `named(v)` giving a reference to it (or its value, from a const object of
+// a class with accessors).
+template <class S, class M, class Named> struct Field {
+  using type = M;
+  const char* name;
+  M S::*member;
+  Named named;
+  size_t bound;
+};
+template <class S, class M, class Named>
+constexpr Field<S, M, Named> field(const char* name, M S::*member, Named named, size_t bound = 0) {
+  return {name, member, named, bound};
+}
+
+// The same-named field of any struct (see Field::named).
+#define GS_WIRE_NAMED(name)                                                                          \
+  [](auto& gs_wire_v) -> decltype(auto) {                                                            \
+    auto gs_wire_call = [](auto& gs_wire_x) -> decltype(gs_wire_x.name()) { return gs_wire_x.name(); }; \
+    if constexpr (std::is_invocable_v<decltype(gs_wire_call), decltype(gs_wire_v)>)                  \
+      return gs_wire_call(gs_wire_v);                                                                \
+    else                                                                                             \
+      return (gs_wire_v.name);                                                                       \
+  }
+// An entry of S::table(): a scalar field, and a sequence or string with its bound.
+#define GS_WIRE_FIELD(S, name) ::gs::wire::field(#name, &S::name, GS_WIRE_NAMED(name))
+#define GS_WIRE_BOUNDED(S, name, bound) ::gs::wire::field(#name, &S::name, GS_WIRE_NAMED(name), bound)
 
 struct LinkFrame {
   uint32_t episode = 0;
@@ -17,6 +60,14 @@ struct LinkFrame {
   uint16_t bit_length = 0;
   std::vector<uint8_t> bits;  // copies * bit_length bits, MSB first, at most 8192 bytes
   std::vector<uint8_t> erased;  // empty, or as `bits`: 1 marks a bit the channel erased
+
+  static constexpr auto table() {
+    return std::make_tuple(GS_WIRE_FIELD(LinkFrame, episode), GS_WIRE_FIELD(LinkFrame, step),
+                           GS_WIRE_FIELD(LinkFrame, sender), GS_WIRE_FIELD(LinkFrame, receiver),
+                           GS_WIRE_FIELD(LinkFrame, copies), GS_WIRE_FIELD(LinkFrame, bit_length),
+                           GS_WIRE_BOUNDED(LinkFrame, bits, kMaxFrameBytes),
+                           GS_WIRE_BOUNDED(LinkFrame, erased, kMaxFrameBytes));
+  }
 };
 
 struct WorldState {
@@ -25,6 +76,12 @@ struct WorldState {
   int32_t reward = 0;
   uint8_t items_in_play = 0;
   std::vector<uint8_t> fields;  // at most 64
+
+  static constexpr auto table() {
+    return std::make_tuple(GS_WIRE_FIELD(WorldState, episode), GS_WIRE_FIELD(WorldState, step),
+                           GS_WIRE_FIELD(WorldState, reward), GS_WIRE_FIELD(WorldState, items_in_play),
+                           GS_WIRE_BOUNDED(WorldState, fields, kMaxFields));
+  }
 };
 
 struct ScoutAction {
@@ -32,6 +89,11 @@ struct ScoutAction {
   uint32_t step = 0;
   uint16_t scout = 0;
   uint8_t action = 0;
+
+  static constexpr auto table() {
+    return std::make_tuple(GS_WIRE_FIELD(ScoutAction, episode), GS_WIRE_FIELD(ScoutAction, step),
+                           GS_WIRE_FIELD(ScoutAction, scout), GS_WIRE_FIELD(ScoutAction, action));
+  }
 };
 
 struct CopyAdjust {
@@ -41,6 +103,12 @@ struct CopyAdjust {
   bool check_passed = false;
   uint8_t copies = 0;
   bool locked = true;
+
+  static constexpr auto table() {
+    return std::make_tuple(GS_WIRE_FIELD(CopyAdjust, episode), GS_WIRE_FIELD(CopyAdjust, step),
+                           GS_WIRE_FIELD(CopyAdjust, scout), GS_WIRE_FIELD(CopyAdjust, check_passed),
+                           GS_WIRE_FIELD(CopyAdjust, copies), GS_WIRE_FIELD(CopyAdjust, locked));
+  }
 };
 
 enum class ControlKind : uint8_t { Ready = 0, Start = 1, End = 2, Shutdown = 3 };
@@ -54,16 +122,30 @@ struct EpisodeControl {
   bool capped = false;
   int64_t team_return = 0;
   uint32_t missed_actions = 0;
+
+  static constexpr auto table() {
+    return std::make_tuple(GS_WIRE_FIELD(EpisodeControl, kind), GS_WIRE_FIELD(EpisodeControl, sender),
+                           GS_WIRE_FIELD(EpisodeControl, episode), GS_WIRE_FIELD(EpisodeControl, seed),
+                           GS_WIRE_FIELD(EpisodeControl, steps), GS_WIRE_FIELD(EpisodeControl, capped),
+                           GS_WIRE_FIELD(EpisodeControl, team_return), GS_WIRE_FIELD(EpisodeControl, missed_actions));
+  }
 };
 
 struct ChannelControl {
-  uint32_t sequence = 0;
+  uint32_t sequence = 0;  // the IDL's `_sequence` (`sequence` is an IDL keyword)
   std::string model;  // at most 16 characters
   double p = 0;
   double burst = 32;
   double depth = 0.1;
   uint32_t period = 64;
   uint64_t seed = 0;
+
+  static constexpr auto table() {
+    return std::make_tuple(GS_WIRE_FIELD(ChannelControl, sequence), GS_WIRE_BOUNDED(ChannelControl, model, kMaxModelName),
+                           GS_WIRE_FIELD(ChannelControl, p), GS_WIRE_FIELD(ChannelControl, burst),
+                           GS_WIRE_FIELD(ChannelControl, depth), GS_WIRE_FIELD(ChannelControl, period),
+                           GS_WIRE_FIELD(ChannelControl, seed));
+  }
 };
 
 struct ChannelStats {
@@ -71,7 +153,13 @@ struct ChannelStats {
   uint64_t frames = 0;
   uint64_t bits = 0;
   uint64_t flipped = 0;
-  std::string model;  // at most 32 characters
+  std::string model;  // at most 64 characters
+
+  static constexpr auto table() {
+    return std::make_tuple(GS_WIRE_FIELD(ChannelStats, scout), GS_WIRE_FIELD(ChannelStats, frames),
+                           GS_WIRE_FIELD(ChannelStats, bits), GS_WIRE_FIELD(ChannelStats, flipped),
+                           GS_WIRE_BOUNDED(ChannelStats, model, kMaxModelDescription));
+  }
 };
 
 struct ScoutStats {
@@ -79,12 +167,24 @@ struct ScoutStats {
   uint64_t frames = 0;
   uint64_t check_failures = 0;
   uint8_t copies = 0;
+
+  static constexpr auto table() {
+    return std::make_tuple(GS_WIRE_FIELD(ScoutStats, scout), GS_WIRE_FIELD(ScoutStats, frames),
+                           GS_WIRE_FIELD(ScoutStats, check_failures), GS_WIRE_FIELD(ScoutStats, copies));
+  }
 };
 
-// Bounds the IDL puts on sequences and strings; the seam rejects a sample past them.
-constexpr size_t kMaxFrameBytes = 8192;
-constexpr size_t kMaxFields = 64;
-constexpr size_t kMaxModelName = 16;
-constexpr size_t kMaxModelDescription = 64;
-
 }  // namespace gs::wire
+
+// Every wire type, by its name in gs::wire and in the IDL's module gs::idl, in the
+// order of transport::WireType and of wire::Sample's alternatives (a new one goes at
+// the end). One line here, the struct above and the IDL's are all a new type needs.
+#define GS_WIRE_TYPES(X) \
+  X(LinkFrame)           \
+  X(WorldState)          \
+  X(ScoutAction)         \
+  X(CopyAdjust)          \
+  X(EpisodeControl)      \
+  X(ChannelControl)      \
+  X(ChannelStats)        \
+  X(ScoutStats)
