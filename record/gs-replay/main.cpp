@@ -15,7 +15,7 @@
 #include "gs/record/wire_json.h"
 #include "gs/record/wire_type.h"
 #include "gs/transport/topics.h"
-#include "node.h"
+#include "process.h"
 
 namespace gs {
 namespace {
@@ -45,8 +45,7 @@ using Clock = std::chrono::steady_clock;
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-using Sample = std::variant<wire::LinkFrame, wire::WorldState, wire::ScoutAction, wire::CopyAdjust, wire::EpisodeControl,
-                            wire::ChannelControl, wire::ChannelStats, wire::ScoutStats>;
+using wire::Sample;
 
 struct Topic {
   std::string name;
@@ -61,7 +60,7 @@ struct Item {
 };
 
 transport::WireType type_of_schema(const std::string& name, const std::string& topic) {
-  for (int t = 0; t <= static_cast<int>(transport::WireType::ScoutStats); ++t)
+  for (size_t t = 0; t < transport::kWireTypeCount; ++t)
     if (record::schema_name(static_cast<transport::WireType>(t)) == name) return static_cast<transport::WireType>(t);
   throw BadInput("channel " + topic + ": schema '" + name + "' is not a guidescout wire type (gs.wire.*)");
 }

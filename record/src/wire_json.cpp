@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gs/record/wire_type.h"
+#include "gs/transport/wire_types.h"
 
 namespace gs::record {
 
@@ -14,39 +14,11 @@ using nlohmann::json;
 
 namespace {
 
-// Each wire type's fields once, by name: the encoder, the decoder and the schema
-// below all walk this list, so the three cannot disagree. `S` is const or not.
-template <class S, class V> void fields(S& s, V&& v, wire::LinkFrame*) {
-  v("episode", s.episode), v("step", s.step), v("sender", s.sender), v("receiver", s.receiver);
-  v("copies", s.copies), v("bit_length", s.bit_length), v("bits", s.bits), v("erased", s.erased);
-}
-template <class S, class V> void fields(S& s, V&& v, wire::WorldState*) {
-  v("episode", s.episode), v("step", s.step), v("reward", s.reward), v("items_in_play", s.items_in_play);
-  v("fields", s.fields);
-}
-template <class S, class V> void fields(S& s, V&& v, wire::ScoutAction*) {
-  v("episode", s.episode), v("step", s.step), v("scout", s.scout), v("action", s.action);
-}
-template <class S, class V> void fields(S& s, V&& v, wire::CopyAdjust*) {
-  v("episode", s.episode), v("step", s.step), v("scout", s.scout), v("check_passed", s.check_passed);
-  v("copies", s.copies), v("locked", s.locked);
-}
-template <class S, class V> void fields(S& s, V&& v, wire::EpisodeControl*) {
-  v("kind", s.kind), v("sender", s.sender), v("episode", s.episode), v("seed", s.seed), v("steps", s.steps);
-  v("capped", s.capped), v("team_return", s.team_return), v("missed_actions", s.missed_actions);
-}
-template <class S, class V> void fields(S& s, V&& v, wire::ChannelControl*) {
-  v("sequence", s.sequence), v("model", s.model), v("p", s.p), v("burst", s.burst), v("depth", s.depth);
-  v("period", s.period), v("seed", s.seed);
-}
-template <class S, class V> void fields(S& s, V&& v, wire::ChannelStats*) {
-  v("scout", s.scout), v("frames", s.frames), v("bits", s.bits), v("flipped", s.flipped), v("model", s.model);
-}
-template <class S, class V> void fields(S& s, V&& v, wire::ScoutStats*) {
-  v("scout", s.scout), v("frames", s.frames), v("check_failures", s.check_failures), v("copies", s.copies);
-}
+// v(name, member) for each field of the wire type, in the IDL's order, from its table
+// (gs/transport/wire.h): the encoder, the decoder and the schema below all walk it.
+// `S` is const or not.
 template <class S, class V> void each_field(S& s, V&& v) {
-  fields(s, v, static_cast<std::remove_const_t<S>*>(nullptr));
+  wire::for_each_field<std::remove_const_t<S>>([&](const auto& f) { v(f.name, s.*f.member); });
 }
 
 // WorldState.fields are small numbers a reader wants to see as numbers; frame bits
@@ -168,15 +140,7 @@ struct Describe {
   }
 };
 
-template <class T> const char* type_name();
-template <> const char* type_name<wire::LinkFrame>() { return "LinkFrame"; }
-template <> const char* type_name<wire::WorldState>() { return "WorldState"; }
-template <> const char* type_name<wire::ScoutAction>() { return "ScoutAction"; }
-template <> const char* type_name<wire::CopyAdjust>() { return "CopyAdjust"; }
-template <> const char* type_name<wire::EpisodeControl>() { return "EpisodeControl"; }
-template <> const char* type_name<wire::ChannelControl>() { return "ChannelControl"; }
-template <> const char* type_name<wire::ChannelStats>() { return "ChannelStats"; }
-template <> const char* type_name<wire::ScoutStats>() { return "ScoutStats"; }
+template <class T> const char* type_name() { return transport::wire_type_name<T>(); }
 
 template <class T> std::string encode(const T& s) {
   std::string out = "{";
@@ -199,21 +163,14 @@ template <class T> std::string schema_of() {
 }  // namespace
 
 std::string schema_name(transport::WireType type) {
-  return with_wire_type(type, [](auto* t) { return std::string("gs.wire.") + type_name<std::remove_pointer_t<decltype(t)>>(); });
+  return std::string("gs.wire.") + transport::wire_type_name(type);
 }
 
 std::string json_schema(transport::WireType type) {
-  return with_wire_type(type, [](auto* t) { return schema_of<std::remove_pointer_t<decltype(t)>>(); });
+  return transport::with_wire_type(type, [](auto* t) { return schema_of<std::remove_pointer_t<decltype(t)>>(); });
 }
 
-std::string to_json(const wire::LinkFrame& s) { return encode(s); }
-std::string to_json(const wire::WorldState& s) { return encode(s); }
-std::string to_json(const wire::ScoutAction& s) { return encode(s); }
-std::string to_json(const wire::CopyAdjust& s) { return encode(s); }
-std::string to_json(const wire::EpisodeControl& s) { return encode(s); }
-std::string to_json(const wire::ChannelControl& s) { return encode(s); }
-std::string to_json(const wire::ChannelStats& s) { return encode(s); }
-std::string to_json(const wire::ScoutStats& s) { return encode(s); }
+template <class T> std::string to_json(const T& s) { return encode(s); }
 
 template <class T>
 T from_json(const std::string& text) {
@@ -225,13 +182,10 @@ T from_json(const std::string& text) {
   return s;
 }
 
-template wire::LinkFrame from_json<wire::LinkFrame>(const std::string&);
-template wire::WorldState from_json<wire::WorldState>(const std::string&);
-template wire::ScoutAction from_json<wire::ScoutAction>(const std::string&);
-template wire::CopyAdjust from_json<wire::CopyAdjust>(const std::string&);
-template wire::EpisodeControl from_json<wire::EpisodeControl>(const std::string&);
-template wire::ChannelControl from_json<wire::ChannelControl>(const std::string&);
-template wire::ChannelStats from_json<wire::ChannelStats>(const std::string&);
-template wire::ScoutStats from_json<wire::ScoutStats>(const std::string&);
+#define GS_RECORD_INSTANTIATE(T)                                   \
+  template std::string to_json<wire::T>(const wire::T&);           \
+  template wire::T from_json<wire::T>(const std::string&);
+GS_WIRE_TYPES(GS_RECORD_INSTANTIATE)
+#undef GS_RECORD_INSTANTIATE
 
 }  // namespace gs::record

@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   v.on_channel = [&](const record::Channel& c) { channel_schema[c.id] = c.schema_id; };
   v.on_message = [&](const record::Message& m) {
     const std::string& name = schema_names[channel_schema[m.channel_id]];
-    for (int t = 0; t <= static_cast<int>(transport::WireType::ScoutStats); ++t) {
+    for (size_t t = 0; t < transport::kWireTypeCount; ++t) {
       const auto type = static_cast<transport::WireType>(t);
       if (record::schema_name(type) != name) continue;
       try {

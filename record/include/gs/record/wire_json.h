@@ -16,14 +16,9 @@ std::string schema_name(transport::WireType type);
 // A JSON Schema (draft 2020-12) object describing the type's JSON form.
 std::string json_schema(transport::WireType type);
 
-std::string to_json(const wire::LinkFrame& s);
-std::string to_json(const wire::WorldState& s);
-std::string to_json(const wire::ScoutAction& s);
-std::string to_json(const wire::CopyAdjust& s);
-std::string to_json(const wire::EpisodeControl& s);
-std::string to_json(const wire::ChannelControl& s);
-std::string to_json(const wire::ChannelStats& s);
-std::string to_json(const wire::ScoutStats& s);
+// Any wire type (instantiated for each of GS_WIRE_TYPES).
+template <class T>
+std::string to_json(const T& s);
 
 // Decodes what to_json wrote; throws std::invalid_argument ("LinkFrame.step: ...").
 template <class T>
