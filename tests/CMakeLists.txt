@@ -16,11 +16,21 @@ function(gs_unit_tests folder)
 endfunction()
 gs_unit_tests(unit)
 gs_unit_tests(learn gs_learn)
-gs_unit_tests(node gs_node)
+gs_unit_tests(node gs_process gs_node_env_server gs_node_guide gs_node_scout gs_node_proxy)
 gs_unit_tests(record gs_record nlohmann_json::nlohmann_json)
 # The env server's journal is its own, not node's: its test compiles it in.
 target_sources(journal_test PRIVATE ${PROJECT_SOURCE_DIR}/env_server/journal.cpp)
 target_include_directories(journal_test PRIVATE ${PROJECT_SOURCE_DIR}/env_server)
+# Blind by construction: no archive a scout may be built from (GS_BLIND_LIBRARIES,
+# core/CMakeLists.txt) defines or calls World's members (World::reset above all).
+set(gs_blind_archives "")
+foreach(lib ${GS_BLIND_LIBRARIES})
+  list(APPEND gs_blind_archives $<TARGET_FILE:${lib}>)
+endforeach()
+add_test(NAME Core.ScoutLibrariesAreBlind
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DWORLD=$<TARGET_FILE:gs_world> "-DARCHIVES=${gs_blind_archives}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/unit/blind_archives.cmake)
+set_tests_properties(Core.ScoutLibrariesAreBlind PROPERTIES LABELS unit TIMEOUT 60)
 add_subdirectory(integration)
 add_subdirectory(system)
 

@@ -19,7 +19,7 @@ std::vector<Cell> cells_of(const Fields& f, int first, int count) {
   return out;
 }
 
-uint64_t state_key(const World& w, Fields& scratch) {
+uint64_t state_key(const WorldRules& w, Fields& scratch) {
   w.observe(scratch);
   uint64_t key = static_cast<uint64_t>(w.items_in_play());
   for (uint8_t v : scratch) key = hash_combine(key, v);
@@ -97,7 +97,7 @@ void BeliefReceiver::on_peer_lock(int scout, bool locked) {
   if (scout >= 0 && scout < spec_.scouts && scout != index_) peer_locked_[static_cast<size_t>(scout)] = locked;
 }
 
-int BeliefReceiver::correlation(Code& code, const World& w, const std::vector<int>& soft) {
+int BeliefReceiver::correlation(Code& code, const WorldRules& w, const std::vector<int>& soft) {
   w.observe(fields_);
   code.link.codeword(fields_, w.items_in_play(), coded_);
   return agreement(coded_, soft);
@@ -107,7 +107,7 @@ bool BeliefReceiver::try_lock() {
   full_.decoder.decode(sum_soft_.data(), message_);
   if (!decode_compact(full_.link.layout(), message_, decoded_)) return false;
   const int agents = 1 + spec_.scouts;
-  World w(spec_);
+  WorldRules w(spec_);
   try {  // the CRC passed; the state must also be one the world allows
     w.place(Cell{decoded_.fields[0], decoded_.fields[1]}, cells_of(decoded_.fields, 1, spec_.scouts),
             cells_of(decoded_.fields, agents, decoded_.items_in_play));

@@ -1,8 +1,9 @@
 #pragma once
 // A belief-tracking scout's receiver: a Bayesian filter over the world's state
 // that uses only what crossed the link, its own actions, its peers' lock
-// broadcasts and the world's rules (it runs its own World as a model; it is
-// never handed the true one).
+// broadcasts and the world's rules (it runs a WorldRules of its own as a model,
+// gs_rules: states it places from decoded bits, never one drawn from a seed; it
+// is never handed the true world and does not link gs_world).
 //
 // Sync: every scout holds still until every scout has locked, so the state does
 // not change and each frame is one more noisy copy of the same codeword; the
@@ -24,7 +25,7 @@
 #include "gs/link/coded_link.h"
 #include "gs/link/convolutional.h"
 #include "gs/scout/receiver.h"
-#include "gs/world/world.h"
+#include "gs/world/rules.h"
 
 namespace gs {
 
@@ -40,7 +41,7 @@ struct BeliefParams {
 };
 
 struct Hypothesis {
-  World world;
+  WorldRules world;  // the rules and one state they allow (no reset: a scout cannot draw the true world)
   double log_weight = 0;
 };
 
@@ -80,7 +81,7 @@ class BeliefReceiver final : public Receiver {
   bool try_lock();
   void weigh(Code& code, const std::vector<int>& soft, int votes);
   void branch(Action own);
-  int correlation(Code& code, const World& w, const std::vector<int>& soft);
+  int correlation(Code& code, const WorldRules& w, const std::vector<int>& soft);
   bool escapes(const Fields& observation) const;  // a peer's policy escapes here
 
   WorldSpec spec_;
