@@ -3,7 +3,7 @@
 // mirrors one struct of idl/guidescout.idl field for field, and says so once, in its
 // table() (name, member, bound per field), which everything else walks: both vendor
 // backends' conversions, the recorder's JSON and its schemas, and the test that reads
-// the IDL and compares (tests/transport/wire_idl_test.cpp). GS_WIRE_TYPES, at the end,
+// the IDL and compares (tests/integration/wire_idl_test.cpp). GS_WIRE_TYPES, at the end,
 // lists the types; gs/transport/wire_types.h derives the rest from it (WireType,
 // wire::Sample, with_wire_type). docs/PROTOCOL.md, "Adding a wire type".
 #include <cstddef>
