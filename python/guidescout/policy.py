@@ -8,9 +8,10 @@ from .configs import load_config, resolve_config
 
 class Policy:
     """A trained model (one network per scout). act() for a ParallelEnv's dicts,
-    act_batch() for a VectorEnv's arrays (obs='decoded' both). The loop escape draws
-    from `seed` (gs-eval's --seed): the same seed as the env's gives gs-eval's
-    episodes."""
+    act_batch() for a VectorEnv's arrays (obs='decoded' both). `seed` is the run's
+    evaluation seed (gs-eval's --seed) and the loop escape draws from its policy
+    seed (policy_seed in gs/base/rng.h), as gs-eval's scouts do: the same seed as
+    the env's gives gs-eval's episodes."""
 
     def __init__(self, model, num_envs=1, seed=None, escape_loops=True):
         path = resolve_config(model)

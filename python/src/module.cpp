@@ -191,7 +191,9 @@ void bind_vector(py::module_& m) {
 void bind_policy(py::module_& m) {
   py::class_<gs::binding::BatchPolicy>(m, "BatchPolicy", "The shipped model acting as gs-eval's scouts do")
       .def(py::init([](const std::string& dir, int scouts, int envs, uint64_t seed, bool escape) {
-             return std::make_unique<gs::binding::BatchPolicy>(model_from(dir, scouts), EscapeRule{escape, seed}, envs);
+             // seed: the run's evaluation seed; the escape draws from policy_seed(seed), as gs-eval's scouts do.
+             return std::make_unique<gs::binding::BatchPolicy>(model_from(dir, scouts),
+                                                               EscapeRule{escape, policy_seed(seed)}, envs);
            }), py::arg("model_dir"), py::arg("scouts"), py::arg("num_envs"), py::arg("seed"), py::arg("escape_loops"))
       .def_property_readonly("num_envs", &gs::binding::BatchPolicy::envs)
       .def_property_readonly("scouts", &gs::binding::BatchPolicy::scouts)

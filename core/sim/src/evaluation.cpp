@@ -35,12 +35,15 @@ ModeSession make_mode_session(EvalMode mode, double p, const WorldSpec& world, c
   ModeSession run;
   run.link = std::make_unique<ModeLink>(link_for_mode(mode, world, link, p));
   const ModeLink& ml = *run.link;
-  const EscapeRule escape{escape_loops, seeds.world};  // every greedy scout's, which belief scouts predict
+  // The policies' seed, one way from the worlds' (as the scout processes are given it):
+  // a scout's escape and random actions never see the seed its worlds come from.
+  const uint64_t policies = policy_seed(seeds.world);
+  const EscapeRule escape{escape_loops, policies};  // every greedy scout's, which belief scouts predict
   std::vector<Scout> scouts;
   for (int i = 0; i < world.scouts; ++i) {
     std::unique_ptr<Policy> policy;
     if (mode == EvalMode::Random)
-      policy = std::make_unique<RandomPolicy>(seeds.world, i);
+      policy = std::make_unique<RandomPolicy>(policies, i);
     else if (!nets.empty())
       policy = std::make_unique<GreedyPolicy>(nets.at(static_cast<size_t>(i)), escape, i);
     scouts.emplace_back(i, make_receiver(mode, ml, world, link, i, nets, escape), ml.copies->clone(),

@@ -66,4 +66,24 @@ constexpr uint64_t episode_seed(SeedStream stream, uint64_t seed, uint64_t episo
   return hash_combine(hash_combine(static_cast<uint64_t>(stream), seed), episode);
 }
 
+// The seed a run's policies draw from (GreedyPolicy's loop escape, RandomPolicy),
+// made one way from the run's evaluation seed. Scouts are given this, never the
+// evaluation seed: from that they could compute every episode's world,
+// episode_seed(Eval, seed, e), and know the state without a word from the guide.
+//
+// Why not just hash_combine(tag, eval_seed): mix64 is a bijection with a known
+// inverse (undo the xorshifts, multiply by the constants' inverses mod 2^64), and
+// hash_combine(tag, x) is mix64(tag ^ mix64(x + kGolden)): undo mix64, xor the
+// tag, undo mix64 again, subtract kGolden, and the seed is back. Feeding h forward,
+// y = h ^ mix64(h) (Davies-Meyer's construction), is not a bijection, and solving
+// it for h has no known method but trying values of h: nothing a scout can run
+// turns the policy seed back into the evaluation seed. (It does not hide a seed
+// one can guess: a scout that tried policy_seed(1), policy_seed(2), ... would find
+// a small one. The scout processes are kept blind by what they link, too: no
+// World::reset; see core/CMakeLists.txt.)
+constexpr uint64_t policy_seed(uint64_t eval_seed) {
+  const uint64_t h = hash_combine(static_cast<uint64_t>(SeedStream::Policy), eval_seed);
+  return h ^ mix64(h);
+}
+
 }  // namespace gs

@@ -55,6 +55,7 @@ ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& li
 
 // The two ends of a mode's link: what the guide sends, what scout `index` makes of it.
 // escape: the loop escape every scout's policy follows (a belief scout predicts its peers by it);
+// its seed is policy_seed(eval seed) (gs/base/rng.h), never the evaluation seed itself.
 std::unique_ptr<FrameEncoder> make_encoder(const ModeLink& link);
 std::unique_ptr<Receiver> make_receiver(EvalMode mode, const ModeLink& link, const WorldSpec& world,
                                         const LinkSpec& spec, int index,

@@ -24,6 +24,8 @@ namespace gs {
 // receivers refer to it, so it lives as long as the session) and the session.
 // Scouts act by their networks (nets, one per scout), at random in mode random, or,
 // with no nets, only as a caller chooses (Session::advance(chosen)).
+// Their loop escape and random actions draw from policy_seed(seeds.world), never
+// from the worlds' seed itself (as the scout processes are given it).
 struct ModeSession {
   std::unique_ptr<ModeLink> link;
   std::unique_ptr<Session> session;
@@ -37,7 +39,7 @@ struct EvalSpec {
   std::vector<double> ps;  // the report's: 0, 0.001, 0.01, 0.1, 0.2, 0.3, 0.4
   int episodes = 100;
   int max_steps = 5000;
-  uint64_t seed = 1;        // evaluation episodes: episode_seed(Eval, seed, e)
+  uint64_t seed = 1;        // evaluation episodes: episode_seed(Eval, seed, e); policies: policy_seed(seed)
   uint64_t noise_seed = 1;  // NoiseKey::seed
   int threads = 2;
   bool escape_loops = true;  // GreedyPolicy's loop escape

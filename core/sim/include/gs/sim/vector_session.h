@@ -25,7 +25,7 @@ struct VectorSpec {
   EvalMode mode = EvalMode::Crc;
   double p = 0;
   ChannelSpec channel;  // its p is replaced by `p`
-  uint64_t seed = 1;        // worlds and loop escape (as gs-eval's --seed)
+  uint64_t seed = 1;        // worlds, and loop escape by policy_seed(seed) (as gs-eval's --seed)
   SeedStream stream = SeedStream::Eval;  // Train: the worlds gs-train learns on, apart from evaluation's
   uint64_t noise_seed = 1;  // the channel's noise (NoiseKey::seed)
   bool escape_loops = true;
