@@ -1,14 +1,13 @@
 // gs-eval: the report's evaluation (§7) in one process. Prints the table in the
 // shape of Figures 8 and 12 (mean steps per episode ± 95% CI, a row per p, a
 // column per mode), and writes it as JSON and as a plot.
-#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
 
 #include "cli/cli.h"
+#include "cli/json_file.h"
 #include "cli/main_guard.h"
-#include "gs/base/atomic_file.h"
 #include "gs/config/config.h"
 #include "gs/sim/evaluation.h"
 #include "gs/world/world.h"
@@ -54,14 +53,6 @@ std::string p_text(double p) {
   return s.str();
 }
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 void print_table(const Config& config, const EvalSpec& spec, const std::vector<EvalRow>& rows) {
   std::printf("\n%s %dx%d, %d scouts, %d items: mean steps per episode (95%% CI), %d episodes per p, cap %d\n",
               scenario_name(config.world.scenario), config.world.grid, config.world.grid, config.world.scouts,
@@ -86,36 +77,46 @@ void print_table(const Config& config, const EvalSpec& spec, const std::vector<E
   if (any_capped) std::printf("* some episodes hit the %d-step cap (see \"capped\" in the JSON)\n", spec.max_steps);
 }
 
-std::string to_json(const Config& config, const EvalSpec& spec, const std::vector<EvalRow>& rows) {
-  std::ostringstream j;
-  j << "{\n  \"config\": \"" << config.source << "\",\n  \"model\": \"" << config.model_dir << "\",\n  \"channel\": {\"model\": \""
-    << spec.channel.model << "\", \"burst\": " << json_number(spec.channel.burst) << ", \"depth\": "
-    << json_number(spec.channel.depth) << ", \"period\": " << spec.channel.period << "},\n  \"seed\": "
-    << spec.seed << ",\n  \"noise_seed\": " << spec.noise_seed << ",\n  \"max_steps\": " << spec.max_steps
-    << ",\n  \"escape_loops\": " << (spec.escape_loops ? "true" : "false") << ",\n  \"rows\": [\n";
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const EvalRow& r = rows[i];
-    j << "    {\"scenario\": \"" << scenario_name(config.world.scenario) << "\", \"mode\": \"" << mode_name(r.mode)
-      << "\", \"p\": " << json_number(r.p) << ", \"episodes\": " << r.episodes
-      << ", \"mean_steps\": " << json_number(r.mean_steps) << ", \"ci95\": " << json_number(r.ci95)
-      << ", \"capped\": " << r.capped << ", \"check_failure_rate\": " << json_number(r.check_failure_rate)
-      << ", \"bit_error_rate\": " << json_number(r.bit_error_rate) << ", \"mean_copies\": " << json_number(r.mean_copies)
-      << ", \"channel_bits_per_step\": " << json_number(r.bits_per_step)
-      << ", \"max_channel_bits_per_step\": " << r.max_bits_per_step
-      << ", \"holds_per_episode\": " << json_number(r.holds_per_episode)
-      << ", \"losses_per_episode\": " << json_number(r.losses_per_episode)
-      << ", \"steps\": " << r.steps << ", \"seconds\": " << json_number(r.seconds)
-      << ", \"steps_per_second\": " << json_number(r.seconds > 0 ? static_cast<double>(r.steps) / r.seconds : 0)
-      << ", \"episode_steps\": [";
-    for (size_t k = 0; k < r.episode_steps.size(); ++k) j << (k ? "," : "") << r.episode_steps[k];
-    j << "], \"episode_returns\": [";
-    for (size_t k = 0; k < r.episode_returns.size(); ++k) j << (k ? "," : "") << r.episode_returns[k];
-    j << "], \"episode_digests\": [";
-    for (size_t k = 0; k < r.episode_digests.size(); ++k) j << (k ? "," : "") << '"' << digest_hex(r.episode_digests[k]) << '"';
-    j << "]}" << (i + 1 < rows.size() ? ",\n" : "\n");
+json::Json to_json(const Config& config, const EvalSpec& spec, const std::vector<EvalRow>& rows) {
+  json::Json out;
+  out["config"] = config.source;
+  out["model"] = config.model_dir;
+  out["channel"] = {{"model", spec.channel.model},
+                    {"burst", spec.channel.burst},
+                    {"depth", spec.channel.depth},
+                    {"period", spec.channel.period}};
+  out["seed"] = spec.seed;
+  out["noise_seed"] = spec.noise_seed;
+  out["max_steps"] = spec.max_steps;
+  out["escape_loops"] = spec.escape_loops;
+  out["rows"] = json::Json::array();
+  for (const EvalRow& r : rows) {
+    json::Json row;
+    row["scenario"] = scenario_name(config.world.scenario);
+    row["mode"] = mode_name(r.mode);
+    row["p"] = r.p;
+    row["episodes"] = r.episodes;
+    row["mean_steps"] = r.mean_steps;
+    row["ci95"] = r.ci95;
+    row["capped"] = r.capped;
+    row["check_failure_rate"] = r.check_failure_rate;
+    row["bit_error_rate"] = r.bit_error_rate;
+    row["mean_copies"] = r.mean_copies;
+    row["channel_bits_per_step"] = r.bits_per_step;
+    row["max_channel_bits_per_step"] = r.max_bits_per_step;
+    row["holds_per_episode"] = r.holds_per_episode;
+    row["losses_per_episode"] = r.losses_per_episode;
+    row["steps"] = r.steps;
+    row["seconds"] = r.seconds;
+    row["steps_per_second"] = r.seconds > 0 ? static_cast<double>(r.steps) / r.seconds : 0.0;
+    row["episode_steps"] = r.episode_steps;
+    row["episode_returns"] = r.episode_returns;
+    json::Json digests = json::Json::array();
+    for (uint64_t d : r.episode_digests) digests.push_back(digest_hex(d));
+    row["episode_digests"] = std::move(digests);
+    out["rows"].push_back(std::move(row));
   }
-  j << "  ]\n}\n";
-  return j.str();
+  return out;
 }
 
 void write_plot(const std::string& path, const Config& config, const EvalSpec& spec, const std::vector<EvalRow>& rows) {
@@ -188,7 +189,7 @@ int run(int argc, char** argv) {
   std::fprintf(stderr, "\n");
   print_table(config, spec, rows);
   if (const auto json = args.value("json")) {
-    write_file_atomic(*json, to_json(config, spec, rows));
+    json::write_atomic(*json, to_json(config, spec, rows));
     std::printf("wrote %s\n", json->c_str());
   }
   if (const auto svg = args.value("plot")) {

@@ -3,14 +3,12 @@
 // exact over every placement where the world is small, exact per placement on a
 // sample where joint moves allow, else proven lower and upper bounds (never called
 // the optimum). Prints the result and writes it as JSON.
-#include <cmath>
 #include <cstdio>
-#include <sstream>
 #include <stdexcept>
 
 #include "cli/cli.h"
+#include "cli/json_file.h"
 #include "cli/main_guard.h"
-#include "gs/base/atomic_file.h"
 #include "gs/config/config.h"
 #include "gs/plan/floor.h"
 
@@ -34,55 +32,48 @@ constexpr const char* kUsage =
     "  --json FILE       also write the result as JSON (atomically)\n"
     "  --help, --version\n";
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 // {"mean": .., "ci95": .., "distribution": {"length": fraction, ...}}
-std::string lengths_json(const LengthCounts& lengths, bool sampled) {
-  std::ostringstream j;
-  j << "{\"mean\": " << json_number(lengths.mean()) << ", \"ci95\": " << json_number(sampled ? lengths.ci95() : 0.0)
-    << ", \"distribution\": {";
+json::Json lengths_json(const LengthCounts& lengths, bool sampled) {
+  json::Json distribution = json::Json::object();
   const auto total = static_cast<double>(lengths.total());
-  bool first = true;
-  for (const auto& [length, times] : lengths.count) {
-    j << (first ? "" : ", ") << "\"" << length << "\": " << json_number(static_cast<double>(times) / total);
-    first = false;
-  }
-  j << "}}";
-  return j.str();
+  for (const auto& [length, times] : lengths.count)
+    distribution[std::to_string(length)] = static_cast<double>(times) / total;
+  return {{"mean", lengths.mean()}, {"ci95", sampled ? lengths.ci95() : 0.0}, {"distribution", std::move(distribution)}};
 }
 
-std::string to_json(const Config& config, const FloorSpec& floor, const FloorResult& r) {
+json::Json to_json(const Config& config, const FloorSpec& floor, const FloorResult& r) {
   const bool exact = r.method != FloorMethod::Bounds;
   const bool sampled = r.method != FloorMethod::ExactEnumeration;
-  const std::string optimum = exact ? lengths_json(r.optimum, sampled) : "";
-  std::ostringstream j;
-  j << "{\n  \"config\": \"" << config.source << "\",\n  \"scenario\": \"" << scenario_name(config.world.scenario)
-    << "\",\n  \"grid\": " << config.world.grid << ",\n  \"scouts\": " << config.world.scouts
-    << ",\n  \"items\": " << config.world.items << ",\n  \"method\": \"" << floor_method_name(r.method) << "\",\n";
-  if (sampled) j << "  \"seed\": " << floor.seed << ",\n";
-  j << "  \"placements\": " << r.placements << ",\n  \"seconds\": " << json_number(r.seconds) << ",\n";
+  json::Json j;
+  j["config"] = config.source;
+  j["scenario"] = scenario_name(config.world.scenario);
+  j["grid"] = config.world.grid;
+  j["scouts"] = config.world.scouts;
+  j["items"] = config.world.items;
+  j["method"] = floor_method_name(r.method);
+  if (sampled) j["seed"] = floor.seed;
+  j["placements"] = r.placements;
+  j["seconds"] = r.seconds;
   if (exact) {
     // The optimum's fields, unwrapped: mean, ci95, distribution.
-    j << "  " << optimum.substr(1, optimum.size() - 2) << ",\n";
+    const json::Json optimum = lengths_json(r.optimum, sampled);
+    for (const auto& item : optimum.items()) j[item.key()] = item.value();
   } else {
-    j << "  \"mean\": null,\n  \"ci95\": null,\n  \"distribution\": null,\n"
-      << "  \"note\": \"bounds only: the optimum lies between lower and upper; it is known only for the "
-         "placements where they meet\",\n";
+    j["mean"] = nullptr;
+    j["ci95"] = nullptr;
+    j["distribution"] = nullptr;
+    j["note"] = "bounds only: the optimum lies between lower and upper; it is known only for the placements where they meet";
   }
   if (sampled) {
-    j << "  \"lower\": " << lengths_json(r.lower, true) << ",\n  \"upper\": " << lengths_json(r.upper, true)
-      << ",\n  \"meet\": " << r.meet << ",\n  \"unplanned\": " << r.unplanned << ",\n"
-      << "  \"lower_is\": \"the relaxation (no blocking among scouts): a proven lower bound\",\n"
-      << "  \"upper_is\": \"a prioritised collision-free joint plan run through World: a proven upper bound\",\n";
+    j["lower"] = lengths_json(r.lower, true);
+    j["upper"] = lengths_json(r.upper, true);
+    j["meet"] = r.meet;
+    j["unplanned"] = r.unplanned;
+    j["lower_is"] = "the relaxation (no blocking among scouts): a proven lower bound";
+    j["upper_is"] = "a prioritised collision-free joint plan run through World: a proven upper bound";
   }
-  j << "  \"optimum_is\": \"" << (exact ? "exact" : "unknown: bounded") << "\"\n}\n";
-  return j.str();
+  j["optimum_is"] = exact ? "exact" : "unknown: bounded";
+  return j;
 }
 
 void print_lengths(const char* what, const LengthCounts& lengths, bool sampled) {
@@ -142,7 +133,7 @@ int run(int argc, char** argv) {
   std::fprintf(stderr, "\n");
   print_result(config, result);
   if (const auto json = args.value("json")) {
-    write_file_atomic(*json, to_json(config, floor, result));
+    json::write_atomic(*json, to_json(config, floor, result));
     std::printf("wrote %s\n", json->c_str());
   }
   return 0;
