@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "cli/cli.h"
+#include "cli/json_file.h"
 #include "cli/main_guard.h"
 #include "gs/base/atomic_file.h"
 #include "gs/config/config.h"
@@ -224,13 +225,17 @@ std::string log_tail(const std::string& path, size_t lines) {
   return out;
 }
 
-// The seconds gs-train reported in run.json, for a run trained by an earlier sweep.
+// The seconds gs-train reported in run.json, for a run trained by an earlier sweep:
+// 0 when it wrote none, and when the file is bad (said on stderr: the sweep goes on).
 double recorded_train_seconds(const std::string& dir) {
-  std::ifstream in(dir + "/run.json");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string key = "\"seconds_this_run\": ";
-  const size_t at = text.find(key);
-  return at == std::string::npos ? 0 : std::strtod(text.c_str() + at + key.size(), nullptr);
+  const std::string path = dir + "/run.json";
+  if (!exists(path)) return 0;
+  try {
+    return json::number(json::read(path), "seconds_this_run", path);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "gs-sweep: %s; its training time counts as 0\n", e.what());
+    return 0;
+  }
 }
 
 std::vector<EvalRow> evaluate_run(const Run& run, EvalMode mode, const std::vector<double>& ps, int episodes,
@@ -267,38 +272,44 @@ void write_csv(const std::string& path, const std::vector<Run>& runs) {
   write_file_atomic(path, csv);
 }
 
-std::string run_json(const Run& r) {
+json::Json run_json(const Run& r) {
   const TrainSpec& t = r.config.train;
-  std::string j = "{\"name\": \"" + r.name + "\", \"lr\": " + num(t.dqn.lr) + ", \"batch\": " +
-                  std::to_string(t.dqn.batch) + ", \"decay\": " + num(t.epsilon_decay) + ", \"tau\": " +
-                  num(t.dqn.tau) + ", \"episodes\": " + std::to_string(t.episodes) +
-                  ", \"train_seconds\": " + num(r.train_seconds) + ", \"status\": \"" + (r.failed ? "failed" : "ok") +
-                  "\"";
-  if (!r.failed)
-    j += ", \"norm_mean_steps\": " + num(r.norm.mean_steps) + ", \"norm_ci95\": " + num(r.norm.ci95) +
-         ", \"norm_capped\": " + std::to_string(r.norm.capped);
-  if (!r.crc.empty()) {
-    j += ", \"crc\": [";
-    for (size_t i = 0; i < r.crc.size(); ++i)
-      j += std::string(i ? ", " : "") + "{\"p\": " + num(r.crc[i].p) + ", \"mean_steps\": " +
-           num(r.crc[i].mean_steps) + ", \"ci95\": " + num(r.crc[i].ci95) + ", \"capped\": " +
-           std::to_string(r.crc[i].capped) + "}";
-    j += "]";
+  json::Json j;
+  j["name"] = r.name;
+  j["lr"] = t.dqn.lr;
+  j["batch"] = t.dqn.batch;
+  j["decay"] = t.epsilon_decay;
+  j["tau"] = t.dqn.tau;
+  j["episodes"] = t.episodes;
+  j["train_seconds"] = r.train_seconds;
+  j["status"] = r.failed ? "failed" : "ok";
+  if (!r.failed) {
+    j["norm_mean_steps"] = r.norm.mean_steps;
+    j["norm_ci95"] = r.norm.ci95;
+    j["norm_capped"] = r.norm.capped;
   }
-  return j + "}";
+  if (!r.crc.empty()) {
+    json::Json crc = json::Json::array();
+    for (const EvalRow& row : r.crc)
+      crc.push_back({{"p", row.p}, {"mean_steps", row.mean_steps}, {"ci95", row.ci95}, {"capped", row.capped}});
+    j["crc"] = std::move(crc);
+  }
+  return j;
 }
 
 void write_json(const std::string& path, const Config& base, int eval_episodes, const std::vector<Run>& runs,
                 const std::vector<Run*>& top) {
-  std::string j = "{\n  \"base\": \"" + base.source + "\",\n  \"scenario\": \"" + scenario_name(base.world.scenario) +
-                  "\",\n  \"norm_eval_episodes\": " + std::to_string(eval_episodes) +
-                  ",\n  \"crc_eval_episodes\": " + std::to_string(kTopEpisodes) + ",\n  \"configs\": [\n";
-  std::string sep;
+  json::Json j;
+  j["base"] = base.source;
+  j["scenario"] = scenario_name(base.world.scenario);
+  j["norm_eval_episodes"] = eval_episodes;
+  j["crc_eval_episodes"] = kTopEpisodes;
+  j["configs"] = json::Json::array();
   for (const Run& r : runs)
-    if (r.done) j += std::exchange(sep, ",\n") + "    " + run_json(r);
-  j += "\n  ],\n  \"top3\": [\n";
-  for (size_t i = 0; i < top.size(); ++i) j += "    " + run_json(*top[i]) + (i + 1 < top.size() ? ",\n" : "\n");
-  write_file_atomic(path, j + "  ]\n}\n");
+    if (r.done) j["configs"].push_back(run_json(r));
+  j["top3"] = json::Json::array();
+  for (const Run* r : top) j["top3"].push_back(run_json(*r));
+  json::write_atomic(path, j);
 }
 
 void write_top_plot(const std::string& path, const std::vector<Run*>& top) {

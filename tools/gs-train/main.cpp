@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "cli/cli.h"
+#include "cli/json_file.h"
 #include "cli/main_guard.h"
 #include "gs/base/atomic_file.h"
 #include "gs/config/config.h"
@@ -130,11 +131,14 @@ void write_model(const std::string& dir, const Config& config, const std::vector
 void write_run_files(const std::string& dir, const Config& config, const std::string& config_path,
                      const std::string& command, long episodes, double seconds, long first) {
   write_file_atomic(dir + "/config.yaml", "# Trained from " + config_path + " by: " + command + "\n" + to_yaml(config));
-  std::ostringstream info;
-  info << "{\n  \"config\": \"" << config_path << "\",\n  \"method\": \"" << train_method_name(config.train.method)
-       << "\",\n  \"seed\": " << config.seeds.train << ",\n  \"episodes\": " << episodes
-       << ",\n  \"seconds_this_run\": " << seconds << ",\n  \"resumed_from_episode\": " << first << "\n}\n";
-  write_file_atomic(dir + "/run.json", info.str());
+  json::Json info;
+  info["config"] = config_path;
+  info["method"] = train_method_name(config.train.method);
+  info["seed"] = config.seeds.train;
+  info["episodes"] = episodes;
+  info["seconds_this_run"] = seconds;  // gs-sweep reads it back
+  info["resumed_from_episode"] = first;
+  json::write_atomic(dir + "/run.json", info);
 }
 
 // curve.csv: one row per round (states labelled, each scout's accuracy, the greedy
