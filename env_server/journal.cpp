@@ -3,10 +3,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
 
+#include "cli/json_file.h"
 #include "gs/world/world.h"
 
 namespace gs {
@@ -14,28 +18,34 @@ namespace gs {
 namespace {
 
 std::string line_of(const EpisodeRecord& r) {
-  char buf[224];
-  std::snprintf(buf, sizeof buf,
-                "{\"episode\": %u, \"steps\": %d, \"capped\": %s, \"team_return\": %ld, \"missed\": %d, "
-                "\"aborted\": %s, \"play\": \"%s\"}",
-                r.episode, r.steps, r.capped ? "true" : "false", r.team_return, r.missed, r.aborted ? "true" : "false",
-                digest_hex(r.play_digest).c_str());
-  return buf;
+  return json::line({{"episode", r.episode},
+                     {"steps", r.steps},
+                     {"capped", r.capped},
+                     {"team_return", r.team_return},
+                     {"missed", r.missed},
+                     {"aborted", r.aborted},
+                     {"play", digest_hex(r.play_digest)}});
 }
 
-bool parse(const std::string& line, EpisodeRecord& r) {
-  char capped[8] = {}, aborted[8] = {};
-  unsigned long long play = 0;
-  const int n = std::sscanf(line.c_str(),
-                            "{\"episode\": %u, \"steps\": %d, \"capped\": %5[a-z], \"team_return\": %ld, "
-                            "\"missed\": %d, \"aborted\": %5[a-z], \"play\": \"%16llx\"}",
-                            &r.episode, &r.steps, capped, &r.team_return, &r.missed, aborted, &play);
-  r.play_digest = play;
-  auto boolean = [](const char* text, bool& out) {
-    out = std::strcmp(text, "true") == 0;
-    return out || std::strcmp(text, "false") == 0;
-  };
-  return n == 7 && line.back() == '}' && boolean(capped, r.capped) && boolean(aborted, r.aborted);
+// 16 hex digits, as digest_hex writes them.
+uint64_t digest_of(const std::string& hex, const std::string& where) {
+  const bool ok = hex.size() == 16 && hex.find_first_not_of("0123456789abcdefABCDEF") == std::string::npos;
+  if (!ok) throw std::runtime_error(where + ": \"play\" is \"" + hex + "\", not 16 hex digits");
+  return std::strtoull(hex.c_str(), nullptr, 16);
+}
+
+// Throws std::runtime_error naming where and the key that is wrong.
+EpisodeRecord parse(const std::string& line, const std::string& where) {
+  const json::Json j = json::parse(line, where);
+  EpisodeRecord r;
+  r.episode = static_cast<uint32_t>(json::integer(j, "episode", where, 0, UINT32_MAX));
+  r.steps = static_cast<int>(json::integer(j, "steps", where, 0, INT32_MAX));
+  r.capped = json::boolean(j, "capped", where);
+  r.team_return = static_cast<long>(json::integer(j, "team_return", where, LONG_MIN, LONG_MAX));
+  r.missed = static_cast<int>(json::integer(j, "missed", where, 0, INT32_MAX));
+  r.aborted = json::boolean(j, "aborted", where);
+  r.play_digest = digest_of(json::string(j, "play", where), where);
+  return r;
 }
 
 }  // namespace
@@ -56,10 +66,15 @@ std::vector<EpisodeRecord> Journal::open(const std::string& path, const std::str
         if (line != run)
           throw std::runtime_error(path + ":1: the journal of another run:\n  " + line + "\nthis run is\n  " + run);
       } else {
+        if (!complete) break;  // the torn last line of a crash
+        const std::string where = path + ":" + std::to_string(number);
         EpisodeRecord r;
-        if (!complete || !parse(line, r)) {
-          if (complete) throw std::runtime_error(path + ":" + std::to_string(number) + ": not an episode record");
-          break;  // the torn last line of a crash
+        try {
+          r = parse(line, where);
+        } catch (const std::runtime_error& e) {
+          std::string why = e.what();  // "PATH:N: what is wrong"
+          if (why.rfind(where + ": ", 0) == 0) why.erase(0, where.size() + 2);
+          throw std::runtime_error(where + ": not an episode record (" + why + ")");
         }
         if (r.episode != done.size())
           throw std::runtime_error(path + ":" + std::to_string(number) + ": episode " + std::to_string(r.episode) +

@@ -105,7 +105,50 @@ TEST(Journal, RefusesAnotherRunsJournalNamingTheFileAndLine) {
     k.open(path, kRun);
     FAIL() << "a broken record was taken";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ":3: not an episode record");
+    // nlohmann's words for what is wrong follow.
+    EXPECT_EQ(std::string(e.what()).rfind(path + ":3: not an episode record (not JSON (", 0), 0U) << e.what();
+  }
+}
+
+TEST(Journal, WritesEachRecordAsOneLineOfJson) {
+  const std::string path = temp_path("journal_line");
+  std::remove(path.c_str());
+  {
+    Journal j;
+    j.open(path, kRun);
+    j.append(record(1));
+  }
+  EXPECT_EQ(read_all(path), kRun + "\n" +
+                                R"({"episode": 1, "steps": 4, "capped": true, "team_return": -7, "missed": 1, )"
+                                R"("aborted": false, "play": "fedcba9876543211"})" "\n");
+}
+
+TEST(Journal, NamesTheLineAndTheKeyOfABadRecord) {
+  const std::string path = temp_path("journal_key");
+  std::remove(path.c_str());
+  {
+    Journal j;
+    j.open(path, kRun);
+    j.append(record(0));
+  }
+  const std::string good = read_all(path);
+  const std::pair<std::string, std::string> cases[] = {
+      {R"({"episode": 1, "capped": false, "team_return": 0, "missed": 0, "aborted": false, "play": "0000000000000001"})",
+       R"("steps" is missing)"},
+      {R"({"episode": 1, "steps": "4", "capped": false, "team_return": 0, "missed": 0, "aborted": false, "play": "0000000000000001"})",
+       R"("steps" is a string, not an integer)"},
+      {R"({"episode": 1, "steps": 4, "capped": false, "team_return": 0, "missed": 0, "aborted": false, "play": "xyz"})",
+       R"("play" is "xyz", not 16 hex digits)"},
+  };
+  for (const auto& [line, why] : cases) {
+    std::ofstream(path, std::ios::trunc) << good << line << "\n";
+    Journal j;
+    try {
+      j.open(path, kRun);
+      FAIL() << "a bad record was taken: " << line;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), path + ":3: not an episode record (" + why + ")");
+    }
   }
 }
 
