@@ -1,7 +1,7 @@
 # Benchmarks write JSON under bench/results/: `cmake --build build --target bench`.
 add_library(gs_bench_harness STATIC harness.cpp)
 target_include_directories(gs_bench_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gs_bench_harness PRIVATE gs_base gs_warnings)
+target_link_libraries(gs_bench_harness PRIVATE gs_cli gs_warnings)
 
 add_executable(core_bench core_bench.cpp)
 target_link_libraries(core_bench PRIVATE gs_core gs_bench_harness gs_warnings)

@@ -4,6 +4,7 @@
 // by this: one step is four one-way hops, two round trips.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "cli/cli.h"
+#include "cli/json_file.h"
 #include "cli/main_guard.h"
 #include "gs/transport/participant.h"
 #include "gs/transport/topics.h"
@@ -80,8 +82,12 @@ int run(int argc, char** argv) {
   }
   out.write({0, 0, 0, 1});  // tell the pong to stop
   std::sort(rtt.begin(), rtt.end());
-  std::printf("{\"vendor\": \"%s\", \"round_trips\": %zu, \"median_us\": %.1f, \"p99_us\": %.1f}\n", dds->vendor(),
-              rtt.size(), rtt[rtt.size() / 2], rtt[rtt.size() * 99 / 100]);
+  const auto tenths = [](double us) { return std::round(us * 10) / 10; };  // the 0.1 us it reports to
+  std::printf("%s\n", json::line({{"vendor", dds->vendor()},
+                                  {"round_trips", rtt.size()},
+                                  {"median_us", tenths(rtt[rtt.size() / 2])},
+                                  {"p99_us", tenths(rtt[rtt.size() * 99 / 100])}})
+                          .c_str());
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   return 0;
 }
