@@ -7,17 +7,9 @@
 #include <string>
 #include <vector>
 
-namespace gs {
+#include "episode_store.h"
 
-struct EpisodeRecord {
-  uint32_t episode = 0;
-  int steps = 0;
-  bool capped = false;
-  long team_return = 0;
-  int missed = 0;
-  uint64_t play_digest = 0;  // World::play_digest of the episode
-  bool aborted = false;  // a scout was missing and the policy is to abort
-};
+namespace gs {
 
 class Journal {
  public:
@@ -32,6 +24,18 @@ class Journal {
  private:
   std::FILE* file_ = nullptr;
   std::string path_;
+};
+
+// The journal as the env server node's store.
+class JournalStore : public EpisodeStore {
+ public:
+  explicit JournalStore(std::string path) : path_(std::move(path)) {}
+  std::vector<EpisodeRecord> open(const std::string& run) override { return journal_.open(path_, run); }
+  void append(const EpisodeRecord& r) override { journal_.append(r); }
+
+ private:
+  std::string path_;
+  Journal journal_;
 };
 
 }  // namespace gs

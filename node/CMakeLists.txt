@@ -1,15 +1,36 @@
-# What the four processes share: options, log, signals, inbox, readiness, frame packing, roll calls.
-add_library(gs_node STATIC node.cpp link_wire.cpp drop_log.cpp roll.cpp control_gate.cpp)
-target_include_directories(gs_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gs_node PUBLIC gs_sim gs_config gs_cli gs_transport Threads::Threads PRIVATE gs_warnings)
+# The processes' logic as nodes with no DDS in them (one library per role, each
+# linking only what its role may know), and the DDS driver that runs a node in a process.
+add_library(gs_node_base STATIC machine.cpp drop_log.cpp roll.cpp control_gate.cpp link_wire.cpp)
+# The wire types and topics are plain headers; the vendor backends are not linked.
+target_include_directories(gs_node_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/transport/include)
+target_link_libraries(gs_node_base PUBLIC gs_link PRIVATE gs_warnings)
+
+function(gs_node_library name)
+  add_library(gs_node_${name} STATIC ${ARGN})
+  target_link_libraries(gs_node_${name} PUBLIC gs_node_base PRIVATE gs_warnings)
+endfunction()
+gs_node_library(env_server env_server_node.cpp run_results.cpp)
+target_link_libraries(gs_node_env_server PUBLIC gs_world gs_sim PRIVATE gs_cli)
+gs_node_library(guide guide_node.cpp)
+target_link_libraries(gs_node_guide PUBLIC gs_guide gs_modes)
+gs_node_library(proxy proxy_node.cpp channel_state_file.cpp)
+target_link_libraries(gs_node_proxy PUBLIC gs_link gs_modes)
+# The scout's node: what a scout may know. Never the world (checked with core's blind libraries).
+gs_node_library(scout scout_node.cpp)
+target_link_libraries(gs_node_scout PUBLIC gs_scout gs_agent gs_modes)
+
+# The DDS driver and what every process shares: options, log, signals.
+add_library(gs_process STATIC process.cpp dds_driver.cpp)
+target_link_libraries(gs_process PUBLIC gs_node_base gs_modes gs_config gs_cli gs_transport Threads::Threads
+                      PRIVATE gs_warnings)
 
 # One thin executable per process.
 function(gs_process name folder)
   add_executable(${name} ${PROJECT_SOURCE_DIR}/${folder}/main.cpp ${GS_PROCESS_${name}_SOURCES})
-  target_link_libraries(${name} PRIVATE gs_node ${ARGN} gs_warnings)
+  target_link_libraries(${name} PRIVATE gs_process ${ARGN} gs_warnings)
 endfunction()
 set(GS_PROCESS_gs-env-server_SOURCES ${PROJECT_SOURCE_DIR}/env_server/journal.cpp)
-gs_process(gs-env-server env_server gs_world)
-gs_process(gs-guide guide gs_guide)
-gs_process(gs-scout scout gs_scout gs_agent)
-gs_process(gs-channel-proxy channel_proxy gs_link)
+gs_process(gs-env-server env_server gs_node_env_server)
+gs_process(gs-guide guide gs_node_guide)
+gs_process(gs-scout scout gs_node_scout)
+gs_process(gs-channel-proxy channel_proxy gs_node_proxy)

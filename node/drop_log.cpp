@@ -1,14 +1,12 @@
 #include "drop_log.h"
 
-#include "node.h"
-
 namespace gs::node {
 
-void DropLog::drop(const std::string& topic, const std::string& why) {
+void DropLog::drop(Context& cx, const std::string& topic, const std::string& why) {
   const std::string field = why.substr(0, why.find(':'));
   const long n = ++counts_[topic + " (" + field + ")"];
   ++total_;
-  if (n <= 3 || n % 1000 == 0) log("dropped a sample on %s: %s (%ld of this kind)", topic.c_str(), why.c_str(), n);
+  if (n <= 3 || n % 1000 == 0) cx.log("dropped a sample on %s: %s (%ld of this kind)", topic.c_str(), why.c_str(), n);
 }
 
 std::string DropLog::summary() const {

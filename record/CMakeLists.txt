@@ -12,6 +12,6 @@ target_include_directories(gs_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include 
 target_link_libraries(gs_record PUBLIC gs_mcap PRIVATE nlohmann_json::nlohmann_json gs_warnings)
 
 add_executable(gs-record gs-record/main.cpp)
-target_link_libraries(gs-record PRIVATE gs_record gs_node gs_cli gs_base gs_warnings)
+target_link_libraries(gs-record PRIVATE gs_record gs_process gs_cli gs_base gs_warnings)
 add_executable(gs-replay gs-replay/main.cpp)
-target_link_libraries(gs-replay PRIVATE gs_record gs_node gs_cli gs_warnings)
+target_link_libraries(gs-replay PRIVATE gs_record gs_process gs_cli gs_warnings)

@@ -16,7 +16,7 @@ function(gs_unit_tests folder)
 endfunction()
 gs_unit_tests(unit)
 gs_unit_tests(learn gs_learn)
-gs_unit_tests(node gs_node)
+gs_unit_tests(node gs_process gs_node_env_server gs_node_guide gs_node_scout gs_node_proxy)
 gs_unit_tests(record gs_record nlohmann_json::nlohmann_json)
 # The env server's journal is its own, not node's: its test compiles it in.
 target_sources(journal_test PRIVATE ${PROJECT_SOURCE_DIR}/env_server/journal.cpp)

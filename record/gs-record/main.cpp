@@ -17,9 +17,10 @@
 #include "gs/record/run_topics.h"
 #include "gs/record/wire_json.h"
 #include "gs/record/wire_type.h"
-#include "gs/sim/evaluation.h"
+#include "gs/sim/modes.h"
 #include "gs/transport/topics.h"
-#include "node.h"
+#include "process.h"
+#include "roles.h"
 
 namespace gs {
 namespace {

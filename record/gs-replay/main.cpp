@@ -15,7 +15,7 @@
 #include "gs/record/wire_json.h"
 #include "gs/record/wire_type.h"
 #include "gs/transport/topics.h"
-#include "node.h"
+#include "process.h"
 
 namespace gs {
 namespace {

@@ -1,0 +1,247 @@
+#include "env_server_node.h"
+
+#include "cli/json_file.h"
+
+#include "gs/base/rng.h"
+
+namespace gs::node {
+
+namespace {
+
+std::string role_name(uint16_t r) {
+  if (r == kRoleGuide) return "guide";
+  if (r == kRoleProxy) return "proxy";
+  return "scout " + std::to_string(r);
+}
+
+wire::EpisodeControl control(wire::ControlKind kind) {
+  wire::EpisodeControl c;
+  c.kind = static_cast<uint8_t>(kind);
+  c.sender = kRoleEnvServer;
+  return c;
+}
+
+}  // namespace
+
+std::string journal_header(const EnvServerSettings& s) {
+  gs::json::Json j = {{"journal", 2},         {"config", s.config_source}, {"mode", mode_name(s.mode)},
+                              {"p", s.p},             {"seed", s.seed},            {"episodes", s.episodes},
+                              {"max_steps", s.max_steps}};
+  return gs::json::line(j);
+}
+
+EnvServerNode::EnvServerNode(EnvServerSettings settings, EpisodeStore& store)
+    : s_(std::move(settings)), store_(store), world_(s_.world), runs_(store.open(journal_header(s_))),
+      resumed_from_(static_cast<long>(runs_.size())) {
+  const int scouts = s_.world.scouts;
+  ports_.in = {{topics::kScoutAction, transport::WireType::ScoutAction, topics::data_qos(), scouts, "scouts"},
+               {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 0, ""}};
+  ports_.out = {{topics::kWorldState, transport::WireType::WorldState, topics::data_qos(), 1, "guide"},
+                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), scouts + 2,
+                 "every process"}};
+  expected_ = {kRoleGuide, kRoleProxy};
+  for (int i = 1; i <= scouts; ++i) expected_.insert(static_cast<uint16_t>(i));
+  chosen_.assign(static_cast<size_t>(scouts), Action::Stay);
+  have_.assign(static_cast<size_t>(scouts), 0);
+  absent_.assign(static_cast<size_t>(scouts), 0);
+}
+
+void EnvServerNode::start(Context& cx) {
+  if (resumed_from_ > 0) cx.log("journal: %ld episodes done; going on from episode %ld", resumed_from_, resumed_from_);
+  ready_deadline_ = cx.now() + s_.ready_timeout;
+  next_wait_log_ = cx.now() + std::chrono::seconds(1);
+}
+
+void EnvServerNode::on_sample(int port, SampleView sample, const transport::SampleOrigin&, Context& cx) {
+  if (port == kControlIn) {
+    const auto& c = sample.as<wire::EpisodeControl>();
+    if (phase_ == Phase::WaitingReady && c.kind == static_cast<uint8_t>(wire::ControlKind::Ready)) on_ready(c, cx);
+  } else if (port == kActions && phase_ == Phase::Running) {
+    on_action(sample.as<wire::ScoutAction>(), cx);
+  }
+}
+
+void EnvServerNode::on_ready(const wire::EpisodeControl& c, Context& cx) {
+  if (!expected_.count(c.sender)) return;
+  ready_.insert(c.sender);
+  if (ready_ != expected_) return;
+  cx.log("all %zu processes ready; running", expected_.size() + 1);  // the others and this one
+  cx.stop_reading(kControlIn);  // READY was all it read; its own START and END would come back
+  begin_run(cx);
+}
+
+std::string EnvServerNode::missing_ready() const {
+  std::string missing;
+  for (uint16_t r : expected_)
+    if (!ready_.count(r)) missing += (missing.empty() ? "" : ", ") + role_name(r);
+  return missing;
+}
+
+void EnvServerNode::begin_run(Context& cx) {
+  phase_ = Phase::Running;
+  run_start_ = last_progress_ = cx.now();
+  episode_ = static_cast<uint32_t>(resumed_from_);
+  if (complete()) {  // the store holds the whole run
+    phase_ = Phase::Done;
+    return cx.finish(0);
+  }
+  start_episode(cx);
+}
+
+void EnvServerNode::start_episode(Context& cx) {
+  wire::EpisodeControl begin = control(wire::ControlKind::Start);
+  begin.episode = episode_;
+  begin.seed = policy_seed(s_.seed);  // the scouts' policies', from which no world can be drawn
+  cx.write(kControlOut, begin);
+  world_.reset(episode_seed(SeedStream::Eval, s_.seed, episode_));
+  rec_ = EpisodeRecord{};
+  rec_.episode = episode_;
+  t_ = 0;
+  reward_ = 0;
+  publish_state(cx);
+}
+
+void EnvServerNode::publish_state(Context& cx) {
+  world_.observe(fields_);
+  cx.write(kState, wire::WorldState{episode_, static_cast<uint32_t>(t_), reward_,
+                                    static_cast<uint8_t>(world_.items_in_play()),
+                                    std::vector<uint8_t>(fields_.begin(), fields_.end())});
+  std::fill(have_.begin(), have_.end(), 0);
+  std::fill(chosen_.begin(), chosen_.end(), Action::Stay);
+  got_ = 0;
+  step_deadline_ = cx.now() + s_.step_timeout;
+}
+
+void EnvServerNode::on_action(const wire::ScoutAction& a, Context& cx) {
+  const int scouts = s_.world.scouts;
+  if (a.scout < 1 || a.scout > scouts)
+    return drops_.drop(cx, topics::kScoutAction,
+                       "scout: " + std::to_string(a.scout) + ", not 1 to " + std::to_string(scouts));
+  if (a.action >= kActionCount)
+    return drops_.drop(cx, topics::kScoutAction, "action: " + std::to_string(a.action) + ", not 0 to 4");
+  const auto i = static_cast<size_t>(a.scout - 1);
+  if (absent_[i] && a.episode == episode_) {  // even a late action says it is alive again
+    absent_[i] = 0;
+    cx.log("scout %u back at episode %u step %d", a.scout, episode_, t_);
+  }
+  if (a.episode != episode_ || a.step != static_cast<uint32_t>(t_))  // late (after a timeout), or never asked for
+    return drops_.drop(cx, topics::kScoutAction, "episode/step: " + std::to_string(a.episode) + "/" +
+                                                     std::to_string(a.step) + " is not the step in progress");
+  if (have_[i]) return;
+  have_[i] = 1;
+  chosen_[i] = action_from_index(a.action);
+  ++got_;
+  if (present_all_in()) advance(cx);
+}
+
+// A scout that misses a step is marked absent: later steps do not wait for it (its
+// action is STAY) until it acts again. With every scout absent (the guide or the
+// proxy is down) each step still waits out the timeout, for the link to come back.
+bool EnvServerNode::present_all_in() const {
+  int present = 0;
+  for (size_t i = 0; i < have_.size(); ++i) {
+    if (absent_[i]) continue;
+    ++present;
+    if (!have_[i]) return false;
+  }
+  return present > 0;
+}
+
+// Counts the step's missing actions; true when a scout went missing just now.
+bool EnvServerNode::mark_missing(Context& cx) {
+  bool newly_missing = false;
+  for (size_t i = 0; i < have_.size(); ++i) {
+    if (have_[i]) continue;
+    ++rec_.missed;
+    if (absent_[i]) continue;
+    absent_[i] = 1;
+    newly_missing = true;
+    cx.log("scout %zu missing at episode %u step %d (no action in %lld ms): %s", i + 1, episode_, t_,
+           static_cast<long long>(std::chrono::duration_cast<std::chrono::milliseconds>(s_.step_timeout).count()),
+           s_.abort_on_missing ? "the episode is aborted" : "it stays until it acts again");
+  }
+  return newly_missing;
+}
+
+// Every present scout's action is in, or the step timed out: step the world.
+void EnvServerNode::advance(Context& cx) {
+  if (mark_missing(cx) && s_.abort_on_missing) {
+    rec_.aborted = true;
+    return end_episode(cx);
+  }
+  const StepOutcome out = world_.step(chosen_);
+  reward_ = out.reward;
+  rec_.team_return += out.reward;
+  rec_.steps = t_ + 1;
+  rec_.play_digest = world_.play_digest();
+  if (out.done || t_ + 1 >= s_.max_steps) return end_episode(cx);
+  ++t_;
+  publish_state(cx);
+}
+
+void EnvServerNode::end_episode(Context& cx) {
+  rec_.capped = !world_.done() && !rec_.aborted;
+  total_steps_ += rec_.steps;
+  wire::EpisodeControl end = control(wire::ControlKind::End);
+  end.episode = episode_;
+  end.seed = policy_seed(s_.seed);
+  end.steps = static_cast<uint32_t>(rec_.steps);
+  end.capped = rec_.capped;
+  end.team_return = rec_.team_return;
+  end.missed_actions = static_cast<uint32_t>(rec_.missed);
+  store_.append(rec_);  // kept before anyone hears it ended
+  runs_.push_back(rec_);
+  cx.write(kControlOut, end);
+  log_progress(cx);
+  if (complete()) {
+    phase_ = Phase::Done;
+    run_end_ = cx.now();
+    return cx.finish(0);
+  }
+  ++episode_;
+  start_episode(cx);
+}
+
+void EnvServerNode::log_progress(Context& cx) {
+  const long done = static_cast<long>(runs_.size());
+  if (cx.now() - last_progress_ <= std::chrono::seconds(2) && done != s_.episodes) return;
+  last_progress_ = cx.now();
+  const double s = std::chrono::duration<double>(last_progress_ - run_start_).count();
+  cx.log("episode %ld/%ld, %.0f steps/s, ETA %.0f s", done, s_.episodes, s > 0 ? static_cast<double>(total_steps_) / s : 0,
+         s / static_cast<double>(done - resumed_from_) * static_cast<double>(s_.episodes - done));
+}
+
+std::optional<Time> EnvServerNode::next_timer() const {
+  if (phase_ == Phase::WaitingReady) return std::min(ready_deadline_, next_wait_log_);
+  if (phase_ == Phase::Running && got_ < s_.world.scouts) return step_deadline_;
+  return std::nullopt;
+}
+
+void EnvServerNode::on_timer(Context& cx) {
+  if (phase_ == Phase::Running) {
+    if (cx.now() >= step_deadline_ && got_ < s_.world.scouts) advance(cx);
+    return;
+  }
+  if (phase_ != Phase::WaitingReady) return;
+  if (cx.now() >= ready_deadline_) {
+    cx.log("gave up: not every process became ready in %lld s (not yet %s)",
+           static_cast<long long>(std::chrono::duration_cast<std::chrono::seconds>(s_.ready_timeout).count()),
+           missing_ready().c_str());
+    phase_ = Phase::Done;
+    return cx.finish(3);
+  }
+  cx.log("waiting for ready: not yet %s", missing_ready().c_str());
+  next_wait_log_ = cx.now() + std::chrono::seconds(1);
+}
+
+double EnvServerNode::seconds_running() const {
+  return phase_ == Phase::WaitingReady ? 0.0 : std::chrono::duration<double>(run_end_ - run_start_).count();
+}
+
+void EnvServerNode::stop(Context& cx) {
+  if (phase_ == Phase::Running) run_end_ = cx.now();
+  cx.write(kControlOut, control(wire::ControlKind::Shutdown));
+  if (drops_.total() > 0) cx.log("dropped: %s", drops_.summary().c_str());
+}
+
+}  // namespace gs::node

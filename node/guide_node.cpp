@@ -1,0 +1,133 @@
+#include "guide_node.h"
+
+#include "gs/link/vote.h"
+#include "link_wire.h"
+#include "roles.h"
+
+namespace gs::node {
+
+namespace {
+
+std::vector<uint16_t> scout_ids(int scouts) {
+  std::vector<uint16_t> ids;
+  for (int id = 1; id <= scouts; ++id) ids.push_back(static_cast<uint16_t>(id));
+  return ids;
+}
+
+}  // namespace
+
+GuideNode::GuideNode(const GuideSettings& settings)
+    : s_(settings),
+      link_(link_for_mode(s_.mode, s_.world, s_.link, s_.p)),
+      guide_(make_encoder(link_), link_.copies->clone()),
+      roll_(scout_ids(s_.world.scouts)) {
+  ports_.in = {{topics::kWorldState, transport::WireType::WorldState, topics::data_qos(), 1, "env server"},
+               {topics::kCopyAdjust, transport::WireType::CopyAdjust, topics::data_qos(), s_.world.scouts, "scouts"},
+               {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 1, "env server"}};
+  ports_.out = {{topics::kLinkTx, transport::WireType::LinkFrame, topics::data_qos(), 1, "proxy"},
+                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 0, ""}};
+}
+
+void GuideNode::start(Context& cx) {
+  cx.write(kControlOut, ready(kRoleGuide));
+  cx.log("ready");
+}
+
+// A state must come after the last frame sent: the next step, a later step of the
+// same episode (the env server moved on while frames were lost and the scouts acted
+// on erasures), or the next episode's start; with a coordinate on the grid in
+// every field.
+std::string GuideNode::check_state(const wire::WorldState& s) const {
+  const WorldSpec& w = s_.world;
+  if (static_cast<int>(s.fields.size()) != w.field_count())
+    return "fields: " + std::to_string(s.fields.size()) + " values, expected " + std::to_string(w.field_count());
+  if (s.items_in_play > w.items)
+    return "items_in_play: " + std::to_string(s.items_in_play) + ", more than the world's " + std::to_string(w.items);
+  for (size_t i = 0; i < s.fields.size(); ++i)
+    if (s.fields[i] >= w.grid) return "fields: [" + std::to_string(i) + "] = " + std::to_string(s.fields[i]) + ", off the grid";
+  // With nothing sent yet (a fresh start, or a restart mid-run) any state will do.
+  const bool next = !last_sent_ || (s.episode == last_sent_->episode && s.step > last_sent_->step) ||
+                    (s.episode == last_sent_->episode + 1 && s.step == 0);
+  if (!next)
+    return "episode/step: " + std::to_string(s.episode) + "/" + std::to_string(s.step) + " does not follow " +
+           std::to_string(last_sent_->episode) + "/" + std::to_string(last_sent_->step);
+  return "";
+}
+
+std::string GuideNode::check_adjust(const wire::CopyAdjust& a) const {
+  const int scouts = s_.world.scouts;
+  if (a.scout < 1 || a.scout > scouts) return "scout: " + std::to_string(a.scout) + ", not 1 to " + std::to_string(scouts);
+  if (a.copies > kMaxCopies) return "copies: " + std::to_string(a.copies) + ", at most " + std::to_string(kMaxCopies);
+  if (!last_sent_ || !(Step{a.episode, a.step} == *last_sent_))
+    return "episode/step: " + std::to_string(a.episode) + "/" + std::to_string(a.step) + " is not the frame awaiting signals";
+  if (adjusted_.count(a.scout)) return "scout: " + std::to_string(a.scout) + " signalled this frame already";
+  return "";
+}
+
+void GuideNode::on_sample(int port, SampleView sample, const transport::SampleOrigin& from, Context& cx) {
+  if (port == kStates) {
+    const auto& s = sample.as<wire::WorldState>();
+    if (const std::string bad = check_state(s); !bad.empty()) return drops_.drop(cx, topics::kWorldState, bad);
+    pending_ = s;
+    pending_since_ = cx.now();
+  } else if (port == kAdjusts) {
+    const auto& a = sample.as<wire::CopyAdjust>();
+    if (const std::string bad = check_adjust(a); !bad.empty()) return drops_.drop(cx, topics::kCopyAdjust, bad);
+    guide_.on_feedback(a.scout - 1, {a.copies, a.locked});
+    adjusted_.insert(a.scout);
+    roll_.heard(a.scout);
+  } else if (port == kControl) {
+    const auto& c = sample.as<wire::EpisodeControl>();
+    if (std::string why = gate_.admit(c, from); !why.empty()) return drops_.drop(cx, topics::kEpisodeControl, why);
+    if (c.kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) return cx.finish(0);
+  }
+  try_send(false, cx);
+}
+
+bool GuideNode::follows_last(const wire::WorldState& s) const {
+  return last_sent_ && ((s.episode == last_sent_->episode && s.step == last_sent_->step + 1) ||
+                        (s.episode == last_sent_->episode + 1 && s.step == 0));
+}
+
+// Signals still due for the last frame from scouts not known to be silent; none
+// when the env server has gone past it (those signals will never come).
+void GuideNode::try_send(bool timed_out, Context& cx) {
+  if (!pending_) return;
+  const bool follows = follows_last(*pending_);
+  auto signalled = [&](uint16_t id) { return adjusted_.count(id) > 0; };
+  if (follows && roll_.waiting(signalled) && !timed_out) return;
+  if (timed_out && follows)
+    for (uint16_t id : roll_.time_out(signalled))
+      cx.log("episode %u step %u: no copy-adjust signal from scout %u in %lld ms; not waiting for it until it "
+             "signals again", pending_->episode, pending_->step, id,
+             static_cast<long long>(std::chrono::duration_cast<std::chrono::milliseconds>(s_.adjust_timeout).count()));
+  send(*pending_, cx);
+  pending_.reset();
+}
+
+void GuideNode::send(const wire::WorldState& s, Context& cx) {
+  fields_.assign(s.fields.begin(), s.fields.end());
+  if (s.step == 0) guide_.begin_episode();
+  pack_copies(guide_.frames({fields_, s.reward, s.items_in_play}), guide_.copies(), frame_);
+  frame_.episode = s.episode;
+  frame_.step = s.step;
+  frame_.sender = 0;
+  frame_.receiver = 0;
+  cx.write(kTx, frame_);
+  last_sent_ = Step{s.episode, s.step};
+  adjusted_.clear();
+  ++frames_sent_;
+}
+
+std::optional<Time> GuideNode::next_timer() const {
+  if (!pending_) return std::nullopt;
+  return pending_since_ + s_.adjust_timeout;
+}
+
+void GuideNode::on_timer(Context& cx) {
+  if (pending_ && cx.now() >= pending_since_ + s_.adjust_timeout) try_send(true, cx);
+}
+
+void GuideNode::stop(Context& cx) { cx.log("stopped after %ld frames; dropped: %s", frames_sent_, drops_.summary().c_str()); }
+
+}  // namespace gs::node

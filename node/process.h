@@ -1,0 +1,53 @@
+#pragma once
+// What binds a node to DDS in its own process (the DDS driver): the common options,
+// a log with the process's name, termination signals, and run_on_dds, which makes
+// the node's ports into writers and readers, waits until each has its peers, and
+// then hands the node its samples and timer ticks one at a time.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "cli/cli.h"
+#include "gs/config/config.h"
+#include "gs/sim/modes.h"
+#include "gs/transport/participant.h"
+#include "machine.h"
+
+namespace gs::node {
+
+// Options every process takes: --config FILE --mode M [--p P] [--seed N]
+// [--domain D] [--dds fastdds|cyclonedds]. A scout takes no --seed.
+struct Options {
+  Config config;
+  EvalMode mode = EvalMode::Crc;
+  double p = 0;         // the channel's p, as the mode runs it (norm: 0)
+  uint64_t seed = 1;    // the run's evaluation seed (worlds and policies)
+  int domain = 0;
+  std::string vendor;
+};
+std::set<std::string> option_names(std::set<std::string> own);  // own plus the common ones
+extern const char* const kCommonUsage;                            // the common options as --help lists them
+Options parse_options(const cli::Args& args);
+
+// printf-style lines on stdout, line-buffered, prefixed "[name] ".
+void init_log(const std::string& name);
+void log(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
+// Blocks SIGINT and SIGTERM in this thread (call before creating a participant:
+// DDS threads inherit the mask) and starts a thread that waits for them and then
+// calls on_signal once.
+void handle_termination(std::function<void()> on_signal);
+
+// Starts the log as `program`, blocks SIGINT and SIGTERM (before any DDS thread
+// starts: they inherit the mask) for a thread that waits for them, and opens the
+// participant the options name.
+std::unique_ptr<transport::Participant> open_dds(const std::string& program, const Options& o);
+
+// Runs `node` on `dds` until it finishes (its exit code) or a signal comes (nullopt);
+// 3 when its ports found no peers in `match_timeout`.
+std::optional<int> run_on_dds(Node& node, transport::Participant& dds,
+                              std::chrono::seconds match_timeout = std::chrono::seconds(60));
+
+}  // namespace gs::node

@@ -1,0 +1,18 @@
+#pragma once
+// The env server's results file: the run's settings, its mean steps with a 95% CI,
+// and each episode's length, return, missed actions and play digest (launch/run
+// --compare checks them all against gs-eval's).
+#include <string>
+
+#include "env_server_node.h"
+
+namespace gs::node {
+
+// The mean episode length and its 95% CI half-width.
+void mean_steps(const std::vector<EpisodeRecord>& runs, double& mean, double& ci95);
+
+// seconds: this process's time running; its rate counts only the steps it ran.
+std::string results_json(const EnvServerSettings& s, const std::string& vendor, const EnvServerNode& run,
+                         double seconds);
+
+}  // namespace gs::node
