@@ -1,0 +1,153 @@
+// The guide's node driven directly: one frame per state, the wait for every scout's
+// copy-adjust signal, a silent scout, states out of order, whose SHUTDOWN it obeys.
+#include "guide_node.h"
+
+#include "fake_context.h"
+#include "roles.h"
+
+namespace {
+
+using namespace gs;
+using namespace gs::nodetest;
+using node::GuideNode;
+using wire::ControlKind;
+
+node::GuideSettings settings() {
+  const Config& c = shipped_config();
+  return {c.world, c.link, EvalMode::Crc, 0.1, 1s};
+}
+
+struct TestGuide : Driven<GuideNode> {
+  TestGuide() : Driven(settings()), world(shipped_config().world) {
+    node.start(cx);
+    world.reset(5);
+  }
+  wire::WorldState state(uint32_t episode, uint32_t step) { return state_of(world, episode, step, -1); }
+  void send_state(uint32_t episode, uint32_t step) { give(GuideNode::kStates, state(episode, step)); }
+  void adjust(uint32_t episode, uint32_t step, uint16_t scout, uint8_t copies = 0) {
+    give(GuideNode::kAdjusts, wire::CopyAdjust{episode, step, scout, true, copies, true});
+  }
+  std::vector<wire::LinkFrame> frames() const { return cx.on<wire::LinkFrame>(GuideNode::kTx); }
+  World world;
+};
+
+TEST(GuideNode, SaysReadyAtStart) {
+  TestGuide g;
+  const auto c = g.cx.only<wire::EpisodeControl>(GuideNode::kControlOut);
+  EXPECT_EQ(c.kind, static_cast<uint8_t>(ControlKind::Ready));
+  EXPECT_EQ(c.sender, node::kRoleGuide);
+}
+
+TEST(GuideNode, AStateIsOneFrameOfTheGuidesCopies) {
+  TestGuide g;
+  ReferenceGuide ref;
+  g.cx.clear();
+  g.send_state(0, 0);
+  const auto f = g.cx.only<wire::LinkFrame>(GuideNode::kTx);
+  const wire::LinkFrame want = ref.frame(g.state(0, 0));
+  EXPECT_EQ(f.episode, 0u);
+  EXPECT_EQ(f.step, 0u);
+  EXPECT_EQ(f.copies, 5);  // the config's adaptive start
+  EXPECT_EQ(f.copies, ref.guide.copies());
+  EXPECT_EQ(f.bit_length, ref.link.frame_bits());
+  EXPECT_EQ(f.bits, want.bits);
+  EXPECT_TRUE(f.erased.empty());
+}
+
+TEST(GuideNode, TheNextFrameWaitsForEveryScoutsSignal) {
+  TestGuide g;
+  ReferenceGuide ref;
+  g.send_state(0, 0);
+  ref.frame(g.state(0, 0));
+  g.cx.clear();
+  g.send_state(0, 1);
+  EXPECT_TRUE(g.frames().empty());
+  g.adjust(0, 1, 1);  // not the frame awaiting signals
+  g.adjust(0, 0, 1, 7);
+  EXPECT_TRUE(g.frames().empty());
+  g.adjust(0, 0, 1, 9);  // scout 1 again
+  EXPECT_TRUE(g.cx.logged("scout: 1 signalled this frame already"));
+  EXPECT_TRUE(g.cx.logged("episode/step: 0/1 is not the frame awaiting signals"));
+  g.adjust(0, 0, 2);
+  ref.guide.on_feedback(0, {7, true});
+  ref.guide.on_feedback(1, {0, true});
+  const auto f = g.cx.only<wire::LinkFrame>(GuideNode::kTx);
+  EXPECT_EQ(f.step, 1u);
+  EXPECT_EQ(f.copies, 7);  // scout 1's new V, from this frame
+  EXPECT_EQ(f.bits, ref.frame(g.state(0, 1)).bits);
+}
+
+TEST(GuideNode, ASilentScoutIsWaitedForOnceThenNotUntilItSignals) {
+  TestGuide g;
+  g.send_state(0, 0);
+  g.cx.clear();
+  g.cx.set_now(10s);
+  g.send_state(0, 1);
+  g.adjust(0, 0, 1);
+  EXPECT_EQ(g.node.next_timer(), Time(11s));
+  g.cx.set_now(10999ms);
+  g.node.on_timer(g.cx);
+  EXPECT_TRUE(g.frames().empty());
+  g.fire();
+  ASSERT_EQ(g.frames().size(), 1u);
+  EXPECT_EQ(g.frames()[0].step, 1u);
+  EXPECT_TRUE(g.cx.logged("episode 0 step 1: no copy-adjust signal from scout 2 in 1000 ms"));
+  // Frame 2 waits for scout 1 only.
+  g.cx.clear();
+  g.send_state(0, 2);
+  EXPECT_TRUE(g.frames().empty());
+  g.adjust(0, 1, 1);
+  ASSERT_EQ(g.frames().size(), 1u);
+  EXPECT_EQ(g.frames()[0].step, 2u);
+  // Scout 2 speaks again: frame 3 waits for both.
+  g.cx.clear();
+  g.adjust(0, 2, 2);
+  g.send_state(0, 3);
+  EXPECT_TRUE(g.frames().empty());
+  g.adjust(0, 2, 1);
+  ASSERT_EQ(g.frames().size(), 1u);
+  EXPECT_EQ(g.frames()[0].step, 3u);
+}
+
+TEST(GuideNode, StatesThatDoNotFollowAreDropped) {
+  TestGuide g;
+  g.send_state(0, 3);  // with nothing sent yet any state will do
+  g.cx.clear();
+  g.send_state(0, 3);  // again
+  g.send_state(0, 2);  // back
+  g.send_state(2, 0);  // an episode skipped
+  g.send_state(1, 4);  // the next episode not from its start
+  wire::WorldState off = g.state(0, 4);
+  off.fields[3] = 5;  // off the 5 x 5 grid
+  g.give(GuideNode::kStates, off);
+  EXPECT_TRUE(g.frames().empty());
+  EXPECT_TRUE(g.cx.logged("episode/step: 0/3 does not follow 0/3"));
+  EXPECT_TRUE(g.cx.logged("episode/step: 2/0 does not follow 0/3"));
+  EXPECT_TRUE(g.cx.logged("fields: [3] = 5, off the grid"));
+  EXPECT_FALSE(g.node.next_timer());
+  // A later step (the env server went on without this frame's signals) goes at once.
+  g.send_state(0, 6);
+  ASSERT_EQ(g.frames().size(), 1u);
+  EXPECT_EQ(g.frames()[0].step, 6u);
+  // As does the next episode's start once its step 0 follows, after the signals.
+  g.cx.clear();
+  g.send_state(1, 0);
+  EXPECT_TRUE(g.frames().empty());
+  g.adjust(0, 6, 1);
+  g.adjust(0, 6, 2);
+  ASSERT_EQ(g.frames().size(), 1u);
+  EXPECT_EQ(g.frames()[0].episode, 1u);
+}
+
+TEST(GuideNode, ObeysShutdownOnlyFromTheWriterOfStart) {
+  TestGuide g;
+  const transport::SampleOrigin env{11}, outsider{22};
+  g.give(GuideNode::kControl, control(ControlKind::Start, node::kRoleEnvServer, 0, 1), env);
+  g.give(GuideNode::kControl, control(ControlKind::Shutdown, node::kRoleEnvServer), outsider);
+  EXPECT_FALSE(g.cx.exit_code());
+  EXPECT_TRUE(g.cx.logged("dropped a sample on gs/episode/control: writer: a SHUTDOWN not from the env server's writer"));
+  g.give(GuideNode::kControl, control(ControlKind::Shutdown, node::kRoleEnvServer), env);
+  EXPECT_EQ(g.cx.exit_code(), 0);
+}
+
+}  // namespace
