@@ -63,6 +63,7 @@ add_subdirectory(core)
 add_subdirectory(learn)
 add_subdirectory(transport)
 add_subdirectory(node)
+add_subdirectory(simulate)
 add_subdirectory(tools)
 add_subdirectory(record)
 add_subdirectory(python)
@@ -80,5 +81,5 @@ configure_package_config_file(cmake/guidescoutConfig.cmake.in ${PROJECT_BINARY_D
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/guidescoutConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/guidescoutConfig.cmake ${PROJECT_BINARY_DIR}/guidescoutConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guidescout COMPONENT development)
-install(TARGETS gs-env-server gs-guide gs-scout gs-channel-proxy gs-eval gs-train gs-sweep gs-floor gsctl gs-record gs-replay
+install(TARGETS gs-env-server gs-guide gs-scout gs-channel-proxy gs-eval gs-train gs-sweep gs-floor gsctl gs-record gs-replay gs-simulate
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -33,10 +33,11 @@ void GuideNode::start(Context& cx) {
   cx.log("ready");
 }
 
-// A state must come after the last frame sent: the next step, a later step of the
-// same episode (the env server moved on while frames were lost and the scouts acted
-// on erasures), or the next episode's start; with a coordinate on the grid in
-// every field.
+// A state must come after the latest one taken (the one waiting to go, else the
+// last frame sent): the next step, a later step of the same episode (the env server
+// moved on while frames were lost and the scouts acted on erasures), or an episode's
+// start; with a coordinate on the grid in every field. A newer state replaces one
+// still waiting: the env server has gone past that step.
 std::string GuideNode::check_state(const wire::WorldState& s) const {
   const WorldSpec& w = s_.world;
   if (static_cast<int>(s.fields.size()) != w.field_count())
@@ -45,12 +46,16 @@ std::string GuideNode::check_state(const wire::WorldState& s) const {
     return "items_in_play: " + std::to_string(s.items_in_play) + ", more than the world's " + std::to_string(w.items);
   for (size_t i = 0; i < s.fields.size(); ++i)
     if (s.fields[i] >= w.grid) return "fields: [" + std::to_string(i) + "] = " + std::to_string(s.fields[i]) + ", off the grid";
-  // With nothing sent yet (a fresh start, or a restart mid-run) any state will do.
-  const bool next = !last_sent_ || (s.episode == last_sent_->episode && s.step > last_sent_->step) ||
-                    (s.episode == last_sent_->episode + 1 && s.step == 0);
+  const std::optional<Step> latest = pending_ ? std::optional<Step>(Step{pending_->episode, pending_->step}) : last_sent_;
+  // With nothing taken yet (a fresh start, or a restart mid-run) any state will do.
+  // Step 0 of the episode in progress again is an env server restarted on its journal,
+  // replaying the episode it lost: refused, its scouts would play it blind.
+  const bool next = !latest || (s.episode == latest->episode && s.step > latest->step) ||
+                    (s.step == 0 && (s.episode == latest->episode + 1 ||
+                                     (s.episode == latest->episode && latest->step > 0)));
   if (!next)
     return "episode/step: " + std::to_string(s.episode) + "/" + std::to_string(s.step) + " does not follow " +
-           std::to_string(last_sent_->episode) + "/" + std::to_string(last_sent_->step);
+           std::to_string(latest->episode) + "/" + std::to_string(latest->step);
   return "";
 }
 
