@@ -33,6 +33,7 @@ add_test(NAME Core.ScoutLibrariesAreBlind
 set_tests_properties(Core.ScoutLibrariesAreBlind PROPERTIES LABELS unit TIMEOUT 60)
 add_subdirectory(integration)
 add_subdirectory(system)
+add_subdirectory(simulate)
 
 # The Python module (python/): each tests/python/*_test.py is one test, run by
 # Debian's python3 on the build tree's package (PYTHONPATH=build/python).

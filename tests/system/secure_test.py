@@ -27,8 +27,23 @@ if not CAN_SNIFF:
     print("skipping the clear-text checks only: reading packets off loopback needs root")
 cyclone_lo = "file://" + os.path.join(ROOT, "launch", "dds", "cyclone_lo.xml")
 fast_lo = os.path.join(ROOT, "launch", "dds", "fastdds_lo.xml")
-SEED = 0x1234ABCD5678EF90  # every START and END carries it: 8 bytes to look for on the wire
-MARKER = SEED.to_bytes(8, "little")
+SEED = 0x1234ABCD5678EF90
+M64 = (1 << 64) - 1
+
+
+def mix64(z):
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & M64
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & M64
+    return z ^ (z >> 31)
+
+
+def policy_seed(seed):
+    """gs/base/rng.h's: what every START and END carries, 8 bytes to look for on the wire."""
+    h = mix64(0x706F6C ^ mix64((seed + 0x9E3779B97F4A7C15) & M64))
+    return h ^ mix64(h)
+
+
+MARKER = policy_seed(SEED).to_bytes(8, "little")
 
 
 def sniff(seconds):
