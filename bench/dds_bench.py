@@ -38,7 +38,7 @@ def round_trip(ping_vendor, pong_vendor, domain):
 def system_rate(dds, domain):
     run_dir = os.path.join("/tmp", f"gs-dds-bench-{dds}")
     subprocess.run([os.path.join(ROOT, "launch", "run"), "--mode", "norm", "--episodes", EPISODES, "--dds", dds,
-                    "--domain", str(domain), "--bin-dir", BIN, "--run-dir", run_dir, "--timeout", "300"],
+                    "--domain", str(domain), "--bin-dir", BIN, "--run-dir", run_dir, "--timeout", "300", "--fresh"],
                    check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(run_dir, "results.json")) as f:
         return json.load(f)

@@ -35,6 +35,7 @@ class DdsDriver : public Context {
     for (const Port& port : node.ports().out) outs_.push_back(open_writer(dds, port));
     for (size_t i = 0; i < node.ports().in.size(); ++i) ins_.push_back(open_reader(dds, static_cast<int>(i)));
     reading_.assign(ins_.size(), true);
+    find_loops();
   }
 
   std::optional<int> run(std::chrono::seconds match_timeout) {
@@ -116,12 +117,13 @@ class DdsDriver : public Context {
     drain();
   }
 
-  // Whether out-port `port`'s topic is one an open reader of this node reads.
-  bool looped(int port) const {
-    const std::string& topic = node_.ports().out[static_cast<size_t>(port)].topic;
-    for (size_t i = 0; i < ins_.size(); ++i)
-      if (ins_[i] && node_.ports().in[i].topic == topic) return true;
-    return false;
+  bool looped(int port) const { return looped_[static_cast<size_t>(port)]; }
+  // Which out-ports' topics an open reader of this node reads (again when one closes).
+  void find_loops() {
+    looped_.assign(outs_.size(), false);
+    for (size_t o = 0; o < outs_.size(); ++o)
+      for (size_t i = 0; i < ins_.size(); ++i)
+        if (ins_[i] && node_.ports().in[i].topic == node_.ports().out[o].topic) looped_[o] = true;
   }
 
   // Under the lock: the samples that waited for start, or for a handler to return.
@@ -218,7 +220,10 @@ class DdsDriver : public Context {
       for (size_t i = 0; i < ins_.size(); ++i)
         if (ins_[i] && !reading_[i]) closing.push_back(std::move(ins_[i]));
     }
+    if (closing.empty()) return;
     closing.clear();
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    find_loops();  // only now: until the reader is gone, a write to its topic must wait
   }
 
   // Outside the lock, in order; a reader of this process gets them as any sample.
@@ -238,6 +243,7 @@ class DdsDriver : public Context {
   std::deque<Pending> pending_;   // samples in, waiting for start or for a handler to return
   std::deque<Pending> deferred_;  // looped writes, for the main thread
   std::vector<bool> reading_;     // per in-port: samples are still handled
+  std::vector<bool> looped_;      // per out-port: an open reader here reads its topic
   bool started_ = false, in_handler_ = false, done_ = false;
   std::optional<int> exit_code_;
   std::vector<OutEnd> outs_;

@@ -83,6 +83,7 @@ void EnvServerNode::begin_run(Context& cx) {
   episode_ = static_cast<uint32_t>(resumed_from_);
   if (complete()) {  // the store holds the whole run
     phase_ = Phase::Done;
+    run_end_ = run_start_;
     return cx.finish(0);
   }
   start_episode(cx);

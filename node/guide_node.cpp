@@ -20,7 +20,8 @@ GuideNode::GuideNode(const GuideSettings& settings)
     : s_(settings),
       link_(link_for_mode(s_.mode, s_.world, s_.link, s_.p)),
       guide_(make_encoder(link_), link_.copies->clone()),
-      roll_(scout_ids(s_.world.scouts)) {
+      // Whose signals a frame waits for: none where the scouts send none (mode_feedback).
+      roll_(mode_feedback(s_.mode) ? scout_ids(s_.world.scouts) : std::vector<uint16_t>{}) {
   ports_.in = {{topics::kWorldState, transport::WireType::WorldState, topics::data_qos(), 1, "env server"},
                {topics::kCopyAdjust, transport::WireType::CopyAdjust, topics::data_qos(), s_.world.scouts, "scouts"},
                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 1, "env server"}};

@@ -109,7 +109,7 @@ void ScoutNode::after_receive(uint32_t episode, uint32_t step, Context& cx) {
   const Feedback& f = scout_->feedback();
   const wire::CopyAdjust signal{episode, step, static_cast<uint16_t>(s_.id), scout_->last_passed(),
                                 static_cast<uint8_t>(f.copies), f.locked};
-  cx.write(kAdjust, signal);
+  if (mode_feedback(s_.mode)) cx.write(kAdjust, signal);  // norm and noised: nothing to adjust
   if (exchange_) cx.write(kFeedback, signal);
   if (!exchange_) return act_now({episode, step}, cx);
   awaiting_ = StepKey{episode, step};

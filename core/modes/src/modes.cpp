@@ -43,6 +43,8 @@ bool mode_needs_model(EvalMode m) { return m != EvalMode::Random; }
 
 bool mode_locks(EvalMode m) { return m == EvalMode::Belief; }
 
+bool mode_feedback(EvalMode m) { return m != EvalMode::Norm && m != EvalMode::Noised; }
+
 double mode_p(EvalMode m, double channel_p) { return m == EvalMode::Norm ? 0.0 : channel_p; }
 
 ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& link, double p) {

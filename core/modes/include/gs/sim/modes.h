@@ -38,6 +38,9 @@ std::string mode_names();  // "norm, noised, crc, checksum, random, belief, code
 bool mode_needs_model(EvalMode m);
 
 bool mode_locks(EvalMode m);  // scouts exchange locks before acting (belief)
+// Whether the scouts tell the guide what each frame did (their V, their lock): not in
+// norm and noised, whose V is fixed at 1 and which never lock.
+bool mode_feedback(EvalMode m);
 // The p a mode runs its channel at, given the channel's: norm's link is noise-free.
 // The one place p is resolved: the tools, the processes and link_for_mode ask it.
 double mode_p(EvalMode m, double channel_p);
