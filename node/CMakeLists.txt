@@ -18,6 +18,9 @@ target_link_libraries(gs_node_proxy PUBLIC gs_link gs_modes)
 # The scout's node: what a scout may know. Never the world (checked with core's blind libraries).
 gs_node_library(scout scout_node.cpp)
 target_link_libraries(gs_node_scout PUBLIC gs_scout gs_agent gs_modes)
+# ... and what the gs-scout program links (its closure is checked at configure time).
+set(GS_BLIND_LIBRARIES ${GS_BLIND_LIBRARIES} gs_node_base gs_node_scout gs_process gs-scout
+    CACHE INTERNAL "libraries and programs that must not link gs_world")
 
 # The DDS driver and what every process shares: options, log, signals.
 add_library(gs_process STATIC process.cpp dds_driver.cpp)

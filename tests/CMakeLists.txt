@@ -23,6 +23,7 @@ target_sources(journal_test PRIVATE ${PROJECT_SOURCE_DIR}/env_server/journal.cpp
 target_include_directories(journal_test PRIVATE ${PROJECT_SOURCE_DIR}/env_server)
 # Blind by construction: no archive a scout may be built from (GS_BLIND_LIBRARIES,
 # core/CMakeLists.txt) defines or calls World's members (World::reset above all).
+# GS_BLIND_LIBRARIES also holds the scout's node and the gs-scout program (node/CMakeLists.txt).
 set(gs_blind_archives "")
 foreach(lib ${GS_BLIND_LIBRARIES})
   list(APPEND gs_blind_archives $<TARGET_FILE:${lib}>)
