@@ -32,7 +32,7 @@ std::string journal_header(const EnvServerSettings& s) {
 
 EnvServerNode::EnvServerNode(EnvServerSettings settings, EpisodeStore& store)
     : s_(std::move(settings)), store_(store), world_(s_.world), runs_(store.open(journal_header(s_))),
-      resumed_from_(static_cast<long>(runs_.size())) {
+      resumed_from_(static_cast<long>(runs_.size())), roll_(Roll::of_scouts(s_.world.scouts)) {
   const int scouts = s_.world.scouts;
   ports_.in = {{topics::kScoutAction, transport::WireType::ScoutAction, topics::data_qos(), scouts, "scouts"},
                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 0, ""}};
@@ -43,7 +43,6 @@ EnvServerNode::EnvServerNode(EnvServerSettings settings, EpisodeStore& store)
   for (int i = 1; i <= scouts; ++i) expected_.insert(static_cast<uint16_t>(i));
   chosen_.assign(static_cast<size_t>(scouts), Action::Stay);
   have_.assign(static_cast<size_t>(scouts), 0);
-  absent_.assign(static_cast<size_t>(scouts), 0);
 }
 
 void EnvServerNode::start(Context& cx) {
@@ -121,8 +120,8 @@ void EnvServerNode::on_action(const wire::ScoutAction& a, Context& cx) {
   if (a.action >= kActionCount)
     return drops_.drop(cx, topics::kScoutAction, "action: " + std::to_string(a.action) + ", not 0 to 4");
   const auto i = static_cast<size_t>(a.scout - 1);
-  if (absent_[i] && a.episode == episode_) {  // even a late action says it is alive again
-    absent_[i] = 0;
+  if (roll_.silent(a.scout) && a.episode == episode_) {  // even a late action says it is alive again
+    roll_.heard(a.scout);
     cx.log("scout %u back at episode %u step %d", a.scout, episode_, t_);
   }
   if (a.episode != episode_ || a.step != static_cast<uint32_t>(t_))  // late (after a timeout), or never asked for
@@ -135,33 +134,22 @@ void EnvServerNode::on_action(const wire::ScoutAction& a, Context& cx) {
   if (present_all_in()) advance(cx);
 }
 
-// A scout that misses a step is marked absent: later steps do not wait for it (its
-// action is STAY) until it acts again. With every scout absent (the guide or the
+// A scout that misses a step goes silent (node::Roll): later steps do not wait for it
+// (its action is STAY) until it acts again. With every scout silent (the guide or the
 // proxy is down) each step still waits out the timeout, for the link to come back.
 bool EnvServerNode::present_all_in() const {
-  int present = 0;
-  for (size_t i = 0; i < have_.size(); ++i) {
-    if (absent_[i]) continue;
-    ++present;
-    if (!have_[i]) return false;
-  }
-  return present > 0;
+  return !roll_.all_silent() && !roll_.waiting([&](uint16_t id) { return have_[id - 1u] != 0; });
 }
 
 // Counts the step's missing actions; true when a scout went missing just now.
 bool EnvServerNode::mark_missing(Context& cx) {
-  bool newly_missing = false;
-  for (size_t i = 0; i < have_.size(); ++i) {
-    if (have_[i]) continue;
-    ++rec_.missed;
-    if (absent_[i]) continue;
-    absent_[i] = 1;
-    newly_missing = true;
-    cx.log("scout %zu missing at episode %u step %d (no action in %lld ms): %s", i + 1, episode_, t_,
+  for (uint8_t h : have_) rec_.missed += h ? 0 : 1;
+  const auto newly = roll_.time_out([&](uint16_t id) { return have_[id - 1u] != 0; });
+  for (uint16_t id : newly)
+    cx.log("scout %u missing at episode %u step %d (no action in %lld ms): %s", id, episode_, t_,
            static_cast<long long>(std::chrono::duration_cast<std::chrono::milliseconds>(s_.step_timeout).count()),
            s_.abort_on_missing ? "the episode is aborted" : "it stays until it acts again");
-  }
-  return newly_missing;
+  return !newly.empty();
 }
 
 // Every present scout's action is in, or the step timed out: step the world.

@@ -16,6 +16,7 @@
 #include "episode_store.h"
 #include "machine.h"
 #include "roles.h"
+#include "roll.h"
 
 namespace gs::node {
 
@@ -79,7 +80,8 @@ class EnvServerNode : public Node {
   int t_ = 0, got_ = 0, reward_ = 0;
   EpisodeRecord rec_;
   std::vector<Action> chosen_;
-  std::vector<uint8_t> have_, absent_;
+  std::vector<uint8_t> have_;
+  Roll roll_;  // the scouts a step waits for: one that missed a step goes silent until it acts
   Fields fields_;
   DropLog drops_;
 };

@@ -6,22 +6,12 @@
 
 namespace gs::node {
 
-namespace {
-
-std::vector<uint16_t> scout_ids(int scouts) {
-  std::vector<uint16_t> ids;
-  for (int id = 1; id <= scouts; ++id) ids.push_back(static_cast<uint16_t>(id));
-  return ids;
-}
-
-}  // namespace
-
 GuideNode::GuideNode(const GuideSettings& settings)
     : s_(settings),
       link_(link_for_mode(s_.mode, s_.world, s_.link, s_.p)),
       guide_(make_encoder(link_), link_.copies->clone()),
       // Whose signals a frame waits for: none where the scouts send none (mode_feedback).
-      roll_(mode_feedback(s_.mode) ? scout_ids(s_.world.scouts) : std::vector<uint16_t>{}) {
+      roll_(mode_feedback(s_.mode) ? Roll::of_scouts(s_.world.scouts) : Roll({})) {
   ports_.in = {{topics::kWorldState, transport::WireType::WorldState, topics::data_qos(), 1, "env server"},
                {topics::kCopyAdjust, transport::WireType::CopyAdjust, topics::data_qos(), s_.world.scouts, "scouts"},
                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 1, "env server"}};

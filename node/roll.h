@@ -14,6 +14,7 @@ namespace gs::node {
 class Roll {
  public:
   explicit Roll(std::vector<uint16_t> parties) : parties_(std::move(parties)) {}
+  static Roll of_scouts(int scouts);  // scouts 1..scouts
 
   // Heard from, for any step: it is waited for again.
   void heard(uint16_t party) { silent_.erase(party); }
@@ -21,6 +22,8 @@ class Roll {
   bool waiting(const std::function<bool(uint16_t)>& heard_this_step) const;
   // The step's deadline passed: those not heard go silent. Returns the newly silent.
   std::vector<uint16_t> time_out(const std::function<bool(uint16_t)>& heard_this_step);
+  bool silent(uint16_t party) const { return silent_.count(party) > 0; }
+  bool all_silent() const { return silent_.size() == parties_.size(); }
 
  private:
   std::vector<uint16_t> parties_;
