@@ -47,6 +47,10 @@ gs_core_library(rules DEPS gs_base SOURCES rules/src/rules.cpp)
 gs_core_library(world DEPS gs_rules SOURCES world/src/world.cpp)
 gs_core_library(scout DEPS gs_link SOURCES scout/src/recoverer.cpp scout/src/voting_receiver.cpp scout/src/coded_receiver.cpp scout/src/scout.cpp)
 gs_core_library(agent DEPS gs_scout Eigen3::Eigen SOURCES agent/src/tensor_file.cpp agent/src/q_network.cpp)
+# The safetensors header is JSON, read and written with nlohmann (header-only; PRIVATE,
+# but a static library's private dependency is still named in the exported targets,
+# so cmake/guidescoutConfig.cmake.in finds it for a consumer).
+target_link_libraries(gs_agent PRIVATE nlohmann_json::nlohmann_json)
 # belief: a scout's model of the world (it runs the rules on states built from bits).
 gs_core_library(belief DEPS gs_rules gs_scout gs_agent SOURCES belief/src/belief_receiver.cpp)
 # plan: what the best central planner with full information could do (the floor).

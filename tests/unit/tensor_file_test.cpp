@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "gs/agent/q_network.h"
@@ -11,6 +12,11 @@ namespace gs {
 namespace {
 
 std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
 
 TEST(TensorFile, RoundTripsTensorsAndMetadata) {
   TensorFile f;
@@ -43,6 +49,21 @@ TEST(TensorFile, WritesTheSafetensorsLayout) {
   EXPECT_EQ(bytes.substr(8 + n), std::string("\x00\x00\x80\x3f", 4));  // 1.0f
 }
 
+// The shipped models were written by write_tensor_file: read and written again, each
+// comes back byte for byte (header keys in the same order, the same padding).
+TEST(TensorFile, RewritesEveryShippedModelByteForByte) {
+  size_t checked = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(GS_SOURCE_DIR) + "/models")) {
+    if (entry.path().extension() != ".safetensors") continue;
+    const std::string model = entry.path().string();
+    const std::string copy = temp_path("rewritten.safetensors");
+    write_tensor_file(copy, read_tensor_file(model));
+    EXPECT_EQ(bytes_of(copy), bytes_of(model)) << model;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10U);
+}
+
 TEST(TensorFile, ReadsAHeaderWrittenByPythonsSafetensors) {
   // Python's writer puts spaces after separators and orders keys its own way.
   const std::string header = "{\"__metadata__\": {\"k\": \"v\"}, \"b\": {\"dtype\": \"F32\", \"shape\": [2], "
@@ -69,6 +90,69 @@ TEST(TensorFile, NamesTheFileAndTheProblemWhenCorrupt) {
     EXPECT_EQ(std::string(e.what()), path + ": header length 64 exceeds the file");
   }
   EXPECT_THROW(read_tensor_file(temp_path("missing.safetensors")), std::runtime_error);
+}
+
+// A file with this header (its length in front, unpadded) and 8 bytes of data; the
+// message read_tensor_file throws for it, less the path in front.
+std::string error_for_header(const std::string& header) {
+  std::string bytes(8, '\0');
+  for (int i = 0; i < 8; ++i) bytes[static_cast<size_t>(i)] = static_cast<char>(header.size() >> (8 * i));
+  bytes += header + std::string(8, '\0');
+  const std::string path = temp_path("bad_header.safetensors");
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    read_tensor_file(path);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(path + ": ", 0), 0U) << what;
+    return what.substr(path.size() + 2);
+  }
+  ADD_FAILURE() << "no exception for " << header;
+  return "";
+}
+
+TEST(TensorFile, SaysWhatIsWrongWithABadHeader) {
+  EXPECT_EQ(error_for_header("{\"x\": {\"dtype\": \"F32\","),
+            "safetensors header is not JSON (byte 30 of the file: syntax error while parsing object key - "
+            "unexpected end of input; expected string literal)");
+  EXPECT_EQ(error_for_header("[1, 2]"), "safetensors header: a JSON array, not an object");
+  EXPECT_EQ(error_for_header("{\"__metadata__\": {\"k\": 3}}"),
+            "safetensors header: __metadata__ 'k' is a JSON number, not a string");
+  EXPECT_EQ(error_for_header("{\"x\": [0, 8]}"), "safetensors header: tensor 'x' is a JSON array, not an object");
+  EXPECT_EQ(error_for_header("{\"x\": {\"dtype\": \"F16\", \"shape\": [4], \"data_offsets\": [0, 8]}}"),
+            "safetensors header: tensor 'x' has dtype F16; only F32 is supported");
+  EXPECT_EQ(error_for_header("{\"x\": {\"dtype\": \"F32\", \"shape\": [2], \"data_offsets\": [8, 0]}}"),
+            "safetensors header: tensor 'x' has bad data_offsets");
+  EXPECT_EQ(error_for_header("{\"x\": {\"dtype\": \"F32\", \"shape\": [-2], \"data_offsets\": [0, 8]}}"),
+            "safetensors header: tensor 'x' has shape [-2], not a list of non-negative integers");
+  EXPECT_EQ(error_for_header("{\"x\": {\"dtype\": \"F32\", \"data_offsets\": [0, 8]}}"),
+            "safetensors header: tensor 'x' has no shape");
+  EXPECT_EQ(error_for_header("{\"x\": {\"dtype\": \"F32\", \"shape\": [2], \"data_offsets\": [0, 8], \"z\": 1}}"),
+            "safetensors header: tensor 'x' has unknown key 'z'");
+  EXPECT_EQ(error_for_header("{\"x\": {\"dtype\": \"F32\", \"shape\": [3], \"data_offsets\": [0, 8]}}"),
+            "tensor 'x' data size does not match its shape");
+  EXPECT_EQ(error_for_header("{\"x\": {\"dtype\": \"F32\", \"shape\": [4], \"data_offsets\": [0, 16]}}"),
+            "tensor 'x' data runs past the end of the file");
+}
+
+TEST(TensorFile, EscapesNamesAndMetadataAndRefusesWhatJsonCannotHold) {
+  TensorFile f;
+  f.tensors["a\"b\\c\nd"] = {{1}, {2.0f}};
+  f.metadata["line\tbreak"] = "one\ntwo \u00e9";
+  const std::string path = temp_path("escaped.safetensors");
+  write_tensor_file(path, f);
+  const TensorFile g = read_tensor_file(path);
+  EXPECT_EQ(g.metadata, f.metadata);
+  ASSERT_EQ(g.tensors.count("a\"b\\c\nd"), 1U);
+  EXPECT_EQ(g.tensors.at("a\"b\\c\nd").data, std::vector<float>{2.0f});
+  f.metadata["bad"] = "\xff";
+  try {
+    write_tensor_file(path, f);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": safetensors header: a tensor name or metadata string is not UTF-8 "
+                                              "(invalid UTF-8 byte at index 0: 0xFF)");
+  }
 }
 
 TEST(QNetwork, LoadsSequentialLayersAndActsOnTheLargestQ) {
