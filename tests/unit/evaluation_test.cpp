@@ -4,7 +4,10 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
+#include <set>
+#include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "seeded_network.h"
 
@@ -171,7 +174,8 @@ TEST(MeanCi95, MatchesAHandComputedInterval) {
   EXPECT_NEAR(half, 1.788, 0.01);
 }
 
-// gs-eval's JSON carries, for every row, the fields the issue names.
+// gs-eval's JSON carries, for every row, the fields the issue names, with the values
+// the run gives them.
 TEST(GsEval, WritesJsonRowsWithEveryField) {
   const std::string json = ::testing::TempDir() + "/gs_eval_rows.json";
   const std::string command = std::string(GS_BIN_DIR) + "/gs-eval --config " + kModels +
@@ -179,19 +183,37 @@ TEST(GsEval, WritesJsonRowsWithEveryField) {
                               " > /dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::ifstream in(json);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  ASSERT_NE(s.find("\"rows\": ["), std::string::npos);
-  size_t rows = 0;
-  for (size_t at = s.find("{\"scenario\""); at != std::string::npos; at = s.find("{\"scenario\"", at + 1)) {
-    ++rows;
-    const std::string row = s.substr(at, s.find('}', at) - at);
-    for (const char* field : {"\"scenario\": \"finding_treat\"", "\"mode\": ", "\"p\": ", "\"episodes\": 20",
-                              "\"mean_steps\": ", "\"ci95\": ", "\"capped\": "})
-      EXPECT_NE(row.find(field), std::string::npos) << field << " missing in " << row;
+  const nlohmann::json j = nlohmann::json::parse(in);  // throws, failing the test, where it is not JSON
+  ASSERT_TRUE(j.contains("rows") && j["rows"].is_array()) << j.dump();
+  std::set<std::pair<std::string, double>> modes_and_ps;
+  for (const nlohmann::json& row : j["rows"]) {
+    ASSERT_TRUE(row.is_object()) << row.dump();
+    for (const char* field : {"scenario", "mode", "p", "episodes", "mean_steps", "ci95", "capped", "episode_steps",
+                              "episode_digests"})
+      ASSERT_TRUE(row.contains(field)) << field << " missing in " << row.dump();
+    EXPECT_EQ(row["scenario"], "finding_treat");
+    EXPECT_EQ(row["episodes"], 20);
+    ASSERT_TRUE(row["mode"].is_string() && row["p"].is_number()) << row.dump();
+    modes_and_ps.insert({row["mode"].get<std::string>(), row["p"].get<double>()});
+    ASSERT_TRUE(row["mean_steps"].is_number() && row["ci95"].is_number() && row["capped"].is_number_integer())
+        << row.dump();
+    EXPECT_GT(row["mean_steps"].get<double>(), 0);
+    EXPECT_GE(row["ci95"].get<double>(), 0);
+    EXPECT_GE(row["capped"].get<int>(), 0);
+    EXPECT_LE(row["capped"].get<int>(), 20);
+    // mean_steps is the mean of the episodes' steps, each episode has a digest.
+    const std::vector<int> steps = row["episode_steps"].get<std::vector<int>>();
+    ASSERT_EQ(steps.size(), 20U) << row.dump();
+    double sum = 0;
+    for (int n : steps) sum += n;
+    EXPECT_NEAR(row["mean_steps"].get<double>(), sum / 20, 1e-9);
+    ASSERT_EQ(row["episode_digests"].size(), 20U);
+    for (const nlohmann::json& d : row["episode_digests"])
+      EXPECT_TRUE(d.is_string() && d.get<std::string>().size() == 16) << d.dump();
   }
-  EXPECT_EQ(rows, 3U);  // norm once (p = 0 stands for every p), crc at 0 and 0.2
+  // norm once (p = 0 stands for every p), crc at 0 and 0.2
+  EXPECT_EQ(modes_and_ps, (std::set<std::pair<std::string, double>>{{"norm", 0.0}, {"crc", 0.0}, {"crc", 0.2}}));
+  EXPECT_EQ(j["rows"].size(), 3U);
 }
 
 }  // namespace
