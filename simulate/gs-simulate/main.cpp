@@ -33,7 +33,8 @@ const char* const kUsage =
     "  --max-steps N     the step cap (default 40)\n"
     "  --on-missing P    stay or abort (default stay)\n"
     "  --repeat N        run the first N schedules again and check their traces are the same\n"
-    "  --mode M --fault F --p P --seed S --trace   replay one schedule, printing every event\n";
+    "  --mode M --fault F --p P --seed S --trace   replay one schedule, printing every event\n"
+    "  --help, --version\n";
 
 template <class T, class Parse>
 std::vector<T> list(const std::string& text, const char* option, Parse parse) {
