@@ -41,6 +41,9 @@ class MemoryEpisodeStore : public EpisodeStore {
   void append(const EpisodeRecord& r) override { records_.push_back(r); }
   const std::vector<EpisodeRecord>& records() const { return records_; }
 
+ protected:
+  void lose_last() { records_.pop_back(); }  // a simulated journal that did not flush
+
  private:
   std::string run_;
   std::vector<EpisodeRecord> records_;

@@ -5,15 +5,16 @@ namespace gs::simulate {
 
 namespace {
 
+// The faults a run must survive, which --faults cycles through by default.
 const std::vector<Fault> kFaults = {Fault::None, Fault::Spikes, Fault::Duplicates, Fault::Crash, Fault::Pause};
-const char* const kNames[] = {"none", "spikes", "duplicates", "crash", "pause"};
+const char* const kNames[] = {"none", "spikes", "duplicates", "crash", "pause", "journal-loss"};
 
 }  // namespace
 
 const char* fault_name(Fault f) { return kNames[static_cast<size_t>(f)]; }
 
 bool parse_fault(const std::string& name, Fault& out) {
-  for (Fault f : kFaults)
+  for (Fault f : {Fault::None, Fault::Spikes, Fault::Duplicates, Fault::Crash, Fault::Pause, Fault::JournalLoss})
     if (name == fault_name(f)) {
       out = f;
       return true;
@@ -30,7 +31,8 @@ void Simulation::plan_fault() {
   for (const auto& e : reference_) steps += e.steps;
   const long events = 40 + steps * (6 + 3 * run_.config.world.scouts);
   victim_ = static_cast<int>(rng_.uniform(static_cast<uint32_t>(members_.size())));
-  if (fault_ == Fault::Crash) {
+  if (fault_ == Fault::JournalLoss) victim_ = 0;  // the env server, once it has finished an episode
+  if (fault_ == Fault::Crash || fault_ == Fault::JournalLoss) {
     crash_at_event_ = 1 + static_cast<long>(rng_.uniform(static_cast<uint32_t>(events)));
     restart_after_ = Time(static_cast<int64_t>(50 + rng_.uniform(2450)) * 1000000);
     fault_note_ = "crash " + name(victim_) + ": the run ended before event " + std::to_string(crash_at_event_);

@@ -23,6 +23,10 @@ enum class Fault : uint8_t {
   Duplicates,  // some samples delivered twice
   Crash,       // one node crashes at a random event and restarts (from its journal or memory)
   Pause,       // one node stops for up to 4 s (a stalled process) and goes on
+  // Not a fault the system survives: the env server crashes and its journal loses its
+  // last record (one that was never flushed). The invariants must catch it; the
+  // simulator's own test, that its checks can fail.
+  JournalLoss,
 };
 const char* fault_name(Fault f);
 bool parse_fault(const std::string& name, Fault& out);

@@ -35,6 +35,8 @@ void Simulation::MemberContext::stop_reading(int in_port) {
   sim_.members_[static_cast<size_t>(member_)]->reading.at(static_cast<size_t>(in_port)) = false;
 }
 
+void SimulatedJournal::forget_last() { lose_last(); }
+
 Simulation::Simulation(const RunSpec& run, const std::vector<ReferenceEpisode>& reference, uint64_t seed,
                        Fault fault, std::FILE* trace)
     : run_(run), reference_(reference), seed_(seed), fault_(fault), trace_(trace), rng_(hash_combine(0x73696D, seed)),

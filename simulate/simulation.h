@@ -32,6 +32,12 @@ struct Outcome {
   std::string fault;  // what the fault did ("crash guide at event 412, restart at 1.53 s")
 };
 
+// The env server's journal in memory; forget_last is the JournalLoss fault.
+class SimulatedJournal : public MemoryEpisodeStore {
+ public:
+  void forget_last();
+};
+
 class Simulation {
  public:
   // trace: where --trace prints each event and each node's log lines (null: nowhere).
@@ -71,7 +77,7 @@ class Simulation {
   Fault fault_;
   std::FILE* trace_;
   Rng rng_;
-  MemoryEpisodeStore store_;  // the env server's journal: it outlives a crash
+  SimulatedJournal store_;  // the env server's journal: it outlives a crash
   std::unique_ptr<node::ChannelMemory> channel_memory_;  // the proxy's --channel-state
   Invariants invariants_;
   std::vector<std::unique_ptr<Member>> members_;

@@ -43,6 +43,10 @@ Outcome Simulation::run() {
                                static_cast<uint64_t>(e->port));
     handle(*e);
     if (fault_ == Fault::Crash && events_ == crash_at_event_) crash(victim_);
+    if (fault_ == Fault::JournalLoss && events_ >= crash_at_event_ && !store_.records().empty() && !first_fault_) {
+      crash(victim_);
+      store_.forget_last();
+    }
     if (std::string bad = invariants_.after_event(store_.records(), now_, first_fault_); !bad.empty()) {
       out.ok = false;
       out.failure = "event " + std::to_string(events_) + " at " + std::to_string(secs(now_)) + " s: " + bad;

@@ -16,6 +16,13 @@ add_test(NAME Simulate.AbortPolicySchedulesHold
          COMMAND ${gs_sim} --config ${gs_models}/finding_treat/config.yaml --schedules 1000 --on-missing abort
                  --episodes 5 --first-seed 300000)
 
+# The checks can fail: a journal that loses its last record at a crash must be caught.
+add_test(NAME Simulate.ALostEpisodeIsCaught
+         COMMAND ${gs_sim} --config ${gs_models}/finding_treat/config.yaml --faults journal-loss --schedules 20
+                 --episodes 4)
+set_tests_properties(Simulate.ALostEpisodeIsCaught PROPERTIES LABELS unit TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "the store lost episodes")
+
 # Each bug the simulator found, by the seed that found it (they failed before the fix).
 function(gs_simulate_regression name)
   add_test(NAME Simulate.Regression.${name} COMMAND ${gs_sim} --config ${gs_models}/finding_treat/config.yaml ${ARGN})
