@@ -9,6 +9,7 @@
 #include "gs/base/rng.h"
 #include "gs/learn/noise_free_link.h"
 #include "gs/learn/step_pool.h"
+#include "gs/sim/evaluation.h"
 #include "gs/world/world.h"
 
 namespace gs {
@@ -22,7 +23,7 @@ void single_threaded_aten() { at::set_num_threads(1); }
 }  // namespace
 
 struct Trainer::Impl {
-  Impl(const WorldSpec& w, const TrainSpec& s, uint64_t sd)
+  Impl(const WorldSpec& w, const TrainSpec& s, uint64_t sd, const LinkSpec& link_spec, uint64_t noise_seed)
       : spec(s),
         seed(sd),
         world(w),
@@ -31,11 +32,23 @@ struct Trainer::Impl {
     single_threaded_aten();
     for (int i = 0; i < w.scouts; ++i)
       learners.emplace_back(w.field_count(), kActionCount, s.dqn, hash_combine(seed, static_cast<uint64_t>(i + 1)));
+    if (s.channel.enabled) {
+      // gs-eval's pipeline on the training stream's worlds; no networks, so the
+      // learners choose every action (no loop escape: nothing greedy acts).
+      channel = make_mode_session(channel_handling_mode(s.channel.handling), s.channel.channel.p, w, link_spec, {},
+                                  s.channel.channel, SessionSeeds{seed, SeedStream::Train, train_noise_seed(noise_seed)},
+                                  false);
+      received_now.resize(static_cast<size_t>(w.scouts));
+      received_next.resize(static_cast<size_t>(w.scouts));
+    }
   }
 
   void receive(int reward, Message& out) { link.receive(world, reward, out); }
+  // Every scout's decoded observation and reward of the frame just transmitted.
+  void receive_channel(std::vector<Message>& out);
 
   int run_episode(long episode);
+  int run_channel_episode(long episode);
 
   TrainSpec spec;
   uint64_t seed;
@@ -44,7 +57,55 @@ struct Trainer::Impl {
   StepPool pool;
   std::vector<DqnLearner> learners;
   std::vector<int> steps;  // per finished episode
+  ModeSession channel;     // training through the channel: the pipeline (else empty)
+  std::vector<Message> received_now, received_next;  // per scout
+  TransitionObserver observer;
 };
+
+void Trainer::Impl::receive_channel(std::vector<Message>& out) {
+  Session& s = *channel.session;
+  for (size_t i = 0; i < out.size(); ++i) {
+    const Fields* seen = s.scout_observation(static_cast<int>(i));
+    // The paper's receivers never hold a scout still (only belief's lock does).
+    if (!seen) throw std::logic_error("training through the channel: scout " + std::to_string(i + 1) + " holds still");
+    out[i].fields = *seen;
+    out[i].reward = s.scout_reward(static_cast<int>(i));
+  }
+}
+
+// The same step as run_episode's, through the pipeline: transmit() carries the
+// state's frame (and the last reward) over the channel into every scout's receiver;
+// each learner acts on its own scout's decoded observation; advance() steps the
+// world; transmit() again delivers o_{t+1} and r_{t+1} as each scout receives them
+// (after the last step too: the terminal frame, which an evaluation never sends,
+// carries the episode's last reward).
+int Trainer::Impl::run_channel_episode(long episode) {
+  const double epsilon = epsilon_for(episode, spec.epsilon_start, spec.epsilon_end, spec.epsilon_decay);
+  Session& s = *channel.session;
+  s.begin_episode(static_cast<uint64_t>(episode));
+  s.transmit();
+  receive_channel(received_now);
+  std::vector<Action> actions(learners.size());
+  for (int t = 0; t < spec.max_steps; ++t) {
+    for (size_t i = 0; i < learners.size(); ++i) actions[i] = learners[i].act(received_now[i].fields, epsilon);
+    const StepOutcome out = s.advance(actions.data());
+    s.transmit();
+    receive_channel(received_next);
+    if (observer)
+      for (size_t i = 0; i < learners.size(); ++i)
+        observer(static_cast<int>(i), s.state(), received_now[i], actions[i], received_next[i], out);
+    pool.run(static_cast<int>(learners.size()), [&](int i) {
+      const auto k = static_cast<size_t>(i);
+      auto& l = learners[k];
+      l.remember(received_now[k].fields, actions[k], static_cast<float>(received_next[k].reward),
+                 received_next[k].fields, out.done);
+      l.optimize();
+    });
+    std::swap(received_now, received_next);
+    if (out.done) return t + 1;
+  }
+  return spec.max_steps;
+}
 
 int Trainer::Impl::run_episode(long episode) {
   const double epsilon = epsilon_for(episode, spec.epsilon_start, spec.epsilon_end, spec.epsilon_decay);
@@ -69,8 +130,9 @@ int Trainer::Impl::run_episode(long episode) {
   return spec.max_steps;
 }
 
-Trainer::Trainer(const WorldSpec& world, const TrainSpec& spec, uint64_t seed)
-    : impl_(std::make_unique<Impl>(world, spec, seed)) {}
+Trainer::Trainer(const WorldSpec& world, const TrainSpec& spec, uint64_t seed, const LinkSpec& link,
+                 uint64_t noise_seed)
+    : impl_(std::make_unique<Impl>(world, spec, seed, link, noise_seed)) {}
 Trainer::~Trainer() = default;
 
 void Trainer::run(const std::atomic<bool>& stop, const std::function<void(const TrainProgress&)>& progress,
@@ -94,7 +156,8 @@ void Trainer::run(const std::atomic<bool>& stop, const std::function<void(const 
     progress(p);
   };
   while (static_cast<long>(m.steps.size()) < m.spec.episodes && !stop.load()) {
-    const int n = m.run_episode(static_cast<long>(m.steps.size()));
+    const long e = static_cast<long>(m.steps.size());
+    const int n = m.spec.channel.enabled ? m.run_channel_episode(e) : m.run_episode(e);
     m.steps.push_back(n);
     env_steps += n;
     if (std::chrono::duration<double>(clock::now() - last_report).count() >= progress_seconds) {
@@ -114,7 +177,11 @@ std::vector<QNetwork> Trainer::networks() const {
   return nets;
 }
 
+void Trainer::observe_transitions(TransitionObserver observer) { impl_->observer = std::move(observer); }
+
 void Trainer::save_checkpoint(const std::string& path) const {
+  if (impl_->spec.channel.enabled)
+    throw std::logic_error("a run through the channel has no checkpoint (its copy counts V carry across episodes)");
   TensorFile file;
   for (size_t i = 0; i < impl_->learners.size(); ++i)
     impl_->learners[i].save(file, "scout" + std::to_string(i + 1) + "/");
@@ -126,6 +193,8 @@ void Trainer::save_checkpoint(const std::string& path) const {
 }
 
 void Trainer::load_checkpoint(const std::string& path) {
+  if (impl_->spec.channel.enabled)
+    throw std::logic_error("a run through the channel has no checkpoint (its copy counts V carry across episodes)");
   const TensorFile file = read_tensor_file(path);
   const auto format = file.metadata.find("format");
   if (format == file.metadata.end() || format->second != "guidescout-checkpoint-1")

@@ -153,6 +153,105 @@ TEST(Trainer, IsDeterministicBySeedAndResumesBitForBit) {
   EXPECT_THROW(other_seed.load_checkpoint(path), std::runtime_error);
 }
 
+// Training through the channel (train.channel).
+TrainSpec short_run(int episodes) {
+  TrainSpec spec;
+  spec.episodes = episodes;
+  spec.max_steps = 120;
+  spec.dqn.batch = 16;
+  spec.dqn.input_scale = 0.25;
+  return spec;
+}
+
+TrainSpec through(TrainSpec spec, double p, ChannelHandling handling, const char* model = "bsc") {
+  spec.channel.enabled = true;
+  spec.channel.channel.model = model;
+  spec.channel.channel.p = p;
+  spec.channel.handling = handling;
+  return spec;
+}
+
+std::unique_ptr<Trainer> trained(const TrainSpec& spec, uint64_t seed = 5, uint64_t noise = 3) {
+  auto t = std::make_unique<Trainer>(WorldSpec::finding_treat(), spec, seed, LinkSpec{}, noise);
+  std::atomic<bool> stop{false};
+  t->run(stop, [](const TrainProgress&) {});
+  return t;
+}
+
+bool same_weights(const Trainer& a, const Trainer& b) {
+  const auto n1 = a.networks(), n2 = b.networks();
+  if (n1.size() != n2.size()) return false;
+  for (size_t i = 0; i < n1.size(); ++i)
+    for (size_t k = 0; k < n1[i].layers().size(); ++k)
+      if (n1[i].layers()[k].weight != n2[i].layers()[k].weight || n1[i].layers()[k].bias != n2[i].layers()[k].bias)
+        return false;
+  return true;
+}
+
+// At p = 0 the pipeline delivers what the noise-free link does: with no handling
+// (one copy, no check: mode noised's link) the same decoded frame; with the paper's
+// (V = 5 identical copies voted, the CRC passes, the recoverer passes a message that
+// passed unchanged) the same again. So the learners see the same (o, a, r, o', done)
+// and the weights are the noise-free trainer's, bit for bit.
+TEST(TrainerThroughTheChannel, AtPZeroIsTheNoiseFreeTrainer) {
+  const TrainSpec spec = short_run(40);
+  const auto noise_free = trained(spec);
+  for (ChannelHandling handling : {ChannelHandling::None, ChannelHandling::Crc}) {
+    SCOPED_TRACE(channel_handling_name(handling));
+    const auto channel = trained(through(spec, 0.0, handling));
+    EXPECT_EQ(channel->episode_steps(), noise_free->episode_steps());
+    EXPECT_TRUE(same_weights(*channel, *noise_free));
+  }
+}
+
+TEST(TrainerThroughTheChannel, IsDeterministicBySeedAndTheNoiseMatters) {
+  const TrainSpec spec = through(short_run(40), 0.1, ChannelHandling::Crc);
+  const auto a = trained(spec), b = trained(spec);
+  EXPECT_EQ(a->episode_steps(), b->episode_steps());
+  EXPECT_TRUE(same_weights(*a, *b));
+  EXPECT_FALSE(same_weights(*a, *trained(spec, 5, 4)));  // another noise seed
+  EXPECT_FALSE(same_weights(*a, *trained(short_run(40))));
+  EXPECT_THROW(a->save_checkpoint(::testing::TempDir() + "/no.safetensors"), std::logic_error);
+}
+
+// What a learner stores is its own receiver's decoding: with no handling over a BSC,
+// each coordinate byte and the reward byte arrive wrong with probability 1 - (1 - p)^8,
+// independently per scout; with the paper's handling far less often.
+TEST(TrainerThroughTheChannel, LearnersStoreWhatTheirReceiversDecoded) {
+  const double p = 0.05, expected = 1 - std::pow(1 - p, 8);
+  for (ChannelHandling handling : {ChannelHandling::None, ChannelHandling::Crc}) {
+    SCOPED_TRACE(channel_handling_name(handling));
+    Trainer t(WorldSpec::finding_treat(), through(short_run(20), p, handling), 5, LinkSpec{}, 3);
+    long fields = 0, wrong_fields = 0, rewards = 0, wrong_rewards = 0, scouts_disagree = 0;
+    std::vector<Fields> seen(2);
+    t.observe_transitions([&](int scout, const Fields& state, const Message& now, Action, const Message& next,
+                              const StepOutcome& out) {
+      ASSERT_EQ(next.fields.size(), state.size());
+      for (size_t k = 0; k < state.size(); ++k) wrong_fields += next.fields[k] != state[k] ? 1 : 0;
+      fields += static_cast<long>(state.size());
+      wrong_rewards += next.reward != out.reward ? 1 : 0;
+      ++rewards;
+      EXPECT_EQ(now.fields.size(), state.size());
+      seen[static_cast<size_t>(scout)] = next.fields;
+      if (scout == 1) scouts_disagree += seen[0] != seen[1] ? 1 : 0;
+    });
+    std::atomic<bool> stop{false};
+    t.run(stop, [](const TrainProgress&) {});
+    const double field_rate = static_cast<double>(wrong_fields) / static_cast<double>(fields);
+    const double reward_rate = static_cast<double>(wrong_rewards) / static_cast<double>(rewards);
+    ASSERT_GT(rewards, 1000);
+    if (handling == ChannelHandling::None) {
+      const double sd = std::sqrt(expected * (1 - expected) / static_cast<double>(fields));
+      EXPECT_NEAR(field_rate, expected, 5 * sd) << wrong_fields << " of " << fields;
+      EXPECT_NEAR(reward_rate, expected, 5 * std::sqrt(expected * (1 - expected) / static_cast<double>(rewards)));
+      EXPECT_GT(scouts_disagree, rewards / 4);  // each scout's own noise
+    } else {
+      EXPECT_GT(field_rate, 0.0);
+      EXPECT_LT(field_rate, expected / 10);
+    }
+  }
+}
+
 TEST(QNetwork, SurvivesTheModelFileRoundTrip) {
   const QNetwork net = trained_a_little({128, 128}, 0.25).network();
   const std::string path = ::testing::TempDir() + "/scout1.safetensors";

@@ -508,3 +508,47 @@ TEST(ConfigTrainMethod, ErrorsNameTheKeyAndItsLine) {
   EXPECT_NE(error_of("scenario: spread\ntrain:\n  imitation:\n    epoch: 3\n").find("cfg.yaml:4:5: train.imitation.epoch: unknown key"),
             std::string::npos);
 }
+
+// train.channel: absent, the noise-free link (as every config before it trains);
+// present, the channel the scouts learn through and their receivers' handling.
+TEST(ConfigTrainChannel, AbsentIsTheNoiseFreeLinkAndPresentIsRead) {
+  const gs::Config plain = gs::parse_config("scenario: finding_treat\nchannel: {p: 0.3}\n", "cfg.yaml");
+  EXPECT_FALSE(plain.train.channel.enabled);
+  EXPECT_FALSE(gs::load_config(kConfigs + "/../models/finding_treat/config.yaml").train.channel.enabled);
+
+  const gs::Config c = gs::parse_config(
+      "scenario: finding_treat\ntrain:\n  channel:\n    model: gilbert_elliott\n    p: 0.05\n    burst: 20\n"
+      "    handling: none\n",
+      "cfg.yaml");
+  EXPECT_TRUE(c.train.channel.enabled);
+  EXPECT_EQ(c.train.channel.channel.model, "gilbert_elliott");
+  EXPECT_EQ(c.train.channel.channel.p, 0.05);
+  EXPECT_EQ(c.train.channel.channel.burst, 20);
+  EXPECT_EQ(c.train.channel.handling, gs::ChannelHandling::None);
+  EXPECT_EQ(c.channel.p, 0.0);  // the evaluation's channel is its own
+
+  const gs::Config d = gs::parse_config("scenario: finding_treat\ntrain:\n  channel: {p: 0.2}\n", "cfg.yaml");
+  EXPECT_TRUE(d.train.channel.enabled);
+  EXPECT_EQ(d.train.channel.channel.model, "bsc");
+  EXPECT_EQ(d.train.channel.channel.p, 0.2);
+  EXPECT_EQ(d.train.channel.handling, gs::ChannelHandling::Crc);  // the paper's handling by default
+}
+
+TEST(ConfigTrainChannel, ErrorsNameTheKeyAndItsLine) {
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  channel:\n    p: 0.7\n"),
+            "cfg.yaml:4:8: train.channel.p: must be in [0, 0.5], got 0.7");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  channel:\n    model: awgn\n"),
+            "cfg.yaml:4:12: train.channel.model: unknown channel model 'awgn' (expected one of: bsc, "
+            "gilbert_elliott, fading, erasure)");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  channel:\n    handling: fec\n"),
+            "cfg.yaml:4:15: train.channel.handling: unknown handling 'fec' (expected one of: crc (adaptive copies, "
+            "CRC-8, the Message Recoverer), none (one copy, no check))");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  channel: {p: 0.1, burst: 4}\n"),
+            "cfg.yaml:3:21: train.channel.burst: unknown key 'burst' (expected one of: model, p, handling)");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  channel: bsc\n"),
+            "cfg.yaml:3:12: train.channel: expected a map of keys, found string 'bsc'");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  method: imitation\n  channel: {p: 0.1}\n"),
+            "cfg.yaml:4:12: train.channel: training through the channel is the DQN's only (train.method is imitation)");
+  // Every key of train is listed, channel among them, where it is absent too.
+  EXPECT_NE(error_of("scenario: spread\ntrain:\n  chanel: {p: 0.1}\n").find("channel"), std::string::npos);
+}

@@ -73,6 +73,15 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(t.dqn.grad_clip, u.dqn.grad_clip);
   EXPECT_EQ(t.dqn.input_scale, u.dqn.input_scale);
   EXPECT_EQ(t.dqn.reward_scale, u.dqn.reward_scale);
+  EXPECT_EQ(t.channel.enabled, u.channel.enabled);
+  if (t.channel.enabled) {  // a channel not trained through is not written
+    EXPECT_EQ(t.channel.channel.model, u.channel.channel.model);
+    EXPECT_EQ(t.channel.channel.p, u.channel.channel.p);
+    EXPECT_EQ(t.channel.channel.burst, u.channel.channel.burst);
+    EXPECT_EQ(t.channel.channel.depth, u.channel.channel.depth);
+    EXPECT_EQ(t.channel.channel.period, u.channel.channel.period);
+    EXPECT_EQ(t.channel.handling, u.channel.handling);
+  }
 }
 
 Config round_trip(const Config& config) {
@@ -125,6 +134,35 @@ Config everything_changed() {
   return c;
 }
 
+// A DQN run through the channel (train.channel is the DQN's only).
+Config through_the_channel() {
+  Config c = everything_changed();
+  c.train.method = gs::TrainMethod::Dqn;
+  c.train.channel.enabled = true;
+  c.train.channel.channel.p = 0.1 + 0.05;
+  c.train.channel.handling = gs::ChannelHandling::None;
+  return c;
+}
+
+TEST(ConfigYaml, TrainingThroughTheChannelRoundTrips) {
+  for (const char* model : {"bsc", "gilbert_elliott", "fading", "erasure"}) {
+    SCOPED_TRACE(model);
+    Config c = through_the_channel();
+    c.train.channel.channel.model = model;
+    c.train.channel.channel.p = 0.2;
+    if (std::string(model) == "gilbert_elliott") c.train.channel.channel.burst = 1.0 / 0.03;
+    if (std::string(model) == "fading") {
+      c.train.channel.channel.depth = 0.15;
+      c.train.channel.channel.period = 77;
+    }
+    const Config back = round_trip(c);
+    expect_same(c, back);
+    EXPECT_TRUE(gs::says_the_same(c, back));
+  }
+  // Absent, it is not written: a noise-free run's config.yaml says what it said before.
+  EXPECT_EQ(to_yaml(everything_changed()).find("  channel:"), std::string::npos);
+}
+
 TEST(ConfigYaml, EveryFieldChangedRoundTrips) {
   const Config c = everything_changed();
   expect_same(c, round_trip(c));
@@ -171,6 +209,16 @@ TEST(ConfigYaml, SaysTheSameSeesEveryFieldItIsGiven) {
     changes[i](d);
     EXPECT_FALSE(gs::says_the_same(c, d)) << "change " << i;
   }
+  const Config t = through_the_channel();
+  std::vector<void (*)(Config&)> channel_changes = {
+      [](Config& x) { x.train.channel.enabled = false; }, [](Config& x) { x.train.channel.channel.p += 0.01; },
+      [](Config& x) { x.train.channel.channel.model = "erasure"; },
+      [](Config& x) { x.train.channel.handling = gs::ChannelHandling::Crc; }};
+  for (size_t i = 0; i < channel_changes.size(); ++i) {
+    Config d = t;
+    channel_changes[i](d);
+    EXPECT_FALSE(gs::says_the_same(t, d)) << "channel change " << i;
+  }
 }
 
 TEST(ConfigYaml, AdaptiveCopiesRoundTrip) {
@@ -191,13 +239,16 @@ TEST(ConfigYaml, HasNoModelKeySoTheFilesFolderIsTheModel) {
 // The keys the loader knows in one section, read from its "unknown key" message, are
 // all in to_yaml's text: a key added to config.cpp but not to to_yaml fails here.
 TEST(ConfigYaml, WritesEveryKeyTheLoaderReads) {
-  const std::string yaml = to_yaml(gs::load_config(GS_SOURCE_DIR "/models/finding_treat/config.yaml"));
+  gs::Config shipped = gs::load_config(GS_SOURCE_DIR "/models/finding_treat/config.yaml");
+  shipped.train.channel.enabled = true;  // written only when trained through
+  const std::string yaml = to_yaml(shipped);
   const struct {
     const char* header;  // the section's line in to_yaml's text; "" for the top level
     const char* indent;  // of its keys
   } sections[] = {{"", ""},           {"rewards:\n", "  "},       {"link:\n", "  "},  {"  adaptive:\n", "    "},
                   {"  recoverer:\n", "    "}, {"channel:\n", "  "}, {"seeds:\n", "  "}, {"train:\n", "  "},
-                  {"  imitation:\n", "    "}, {"  epsilon:\n", "    "}};
+                  {"  imitation:\n", "    "}, {"  epsilon:\n", "    "},
+                  {"  channel:  # the scouts learn through it: each from what its receiver decoded\n", "    "}};
   for (const auto& section : sections) {
     SCOPED_TRACE(section.header);
     std::string with_unknown = yaml;

@@ -1,9 +1,11 @@
 // gs-train: trains the scouts' networks over the noise-free link, as the config's
 // train.method says (dqn: the report's §6.2.1; imitation: DAgger on the exact
-// planner), and writes the model folder: scout<i>.safetensors, config.yaml (the
-// effective config, every key written out), run.json, curve.csv and curve.svg.
-// DQN: Ctrl-C leaves checkpoint.safetensors, from which --resume continues
-// bit-for-bit. Imitation: Ctrl-C stops and writes nothing; no --resume.
+// planner), or, with train.channel, DQN through a noisy channel (each scout learns
+// from what its receiver decoded), and writes the model folder: scout<i>.safetensors,
+// config.yaml (the effective config, every key written out), run.json, curve.csv and
+// curve.svg. DQN: Ctrl-C leaves checkpoint.safetensors, from which --resume continues
+// bit-for-bit. Imitation and training through the channel: Ctrl-C stops and writes
+// nothing; no --resume.
 #include <sys/stat.h>
 
 #include <atomic>
@@ -30,10 +32,12 @@ using namespace gs;
 constexpr const char* kUsage =
     "usage: gs-train --config FILE --out DIR [options]\n"
     "  Trains one network per scout as the config's train: section says (method dqn or\n"
-    "  imitation), over the noise-free link; progress every 2 s; writes DIR as a model folder\n"
-    "  (scout<i>.safetensors, config.yaml, run.json, curve.csv, curve.svg).\n"
+    "  imitation), over the noise-free link, or (dqn with train.channel) through the noisy\n"
+    "  channel, each scout learning from what its receiver decoded; progress every 2 s; writes\n"
+    "  DIR as a model folder (scout<i>.safetensors, config.yaml, run.json, curve.csv, curve.svg).\n"
     "  dqn: Ctrl-C writes DIR/checkpoint.safetensors and --resume continues from it, bit for bit;\n"
-    "  imitation: Ctrl-C stops without writing, and --resume and --episodes are refused.\n"
+    "  imitation, and dqn through the channel: Ctrl-C stops without writing, --resume is refused\n"
+    "  (and imitation refuses --episodes).\n"
     "  Exit status: 0 when trained, 130 when interrupted (checkpoint written), 1 on a failure, 2 on bad input.\n"
     "options:\n"
     "  --config FILE   the config to train (required)\n"
@@ -134,6 +138,10 @@ void write_run_files(const std::string& dir, const Config& config, const std::st
   json::Json info;
   info["config"] = config_path;
   info["method"] = train_method_name(config.train.method);
+  if (config.train.channel.enabled) {  // absent for the noise-free link, so those files stay as they were
+    const TrainChannel& c = config.train.channel;
+    info["channel"] = make_channel(c.channel)->describe() + ", handling " + channel_handling_name(c.handling);
+  }
   info["seed"] = config.seeds.train;
   info["episodes"] = episodes;
   info["seconds_this_run"] = seconds;  // gs-sweep reads it back
@@ -205,7 +213,11 @@ int train_imitation(const cli::Args& args, const Config& config, const std::stri
 int train_dqn(const cli::Args& args, const Config& config, const std::string& config_path, const std::string& dir,
               const std::string& command) {
   const std::string checkpoint = dir + "/checkpoint.safetensors";
-  Trainer trainer(config.world, config.train, config.seeds.train);
+  const TrainChannel& channel = config.train.channel;
+  if (channel.enabled && args.flag("resume"))
+    throw cli::UsageError("--resume: a run through the channel cannot be resumed (its copy counts carry across "
+                          "episodes; rerun it: it is deterministic by seed)");
+  Trainer trainer(config.world, config.train, config.seeds.train, config.link, config.seeds.noise);
   if (args.flag("resume")) {
     trainer.load_checkpoint(checkpoint);
     std::printf("gs-train: resumed from %s at episode %ld\n", checkpoint.c_str(), trainer.episodes_done());
@@ -214,6 +226,11 @@ int train_dqn(const cli::Args& args, const Config& config, const std::string& co
               scenario_name(config.world.scenario), config.world.grid, config.world.grid, config.world.scouts,
               config.world.items, config.train.episodes, static_cast<unsigned long long>(config.seeds.train),
               config.train.threads, dir.c_str());
+  if (channel.enabled)
+    std::printf("gs-train: through the channel: %s, p %g, handling %s (mode %s's link), noise seed %llu\n",
+                channel.channel.model.c_str(), channel.channel.p, channel_handling_name(channel.handling),
+                mode_name(channel_handling_mode(channel.handling)),
+                static_cast<unsigned long long>(config.seeds.noise));
   std::fflush(stdout);
   const long first = trainer.episodes_done();
   const auto start = std::chrono::steady_clock::now();
@@ -228,6 +245,11 @@ int train_dqn(const cli::Args& args, const Config& config, const std::string& co
   });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_curve(dir, trainer.episode_steps(), config.train);
+  if (g_stop.load() && channel.enabled) {
+    std::printf("gs-train: interrupted at episode %ld; curve written, no model and no checkpoint (a run through the channel is not resumable)\n",
+                trainer.episodes_done());
+    return 130;
+  }
   if (g_stop.load()) {
     trainer.save_checkpoint(checkpoint);
     std::printf("gs-train: interrupted at episode %ld; checkpoint %s (continue with --resume)\n",

@@ -164,8 +164,8 @@ struct ChannelModelReader {
 constexpr ChannelModelReader kChannelModels[] = {
     {"bsc", read_bsc}, {"gilbert_elliott", read_gilbert_elliott}, {"fading", read_fading}, {"erasure", read_bsc}};
 
-ChannelSpec read_channel(MapReader channel) {
-  ChannelSpec spec;
+// channel: and train.channel: name a model and its keys alike.
+void read_channel_model(MapReader& channel, ChannelSpec& spec) {
   channel.get("model", spec.model);
   const ChannelModelReader* model = nullptr;
   std::string names;
@@ -175,8 +175,31 @@ ChannelSpec read_channel(MapReader channel) {
   }
   if (!model) channel.fail("model", "unknown channel model '" + spec.model + "' (expected one of: " + names + ")");
   model->read(channel, spec);
+}
+
+ChannelSpec read_channel(MapReader channel) {
+  ChannelSpec spec;
+  read_channel_model(channel, spec);
   channel.finish();
   return spec;
+}
+
+// train.channel: the channel the scouts learn through and how their receivers handle it.
+void read_train_channel(MapReader channel, TrainChannel& out) {
+  read_channel_model(channel, out.channel);
+  std::string handling = channel_handling_name(out.handling);
+  channel.get("handling", handling);
+  bool known = false;
+  for (ChannelHandling h : {ChannelHandling::Crc, ChannelHandling::None})
+    if (handling == channel_handling_name(h)) {
+      out.handling = h;
+      known = true;
+    }
+  if (!known)
+    channel.fail("handling", "unknown handling '" + handling +
+                                 "' (expected one of: crc (adaptive copies, CRC-8, the Message Recoverer), none (one "
+                                 "copy, no check))");
+  channel.finish();
 }
 
 SeedSpec read_seeds(MapReader seeds) {
@@ -247,6 +270,14 @@ TrainSpec read_train(MapReader train) {
     train.fail("tau", "must be in (0, 1], got " + train.value("tau")->Scalar());
   train.get("replay", dqn.replay, 1, 100000000);
   read_epsilon(train.section("epsilon"), spec);
+  MapReader channel = train.section("channel");  // asked for either way, so errors list it
+  if (train.has("channel")) {
+    spec.channel.enabled = true;
+    read_train_channel(channel, spec.channel);
+    if (spec.method != TrainMethod::Dqn)
+      train.fail("channel", std::string("training through the channel is the DQN's only (train.method is ") +
+                                train_method_name(spec.method) + ")");
+  }
   train.finish();
   if (dqn.replay < dqn.batch)
     train.fail(train.has("replay") ? "replay" : "batch",

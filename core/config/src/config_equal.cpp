@@ -39,10 +39,15 @@ bool same(const LinkSpec& a, const LinkSpec& b) {
          fields(a.coded) == fields(b.coded);
 }
 
+bool same(const TrainChannel& a, const TrainChannel& b) {
+  // A channel not trained through says nothing of its model.
+  return a.enabled == b.enabled && (!a.enabled || (fields(a.channel) == fields(b.channel) && a.handling == b.handling));
+}
+
 bool same(const TrainSpec& a, const TrainSpec& b) {
   return std::tie(a.method, a.episodes, a.max_steps, a.epsilon_start, a.epsilon_end, a.epsilon_decay, a.threads) ==
              std::tie(b.method, b.episodes, b.max_steps, b.epsilon_start, b.epsilon_end, b.epsilon_decay, b.threads) &&
-         fields(a.imitation) == fields(b.imitation) && fields(a.dqn) == fields(b.dqn);
+         fields(a.imitation) == fields(b.imitation) && fields(a.dqn) == fields(b.dqn) && same(a.channel, b.channel);
 }
 
 }  // namespace

@@ -123,6 +123,17 @@ void write_train(std::ostream& out, const TrainSpec& train) {
       << "    start: " << number(train.epsilon_start) << "\n"
       << "    end: " << number(train.epsilon_end) << "\n"
       << "    decay: " << number(train.epsilon_decay) << "\n";
+  // Absent means the noise-free link, so a noise-free run's file says nothing of it.
+  if (!train.channel.enabled) return;
+  const ChannelSpec& c = train.channel.channel;
+  out << "  channel:  # the scouts learn through it: each from what its receiver decoded\n"
+      << "    model: " << c.model << "\n"
+      << "    p: " << number(c.p) << "\n";
+  if (c.model == "gilbert_elliott") out << "    burst: " << number(c.burst) << "\n";
+  if (c.model == "fading")
+    out << "    depth: " << number(c.depth) << "\n"
+        << "    period: " << c.period << "\n";
+  out << "    handling: " << channel_handling_name(train.channel.handling) << "  # crc | none\n";
 }
 
 }  // namespace

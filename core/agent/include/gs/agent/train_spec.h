@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "gs/link/channel.h"
+
 namespace gs {
 
 struct DqnParams {
@@ -49,8 +51,28 @@ struct ImitationParams {
   ImitationExpert expert = ImitationExpert::Exact;
 };
 
+// How a scout's receiver handles what crossed a noisy channel while it trains
+// (train.channel.handling): the paper's (adaptive copies V, majority vote, CRC-8 and
+// the Message Recoverer: mode crc's link), or none (one copy, no check, no recovery:
+// mode noised's link).
+enum class ChannelHandling : uint8_t { Crc, None };
+
+inline const char* channel_handling_name(ChannelHandling h) { return h == ChannelHandling::None ? "none" : "crc"; }
+
+// Training through the channel (train.channel, DQN only): absent (enabled false), every
+// scout learns over the noise-free link, as the report trains. Present, each scout
+// learns from what its own receiver decoded from the noisy copies, the reward as it
+// arrived (docs/TRAINING.md). The link's other settings (V's schedule, the recoverer)
+// are the config's link: section; the noise's seed comes from seeds.noise.
+struct TrainChannel {
+  bool enabled = false;
+  ChannelSpec channel;  // model and p (and the model's shape keys), as channel: names them
+  ChannelHandling handling = ChannelHandling::Crc;
+};
+
 struct TrainSpec {
   TrainMethod method = TrainMethod::Dqn;
+  TrainChannel channel;
   ImitationParams imitation;
   DqnParams dqn;
   long episodes = 100000;

@@ -33,6 +33,9 @@ class Receiver {
 
   // The observation to act on, or nullptr to hold still (STAY) this step.
   virtual const Fields* observation() = 0;
+  // The team reward this step's frame carried, as decoded (the voted frame's, before
+  // any repair: the recoverer mends coordinates only); 0 where frames carry none.
+  virtual int reward() const { return 0; }
   virtual void acted(Action taken) = 0;
 };
 

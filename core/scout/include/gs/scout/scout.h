@@ -44,6 +44,9 @@ class Scout {
   // What the scout acts on this step, once its frame is in (nullptr: it holds
   // still, waiting for the team's lock). The receiver is asked once per step.
   const Fields* observation();
+  // The reward this step's frame carried, as the receiver decoded it (what a scout
+  // training through the channel learns from).
+  int reward() const { return receiver_->reward(); }
   // The step's action by the scout's own policy, or an outside chooser's (a
   // learner's; STAY while the scout holds either way). The receiver hears it.
   Action decide();

@@ -23,6 +23,7 @@ class VotingReceiver final : public Receiver {
   // Acts on what the recoverer makes of the last message, as on a failed frame.
   void receive_erasure() override;
   const Fields* observation() override;
+  int reward() const override { return message_.reward; }
   void acted(Action taken) override;
 
   const Message& last_message() const { return message_; }

@@ -74,6 +74,7 @@ class Session {
   const ScoutStep& scout_step(int i) const { return scout_steps_[static_cast<size_t>(i)]; }
   const BitFrame* received(int i) const { return received_[static_cast<size_t>(i)].data(); }
   const Fields* scout_observation(int i) { return scouts_[static_cast<size_t>(i)].observation(); }
+  int scout_reward(int i) const { return scouts_[static_cast<size_t>(i)].reward(); }  // as scout i decoded it
   // The guide's view of the state (what a caller's own message may encode).
   const Fields& state() const { return observation_; }
   int last_reward() const { return reward_; }
