@@ -33,8 +33,14 @@ class DdsDriver : public Context {
  public:
   DdsDriver(Node& node, transport::Participant& dds) : node_(node) {
     for (const Port& port : node.ports().out) outs_.push_back(open_writer(dds, port));
-    for (size_t i = 0; i < node.ports().in.size(); ++i) ins_.push_back(open_reader(dds, static_cast<int>(i)));
-    reading_.assign(ins_.size(), true);
+    // Before any reader opens: a transient-local sample may be delivered as it does.
+    reading_.assign(node.ports().in.size(), true);
+    for (size_t i = 0; i < node.ports().in.size(); ++i) {
+      auto reader = open_reader(dds, static_cast<int>(i));
+      std::lock_guard<std::recursive_mutex> lock(mutex_);
+      ins_.push_back(std::move(reader));
+    }
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     find_loops();
   }
 
