@@ -4,8 +4,8 @@
 // from what its receiver decoded), and writes the model folder: scout<i>.safetensors,
 // config.yaml (the effective config, every key written out), run.json, curve.csv and
 // curve.svg. DQN: Ctrl-C leaves checkpoint.safetensors, from which --resume continues
-// bit-for-bit. Imitation and training through the channel: Ctrl-C stops and writes
-// nothing; no --resume.
+// bit-for-bit. Imitation: Ctrl-C stops and writes nothing; through the channel:
+// Ctrl-C writes the curve only. Neither has --resume.
 #include <sys/stat.h>
 
 #include <atomic>
@@ -36,8 +36,8 @@ constexpr const char* kUsage =
     "  channel, each scout learning from what its receiver decoded; progress every 2 s; writes\n"
     "  DIR as a model folder (scout<i>.safetensors, config.yaml, run.json, curve.csv, curve.svg).\n"
     "  dqn: Ctrl-C writes DIR/checkpoint.safetensors and --resume continues from it, bit for bit;\n"
-    "  imitation, and dqn through the channel: Ctrl-C stops without writing, --resume is refused\n"
-    "  (and imitation refuses --episodes).\n"
+    "  imitation: Ctrl-C stops without writing; dqn through the channel: Ctrl-C writes only the\n"
+    "  curve; both refuse --resume (and imitation --episodes).\n"
     "  Exit status: 0 when trained, 130 when interrupted (checkpoint written), 1 on a failure, 2 on bad input.\n"
     "options:\n"
     "  --config FILE   the config to train (required)\n"
