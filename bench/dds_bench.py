@@ -8,10 +8,11 @@ the loop is all DDS). A lockstep step is four one-way hops, two round trips, so 
 allows 1 / (2 x RTT) steps per second; the ratio is achieved / allowed.
 Writes bench/results/dds.json (atomically) and prints a table.
 
-usage: bench/dds_bench.py [BIN_DIR] [EPISODES]
+usage: bench/dds_bench.py [BIN_DIR] [EPISODES] [ROUNDS]
 """
 import json
 import os
+import statistics
 import subprocess
 import sys
 
@@ -44,17 +45,23 @@ def system_rate(dds, domain):
         return json.load(f)
 
 
+# The machine's figures swing between runs (shared cores): each vendor is measured
+# ROUNDS times, round trip and loop interleaved, and the medians are the row.
+ROUNDS = int(sys.argv[3]) if len(sys.argv) > 3 else 3
 rows = []
 for k, (dds, ping, pong) in enumerate([("cyclonedds", "cyclonedds", "cyclonedds"), ("fastdds", "fastdds", "fastdds"),
                                        ("mixed", "cyclonedds", "fastdds")]):
-    rtt = round_trip(ping, pong, 81 + k)
-    r = system_rate(dds, 85 + k)
-    allowed = 1e6 / (2 * rtt["median_us"])
-    rows.append({"dds": dds, "rtt_median_us": rtt["median_us"], "rtt_p99_us": rtt["p99_us"],
-                 "allowed_steps_per_second": allowed, "steps_per_second": r["steps_per_second"],
-                 "ratio": r["steps_per_second"] / allowed, "episodes": r["episodes"], "steps": r["steps"],
-                 "missed_actions": r["missed_actions"]})
-    print(f"{dds:11s} RTT {rtt['median_us']:6.1f} us (p99 {rtt['p99_us']:6.1f})  allowed {allowed:7.0f} steps/s  "
-          f"achieved {r['steps_per_second']:7.0f}  ratio {r['steps_per_second'] / allowed:.2f}")
+    rounds = [(round_trip(ping, pong, 81 + k), system_rate(dds, 85 + k)) for _ in range(ROUNDS)]
+    rtts = [rtt["median_us"] for rtt, _ in rounds]
+    rates = [r["steps_per_second"] for _, r in rounds]
+    rtt, rate = statistics.median(rtts), statistics.median(rates)
+    allowed = 1e6 / (2 * rtt)
+    r = rounds[0][1]
+    rows.append({"dds": dds, "rtt_median_us": rtt, "rtt_p99_us": statistics.median(x["p99_us"] for x, _ in rounds),
+                 "allowed_steps_per_second": allowed, "steps_per_second": rate, "ratio": rate / allowed,
+                 "rounds": ROUNDS, "rtt_median_us_each": rtts, "steps_per_second_each": rates,
+                 "episodes": r["episodes"], "steps": r["steps"], "missed_actions": sum(x["missed_actions"] for _, x in rounds)})
+    print(f"{dds:11s} RTT {rtt:6.1f} us (each {', '.join(f'{x:.1f}' for x in rtts)})  allowed {allowed:7.0f} steps/s  "
+          f"achieved {rate:7.0f} (each {', '.join(f'{x:.0f}' for x in rates)})  ratio {rate / allowed:.2f}")
 
 write_results("dds", "distributed loop over DDS (FindingTreat, 2 scouts, norm mode, loopback)", rows)
