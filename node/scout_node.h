@@ -60,7 +60,6 @@ class ScoutNode : public Node {
   void try_decide(bool timed_out, Context& cx);
   void act_now(StepKey at, Context& cx);
   void act_on_erasure(Context& cx);
-  std::string drop_topic(int port) const;
 
   ScoutSettings s_;
   Ports ports_;
