@@ -18,8 +18,6 @@
 
 namespace gs::node {
 
-bool signalled();
-
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -24,15 +24,17 @@ wire::EpisodeControl control(wire::ControlKind kind) {
 }  // namespace
 
 std::string journal_header(const EnvServerSettings& s) {
-  gs::json::Json j = {{"journal", 2},         {"config", s.config_source}, {"mode", mode_name(s.mode)},
-                              {"p", s.p},             {"seed", s.seed},            {"episodes", s.episodes},
-                              {"max_steps", s.max_steps}};
+  gs::json::Json j = {{"journal", 2}, {"config", s.config_source}, {"mode", mode_name(s.mode)},
+                      {"p", s.p},       {"seed", s.seed},            {"episodes", s.episodes},
+                      {"max_steps", s.max_steps}};
   return gs::json::line(j);
 }
 
 EnvServerNode::EnvServerNode(EnvServerSettings settings, EpisodeStore& store)
     : s_(std::move(settings)), store_(store), world_(s_.world), runs_(store.open(journal_header(s_))),
-      resumed_from_(static_cast<long>(runs_.size())), roll_(Roll::of_scouts(s_.world.scouts)) {
+      resumed_from_(static_cast<long>(runs_.size())),
+      policy_seed_(policy_seed(s_.seed)),
+      roll_(Roll::of_scouts(s_.world.scouts)) {
   const int scouts = s_.world.scouts;
   ports_.in = {{topics::kScoutAction, transport::WireType::ScoutAction, topics::data_qos(), scouts, "scouts"},
                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 0, ""}};
@@ -91,7 +93,7 @@ void EnvServerNode::begin_run(Context& cx) {
 void EnvServerNode::start_episode(Context& cx) {
   wire::EpisodeControl begin = control(wire::ControlKind::Start);
   begin.episode = episode_;
-  begin.seed = policy_seed(s_.seed);  // the scouts' policies', from which no world can be drawn
+  begin.seed = policy_seed_;
   cx.write(kControlOut, begin);
   world_.reset(episode_seed(SeedStream::Eval, s_.seed, episode_));
   rec_ = EpisodeRecord{};
@@ -173,7 +175,7 @@ void EnvServerNode::end_episode(Context& cx) {
   total_steps_ += rec_.steps;
   wire::EpisodeControl end = control(wire::ControlKind::End);
   end.episode = episode_;
-  end.seed = policy_seed(s_.seed);
+  end.seed = policy_seed_;
   end.steps = static_cast<uint32_t>(rec_.steps);
   end.capped = rec_.capped;
   end.team_return = rec_.team_return;

@@ -73,6 +73,7 @@ class EnvServerNode : public Node {
   World world_;
   std::vector<EpisodeRecord> runs_;  // this run's, the store's first
   long resumed_from_ = 0, total_steps_ = 0;
+  uint64_t policy_seed_;  // what START and END carry: the scouts' policies', from which no world can be drawn
   Phase phase_ = Phase::WaitingReady;
   std::set<uint16_t> ready_, expected_;
   Time ready_deadline_{}, next_wait_log_{}, step_deadline_{}, run_start_{}, run_end_{}, last_progress_{};

@@ -23,7 +23,7 @@ struct Options {
   Config config;
   EvalMode mode = EvalMode::Crc;
   double p = 0;         // the channel's p, as the mode runs it (norm: 0)
-  uint64_t seed = 1;    // the run's evaluation seed (worlds and policies)
+  uint64_t seed = 1;    // the run's evaluation seed: the worlds' (the policies get policy_seed of it)
   int domain = 0;
   std::string vendor;
 };
@@ -44,6 +44,8 @@ void handle_termination(std::function<void()> on_signal);
 // starts: they inherit the mask) for a thread that waits for them, and opens the
 // participant the options name.
 std::unique_ptr<transport::Participant> open_dds(const std::string& program, const Options& o);
+// Whether open_dds's signal thread has seen SIGINT or SIGTERM.
+bool signalled();
 
 // Runs `node` on `dds` until it finishes (its exit code) or a signal comes (nullopt);
 // 3 when its ports found no peers in `match_timeout`.

@@ -21,6 +21,7 @@ long long millis(Time t) { return static_cast<long long>(std::chrono::duration_c
 
 ScoutNode::ScoutNode(ScoutSettings settings)
     : s_(std::move(settings)),
+      rx_topic_(topics::link_rx(s_.id)),
       link_(link_for_mode(s_.mode, s_.shape, s_.link, s_.p)),
       exchange_(mode_locks(s_.mode)),
       frame_bits_(link_.frame_bits()),
@@ -73,25 +74,24 @@ void ScoutNode::on_frame(const wire::LinkFrame& f, Context& cx) {
 // A frame may overtake its episode's START (they come by different paths): keep it,
 // if well formed and of the next episode, until then.
 void ScoutNode::hold_early(const wire::LinkFrame& f, Context& cx) {
-  const std::string rx = topics::link_rx(s_.id);
-  if (const std::string bad = unpack_copies(f, frame_bits_, copies_); !bad.empty()) return drops_.drop(cx, rx, bad);
+  if (const std::string bad = unpack_copies(f, frame_bits_, copies_); !bad.empty())
+    return drops_.drop(cx, rx_topic_, bad);
   const bool next = last_started_ ? f.episode == *last_started_ + 1 : true;
   if (!next || early_.size() >= 64)
-    return drops_.drop(cx, rx, "episode: " + std::to_string(f.episode) + " is not running nor next");
+    return drops_.drop(cx, rx_topic_, "episode: " + std::to_string(f.episode) + " is not running nor next");
   early_.push_back(f);
 }
 
 void ScoutNode::act_on(const wire::LinkFrame& f, Context& cx) {
-  const std::string rx = topics::link_rx(s_.id);
   if (const std::string bad = unpack_copies(f, frame_bits_, copies_, &erased_); !bad.empty())
-    return drops_.drop(cx, rx, bad);
+    return drops_.drop(cx, rx_topic_, bad);
   if (f.copies > max_copies_)
-    return drops_.drop(cx, rx, "copies: " + std::to_string(f.copies) + " blocks, at most " + std::to_string(max_copies_));
+    return drops_.drop(cx, rx_topic_, "copies: " + std::to_string(f.copies) + " blocks, at most " + std::to_string(max_copies_));
   // A frame for a step already acted on with its frame is stale. One for a step
   // acted on as lost is not: the env server may not have moved on (it was waiting
   // for another scout), so act on it, and the lockstep is whole again.
   if (last_framed_ && f.step <= *last_framed_)
-    return drops_.drop(cx, rx, "step: " + std::to_string(f.step) + " was acted on already");
+    return drops_.drop(cx, rx_topic_, "step: " + std::to_string(f.step) + " was acted on already");
   last_framed_ = f.step;
   if (erasing_) {
     cx.log("frames again from episode %u step %u", f.episode, f.step);
@@ -141,7 +141,7 @@ void ScoutNode::act_now(StepKey at, Context& cx) {
 }
 
 void ScoutNode::on_peer(const wire::CopyAdjust& a, Context& cx) {
-  const std::string topic = "gs/link/feedback/*";
+  static const std::string topic = "gs/link/feedback/*";  // any peer's
   const int scouts = s_.shape.scouts;
   if (a.scout < 1 || a.scout > scouts || a.scout == s_.id)
     return drops_.drop(cx, topic, "scout: " + std::to_string(a.scout) + ", not a peer (1 to " + std::to_string(scouts) +

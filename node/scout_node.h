@@ -62,6 +62,7 @@ class ScoutNode : public Node {
   void act_on_erasure(Context& cx);
 
   ScoutSettings s_;
+  std::string rx_topic_;  // its receive topic, as drops name it
   Ports ports_;
   ModeLink link_;
   bool exchange_ = false;  // belief: peers' locks decide whether the team moves

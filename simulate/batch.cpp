@@ -67,7 +67,7 @@ BatchSummary run_batch(const BatchSpec& spec, const std::function<void(long, lon
     ScheduleResult r = play(runs, mode, fault, p, spec.first_seed + static_cast<uint64_t>(i), nullptr);
     ++summary.schedules;
     summary.events += r.outcome.events;
-    summary.digest = hash_combine(summary.digest, r.outcome.trace_digest);
+    summary.digests.push_back(r.outcome.trace_digest);
     ++kinds[std::string(mode_name(mode)) + "/" + fault_name(fault)];
     if (!r.outcome.ok) {
       ++summary.failed;
@@ -77,6 +77,12 @@ BatchSummary run_batch(const BatchSpec& spec, const std::function<void(long, lon
   }
   summary.per_kind.assign(kinds.begin(), kinds.end());
   return summary;
+}
+
+uint64_t fold_digests(const std::vector<uint64_t>& digests, size_t n) {
+  uint64_t folded = 0;
+  for (size_t i = 0; i < std::min(n, digests.size()); ++i) folded = hash_combine(folded, digests[i]);
+  return folded;
 }
 
 ScheduleResult run_one(const BatchSpec& spec, EvalMode mode, Fault fault, double p, uint64_t seed, std::FILE* trace) {

@@ -35,8 +35,10 @@ struct BatchSummary {
   long schedules = 0, failed = 0, events = 0;
   std::vector<ScheduleResult> failures;                   // the first few, in full
   std::vector<std::pair<std::string, long>> per_kind;      // "crc/crash": schedules run
-  uint64_t digest = 0;                                     // every schedule's trace digest folded in order
+  std::vector<uint64_t> digests;                           // each schedule's trace digest, in order
 };
+// The digests of the first n schedules folded into one (the batch's whole digest: n = all).
+uint64_t fold_digests(const std::vector<uint64_t>& digests, size_t n);
 
 // on_progress(done, total) every few hundred schedules.
 BatchSummary run_batch(const BatchSpec& spec, const std::function<void(long, long)>& on_progress);

@@ -14,12 +14,14 @@ const char* const kNames[] = {"none", "spikes", "duplicates", "crash", "pause", 
 const char* fault_name(Fault f) { return kNames[static_cast<size_t>(f)]; }
 
 bool parse_fault(const std::string& name, Fault& out) {
-  for (Fault f : {Fault::None, Fault::Spikes, Fault::Duplicates, Fault::Crash, Fault::Pause, Fault::JournalLoss})
+  for (Fault f : kFaults)
     if (name == fault_name(f)) {
       out = f;
       return true;
     }
-  return false;
+  if (name != fault_name(Fault::JournalLoss)) return false;
+  out = Fault::JournalLoss;
+  return true;
 }
 
 const std::vector<Fault>& all_faults() { return kFaults; }
@@ -42,8 +44,8 @@ void Simulation::plan_fault() {
     pause_until_ = pause_from_ + Time(static_cast<int64_t>(100 + rng_.uniform(3900)) * 1000000);
     first_fault_ = pause_from_;
     invariants_.fault_lasts(pause_until_);
-    fault_note_ = "pause " + name(victim_) + " from " + std::to_string(std::chrono::duration<double>(pause_from_).count()) +
-                  " s to " + std::to_string(std::chrono::duration<double>(pause_until_).count()) + " s";
+    fault_note_ = "pause " + name(victim_) + " from " + std::to_string(seconds_of(pause_from_)) +
+                  " s to " + std::to_string(seconds_of(pause_until_)) + " s";
   }
 }
 

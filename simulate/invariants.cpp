@@ -6,7 +6,7 @@ namespace gs::simulate {
 
 namespace {
 
-std::string seconds(Time t) { return std::to_string(std::chrono::duration<double>(t).count()) + " s"; }
+std::string seconds(Time t) { return std::to_string(seconds_of(t)) + " s"; }
 
 }  // namespace
 

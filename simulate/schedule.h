@@ -3,6 +3,7 @@
 // config, the mode, the processes' settings) and the seed and fault kind that make
 // this schedule the one it is. Everything else (each message's delay, which node
 // crashes at which event, ...) is drawn from the seed, so a seed replays exactly.
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -16,6 +17,7 @@
 namespace gs::simulate {
 
 using node::Time;
+inline double seconds_of(Time t) { return std::chrono::duration<double>(t).count(); }
 
 enum class Fault : uint8_t {
   None,        // random delays only: every writer's order kept, readers' interleavings explored

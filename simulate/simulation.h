@@ -61,7 +61,7 @@ class Simulation {
   void handle(Event& e);
   void deliver(Event& e);
   void start(int member);
-  void crash(int member);
+  bool crash(int member);  // false when the node is already gone or finished
   void after_handler(int member);
   void arm_timer(int member);
   void route(int member, int out_port, const wire::Sample& sample);

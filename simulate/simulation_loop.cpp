@@ -5,16 +5,9 @@
 
 namespace gs::simulate {
 
-namespace {
-
-double secs(Time t) { return std::chrono::duration<double>(t).count(); }
-const char* const kKinds[] = {"deliver", "timer", "start", "crash", "restart"};
-
-}  // namespace
-
 void Simulation::push(std::unique_ptr<Event> e) {
   e->seq = next_seq_++;
-  if (e->kind != Event::Crash && e->kind != Event::Restart)
+  if (e->kind != Event::Restart)  // a restart makes a new incarnation; the rest are for the current one
     e->incarnation = members_[static_cast<size_t>(e->member)]->incarnation;
   queue_.push(e.release());
 }
@@ -43,13 +36,12 @@ Outcome Simulation::run() {
                                static_cast<uint64_t>(e->port));
     handle(*e);
     if (fault_ == Fault::Crash && events_ == crash_at_event_) crash(victim_);
-    if (fault_ == Fault::JournalLoss && events_ >= crash_at_event_ && !store_.records().empty() && !first_fault_) {
-      crash(victim_);
+    if (fault_ == Fault::JournalLoss && events_ >= crash_at_event_ && !store_.records().empty() && !first_fault_ &&
+        crash(victim_))
       store_.forget_last();
-    }
     if (std::string bad = invariants_.after_event(store_.records(), now_, first_fault_); !bad.empty()) {
       out.ok = false;
-      out.failure = "event " + std::to_string(events_) + " at " + std::to_string(secs(now_)) + " s: " + bad;
+      out.failure = "event " + std::to_string(events_) + " at " + std::to_string(seconds_of(now_)) + " s: " + bad;
       break;
     }
     if (!env_done && members_[0]->finished) env_done = now_;
@@ -67,15 +59,14 @@ Outcome Simulation::run() {
   out.trace_digest = digest_;
   out.episodes = store_.records();
   out.fault = fault_note_;
-  trace("end at %.6f s after %ld events: %s\n", secs(now_), events_, out.ok ? "every invariant held" : out.failure.c_str());
+  trace("end at %.6f s after %ld events: %s\n", seconds_of(now_), events_, out.ok ? "every invariant held" : out.failure.c_str());
   return out;
 }
 
 void Simulation::handle(Event& e) {
   Member& m = *members_[static_cast<size_t>(e.member)];
-  if (e.kind == Event::Crash) return crash(e.member);
   if (e.kind == Event::Restart) {
-    trace("%.6f restart %s\n", secs(now_), m.name.c_str());
+    trace("%.6f restart %s\n", seconds_of(now_), m.name.c_str());
     m.incarnation++;
     m.node = make_node(e.member);
     m.reading.assign(m.node->ports().in.size(), true);
@@ -95,7 +86,7 @@ void Simulation::handle(Event& e) {
   if (e.kind == Event::Timer) {
     if (!m.started || !m.armed || *m.armed != e.at) return;  // re-armed since
     m.armed.reset();
-    trace("%.6f timer %s\n", secs(now_), m.name.c_str());
+    trace("%.6f timer %s\n", seconds_of(now_), m.name.c_str());
     m.node->on_timer(*m.cx);
     return after_handler(e.member);
   }
@@ -106,7 +97,7 @@ void Simulation::deliver(Event& e) {
   Member& m = *members_[static_cast<size_t>(e.member)];
   if (!m.started || !m.reading[static_cast<size_t>(e.port)]) return;  // not matched, or no longer read
   const node::Port& port = m.node->ports().in[static_cast<size_t>(e.port)];
-  trace("%.6f %s -> %s (%s)\n", secs(now_), port.topic.c_str(), m.name.c_str(),
+  trace("%.6f %s -> %s (%s)\n", seconds_of(now_), port.topic.c_str(), m.name.c_str(),
         transport::wire_type_name(port.type));
   if (const auto* f = std::get_if<wire::LinkFrame>(e.sample.get()); f && e.member >= 3) m.last_frame = {{f->episode, f->step}};
   std::visit([&](const auto& s) { m.node->on_sample(e.port, node::SampleView(s), transport::SampleOrigin{e.writer}, *m.cx); },
@@ -116,7 +107,7 @@ void Simulation::deliver(Event& e) {
 
 void Simulation::start(int member) {
   Member& m = *members_[static_cast<size_t>(member)];
-  trace("%.6f start %s\n", secs(now_), m.name.c_str());
+  trace("%.6f start %s\n", seconds_of(now_), m.name.c_str());
   if (m.incarnation > 0) invariants_.fault_lasts(now_);  // a restart is over when the node is back
   m.started = true;
   m.node->start(*m.cx);
@@ -136,13 +127,13 @@ void Simulation::start(int member) {
   after_handler(member);
 }
 
-void Simulation::crash(int member) {
+bool Simulation::crash(int member) {
   Member& m = *members_[static_cast<size_t>(member)];
-  if (!m.alive || m.finished) return;
-  trace("%.6f crash %s\n", secs(now_), m.name.c_str());
+  if (!m.alive || m.finished) return false;
+  trace("%.6f crash %s\n", seconds_of(now_), m.name.c_str());
   if (!first_fault_) first_fault_ = now_;
-  fault_note_ = "crash " + m.name + " at event " + std::to_string(events_) + " (" + std::to_string(secs(now_)) +
-                " s), restart " + std::to_string(secs(restart_after_)) + " s later";
+  fault_note_ = "crash " + m.name + " at event " + std::to_string(events_) + " (" + std::to_string(seconds_of(now_)) +
+                " s), restart " + std::to_string(seconds_of(restart_after_)) + " s later";
   m.alive = false;
   m.node.reset();
   for (auto& h : m.history) h.clear();  // its writers are gone
@@ -152,6 +143,7 @@ void Simulation::crash(int member) {
   e->member = member;
   e->at = now_ + restart_after_;
   push(std::move(e));
+  return true;
 }
 
 // After a node handled an event: it may have finished, and it may want its timer.
@@ -159,7 +151,7 @@ void Simulation::after_handler(int member) {
   Member& m = *members_[static_cast<size_t>(member)];
   if (m.cx->finish_code && !m.finished) {
     m.finished = true;
-    trace("%.6f %s finished (%d)\n", secs(now_), m.name.c_str(), *m.cx->finish_code);
+    trace("%.6f %s finished (%d)\n", seconds_of(now_), m.name.c_str(), *m.cx->finish_code);
     m.node->stop(*m.cx);
     return;
   }

@@ -9,7 +9,7 @@
 namespace gs::simulate {
 
 struct Simulation::Event {
-  enum Kind : uint8_t { Deliver, Timer, Start, Crash, Restart };
+  enum Kind : uint8_t { Deliver, Timer, Start, Restart };  // a crash happens between events, not as one
   Time at{};
   uint64_t seq = 0;
   Kind kind = Deliver;

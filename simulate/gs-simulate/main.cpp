@@ -38,12 +38,13 @@ const char* const kUsage =
     "  --help, --version\n";
 
 template <class T, class Parse>
-std::vector<T> list(const std::string& text, const char* option, Parse parse) {
+std::vector<T> list(const std::string& text, const char* option, const std::string& expected, Parse parse) {
   std::vector<T> out;
   std::stringstream s(text);
   for (std::string item; std::getline(s, item, ',');) {
     T v{};
-    if (!parse(item, v)) throw cli::UsageError(std::string("--") + option + ": '" + item + "' is not one");
+    if (!parse(item, v))
+      throw cli::UsageError(std::string("--") + option + ": '" + item + "' is not " + expected);
     out.push_back(v);
   }
   if (out.empty()) throw cli::UsageError(std::string("--") + option + ": empty");
@@ -59,9 +60,11 @@ bool parse_p(const std::string& text, double& p) {
 BatchSpec batch_spec(const cli::Args& args) {
   BatchSpec b;
   b.config_path = args.required("config");
-  b.modes = list<EvalMode>(args.value_or("modes", "crc,belief,coded,random"), "modes", parse_mode);
-  b.faults = list<Fault>(args.value_or("faults", "none,spikes,duplicates,crash,pause"), "faults", parse_fault);
-  b.ps = list<double>(args.value_or("ps", "0,0.1,0.3"), "ps", parse_p);
+  b.modes = list<EvalMode>(args.value_or("modes", "crc,belief,coded,random"), "modes", "a mode (" + mode_names() + ")",
+                           parse_mode);
+  b.faults = list<Fault>(args.value_or("faults", "none,spikes,duplicates,crash,pause"), "faults",
+                         "a fault (none, spikes, duplicates, crash, pause, journal-loss)", parse_fault);
+  b.ps = list<double>(args.value_or("ps", "0,0.1,0.3"), "ps", "a probability in [0, 0.5]", parse_p);
   b.schedules = args.integer("schedules", 1000, 1, 100000000);
   b.first_seed = static_cast<uint64_t>(args.integer("first-seed", 1, 0, INT64_MAX));
   b.episodes = args.integer("episodes", 3, 1, 100000);
@@ -90,7 +93,7 @@ int replay(const cli::Args& args, const BatchSpec& b) {
   if (!r.outcome.ok) print_failure(b, r);
   std::printf("%s/%s p %g seed %llu: %ld events, %.3f simulated s, %zu episodes, trace %016llx: %s\n", mode_name(mode),
               fault_name(fault), p, static_cast<unsigned long long>(seed), r.outcome.events,
-              std::chrono::duration<double>(r.outcome.end).count(), r.outcome.episodes.size(),
+              seconds_of(r.outcome.end), r.outcome.episodes.size(),
               static_cast<unsigned long long>(r.outcome.trace_digest), r.outcome.ok ? "ok" : "FAILED");
   return r.outcome.ok ? 0 : 1;
 }
@@ -106,19 +109,23 @@ int run(int argc, char** argv) {
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const BatchSummary s = run_batch(b, [&](long done, long total) {
     const double t = elapsed();
-    std::printf("%ld/%ld schedules, %.0f schedules/s, ETA %.0f s\n", done, total, done / t, t / done * (total - done));
+    const auto d = static_cast<double>(done);
+    std::printf("%ld/%ld schedules, %.0f schedules/s, ETA %.0f s\n", done, total, d / t,
+                t / d * static_cast<double>(total - done));
     std::fflush(stdout);
   });
   for (const auto& f : s.failures) print_failure(b, f);
   std::printf("%ld schedules (%zu kinds), %ld events in %.1f s; %ld failed; digest %016llx\n", s.schedules,
-              s.per_kind.size(), s.events, elapsed(), s.failed, static_cast<unsigned long long>(s.digest));
+              s.per_kind.size(), s.events, elapsed(), s.failed,
+              static_cast<unsigned long long>(fold_digests(s.digests, s.digests.size())));
   if (const long repeat = args.integer("repeat", 0, 0, b.schedules); repeat > 0) {
     BatchSpec again = b;
     again.schedules = repeat;
-    const BatchSummary a = run_batch(again, nullptr), first = run_batch(again, nullptr);
-    if (a.digest != first.digest) {
+    const auto n = static_cast<size_t>(repeat);
+    const uint64_t first = fold_digests(s.digests, n), second = fold_digests(run_batch(again, nullptr).digests, n);
+    if (first != second) {
       std::printf("FAILED: the same %ld seeds gave other traces (%016llx, then %016llx)\n", repeat,
-                  static_cast<unsigned long long>(first.digest), static_cast<unsigned long long>(a.digest));
+                  static_cast<unsigned long long>(first), static_cast<unsigned long long>(second));
       return 1;
     }
     std::printf("the first %ld schedules again: the same traces\n", repeat);
