@@ -42,7 +42,7 @@ double training_rate(const WorldSpec& world, const std::vector<int>& hidden, int
   spec.dqn.batch = batch;
   spec.threads = threads;
   spec.episodes = 300;
-  Trainer trainer(world, spec, 1);
+  Trainer trainer(world, spec, SeedSpec{});
   std::atomic<bool> stop{false};
   double rate = 0;
   trainer.run(stop, [&](const TrainProgress& p) { rate = p.steps_per_second; }, 1e9);
@@ -53,7 +53,7 @@ double training_rate(const WorldSpec& world, const std::vector<int>& hidden, int
 // as episodes per second of wall time; the seed takes 0.8-5 hours for it.
 double full_run_episodes_per_second(double& seconds) {
   const Config config = load_config(std::string(GS_SOURCE_DIR) + "/models/finding_treat/config.yaml");
-  Trainer trainer(config.world, config.train, config.seeds.train);
+  Trainer trainer(config.world, config.train, config.seeds);
   std::atomic<bool> stop{false};
   const auto t0 = std::chrono::steady_clock::now();
   trainer.run(stop, [](const TrainProgress& p) {

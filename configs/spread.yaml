@@ -45,3 +45,5 @@ seeds:
   train: 1  # training episodes' worlds (unsigned 64-bit)
   eval: 1   # evaluation episodes' worlds, a stream apart from training's
   noise: 1  # the channel's bit flips
+  learners: one_way  # each DQN learner's seed from train: one_way (a scout process may be told it),
+                     # or invertible (the shipped DQN models'; train can be computed from it: not over DDS)

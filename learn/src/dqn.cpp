@@ -211,8 +211,4 @@ void DqnLearner::load(const TensorFile& file, const std::string& prefix) {
   m.rng = Rng(std::stoull(meta(file, prefix + "rng")));
 }
 
-double epsilon_for(long episode, double start, double end, double decay) {
-  return end + (start - end) * std::exp(-static_cast<double>(episode) / decay);
-}
-
 }  // namespace gs

@@ -23,20 +23,20 @@ void single_threaded_aten() { at::set_num_threads(1); }
 }  // namespace
 
 struct Trainer::Impl {
-  Impl(const WorldSpec& w, const TrainSpec& s, uint64_t sd, const LinkSpec& link_spec, uint64_t noise_seed)
+  Impl(const WorldSpec& w, const TrainSpec& s, const SeedSpec& seeds, const LinkSpec& link_spec)
       : spec(s),
-        seed(sd),
+        seed(seeds.train),
         world(w),
         link(w),
         pool(std::max(1, std::min(s.threads, w.scouts)), single_threaded_aten) {
     single_threaded_aten();
     for (int i = 0; i < w.scouts; ++i)
-      learners.emplace_back(w.field_count(), kActionCount, s.dqn, hash_combine(seed, static_cast<uint64_t>(i + 1)));
+      learners.emplace_back(w.field_count(), kActionCount, s.dqn, dqn_learner_seed(seeds, i));
     if (s.channel.enabled) {
       // gs-eval's pipeline on the training stream's worlds; no networks, so the
       // learners choose every action (no loop escape: nothing greedy acts).
       channel = make_mode_session(channel_handling_mode(s.channel.handling), s.channel.channel.p, w, link_spec, {},
-                                  s.channel.channel, SessionSeeds{seed, SeedStream::Train, train_noise_seed(noise_seed)},
+                                  s.channel.channel, SessionSeeds{seed, SeedStream::Train, train_noise_seed(seeds.noise)},
                                   false);
       received_now.resize(static_cast<size_t>(w.scouts));
       received_next.resize(static_cast<size_t>(w.scouts));
@@ -130,9 +130,8 @@ int Trainer::Impl::run_episode(long episode) {
   return spec.max_steps;
 }
 
-Trainer::Trainer(const WorldSpec& world, const TrainSpec& spec, uint64_t seed, const LinkSpec& link,
-                 uint64_t noise_seed)
-    : impl_(std::make_unique<Impl>(world, spec, seed, link, noise_seed)) {}
+Trainer::Trainer(const WorldSpec& world, const TrainSpec& spec, const SeedSpec& seeds, const LinkSpec& link)
+    : impl_(std::make_unique<Impl>(world, spec, seeds, link)) {}
 Trainer::~Trainer() = default;
 
 void Trainer::run(const std::atomic<bool>& stop, const std::function<void(const TrainProgress&)>& progress,

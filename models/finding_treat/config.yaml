@@ -46,6 +46,7 @@ seeds:
   train: 1  # training episodes' worlds (unsigned 64-bit)
   eval: 1   # evaluation episodes' worlds, a stream apart from training's
   noise: 1  # the channel's bit flips
+  learners: invertible  # as these weights were trained (before one_way existed); not for training over DDS
 
 train:
   episodes: 100000   # the report's FindingTreat run

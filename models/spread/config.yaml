@@ -46,6 +46,7 @@ seeds:
   train: 1
   eval: 1
   noise: 1
+  learners: invertible  # as these weights were trained (before one_way existed); not for training over DDS
 
 # The DQN learner: episodes, network, optimiser and the epsilon-greedy schedule.
 train:

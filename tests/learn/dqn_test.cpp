@@ -98,7 +98,7 @@ TEST(Trainer, LearnsANearOptimalPolicyOnATinyWorld) {
   spec.episodes = 3000;
   spec.epsilon_decay = 500;
   spec.dqn.input_scale = 0.5;
-  Trainer trainer(tiny, spec, 3);
+  Trainer trainer(tiny, spec, SeedSpec{3});
   std::atomic<bool> stop{false};
   trainer.run(stop, [](const TrainProgress&) {});
   const auto net = std::make_shared<const QNetwork>(trainer.networks()[0]);
@@ -129,16 +129,16 @@ TEST(Trainer, IsDeterministicBySeedAndResumesBitForBit) {
   spec.dqn.batch = 16;
   std::atomic<bool> stop{false};
   auto quiet = [](const TrainProgress&) {};
-  Trainer straight(world, spec, 5);
+  Trainer straight(world, spec, SeedSpec{5});
   straight.run(stop, quiet);
 
   TrainSpec first_half = spec;
   first_half.episodes = 25;
-  Trainer a(world, first_half, 5);
+  Trainer a(world, first_half, SeedSpec{5});
   a.run(stop, quiet);
   const std::string path = ::testing::TempDir() + "/trainer_checkpoint.safetensors";
   a.save_checkpoint(path);
-  Trainer b(world, spec, 5);
+  Trainer b(world, spec, SeedSpec{5});
   b.load_checkpoint(path);
   EXPECT_EQ(b.episodes_done(), 25);
   b.run(stop, quiet);
@@ -149,7 +149,7 @@ TEST(Trainer, IsDeterministicBySeedAndResumesBitForBit) {
     for (size_t k = 0; k < n1[i].layers().size(); ++k)
       ASSERT_EQ(n1[i].layers()[k].weight, n2[i].layers()[k].weight) << "scout " << i << " layer " << k;
 
-  Trainer other_seed(world, spec, 6);
+  Trainer other_seed(world, spec, SeedSpec{6});
   EXPECT_THROW(other_seed.load_checkpoint(path), std::runtime_error);
 }
 
@@ -172,7 +172,7 @@ TrainSpec through(TrainSpec spec, double p, ChannelHandling handling, const char
 }
 
 std::unique_ptr<Trainer> trained(const TrainSpec& spec, uint64_t seed = 5, uint64_t noise = 3) {
-  auto t = std::make_unique<Trainer>(WorldSpec::finding_treat(), spec, seed, LinkSpec{}, noise);
+  auto t = std::make_unique<Trainer>(WorldSpec::finding_treat(), spec, SeedSpec{seed, 1, noise});
   std::atomic<bool> stop{false};
   t->run(stop, [](const TrainProgress&) {});
   return t;
@@ -221,7 +221,7 @@ TEST(TrainerThroughTheChannel, LearnersStoreWhatTheirReceiversDecoded) {
   const double p = 0.05, expected = 1 - std::pow(1 - p, 8);
   for (ChannelHandling handling : {ChannelHandling::None, ChannelHandling::Crc}) {
     SCOPED_TRACE(channel_handling_name(handling));
-    Trainer t(WorldSpec::finding_treat(), through(short_run(20), p, handling), 5, LinkSpec{}, 3);
+    Trainer t(WorldSpec::finding_treat(), through(short_run(20), p, handling), SeedSpec{5, 1, 3});
     long fields = 0, wrong_fields = 0, rewards = 0, wrong_rewards = 0, scouts_disagree = 0;
     std::vector<Fields> seen(2);
     t.observe_transitions([&](int scout, const Fields& state, const Message& now, Action, const Message& next,

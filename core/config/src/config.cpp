@@ -10,6 +10,8 @@
 #include <iterator>
 #include <sstream>
 #include <utility>
+
+#include "gs/base/rng.h"
 #include <vector>
 
 #include "gs/link/vote.h"
@@ -207,6 +209,13 @@ SeedSpec read_seeds(MapReader seeds) {
   seeds.get("train", spec.train);
   seeds.get("eval", spec.eval);
   seeds.get("noise", spec.noise);
+  std::string learners = learner_seeds_name(spec.learners);
+  seeds.get("learners", learners);
+  if (learners == learner_seeds_name(LearnerSeeds::Invertible)) spec.learners = LearnerSeeds::Invertible;
+  else if (learners != learner_seeds_name(LearnerSeeds::OneWay))
+    seeds.fail("learners", "unknown derivation '" + learners +
+                               "' (expected one of: one_way (the default), invertible (the shipped DQN models'; not "
+                               "over DDS))");
   seeds.finish();
   return spec;
 }
@@ -386,6 +395,13 @@ int paper_frame_bits(const WorldSpec& world) { return FrameLayout{world.field_co
 std::unique_ptr<CopyPolicy> make_copy_policy(const LinkSpec& link) {
   if (link.adaptive) return std::make_unique<AdaptiveCopies>(link.adaptive_params);
   return std::make_unique<FixedCopies>(link.fixed_copies);
+}
+
+const char* learner_seeds_name(LearnerSeeds s) { return s == LearnerSeeds::Invertible ? "invertible" : "one_way"; }
+
+uint64_t dqn_learner_seed(const SeedSpec& seeds, int index) {
+  if (seeds.learners == LearnerSeeds::Invertible) return hash_combine(seeds.train, static_cast<uint64_t>(index + 1));
+  return learner_seed(learners_seed(seeds.train), index);
 }
 
 }  // namespace gs

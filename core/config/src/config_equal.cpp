@@ -19,7 +19,7 @@ auto fields(const CodedSpec& c) {
   return std::tie(c.cap, c.adapt, c.floor, c.window, c.interleave, c.tracking_frames, c.beam, c.deviation);
 }
 auto fields(const ChannelSpec& c) { return std::tie(c.model, c.p, c.burst, c.depth, c.period); }
-auto fields(const SeedSpec& s) { return std::tie(s.train, s.eval, s.noise); }
+auto fields(const SeedSpec& s) { return std::tie(s.train, s.eval, s.noise, s.learners); }
 auto fields(const DqnParams& d) {
   return std::tie(d.hidden, d.lr, d.batch, d.gamma, d.tau, d.replay, d.grad_clip, d.input_scale, d.reward_scale);
 }

@@ -89,6 +89,8 @@ void write_seeds(std::ostream& out, const SeedSpec& seeds) {
       << "  train: " << seeds.train << "\n"
       << "  eval: " << seeds.eval << "\n"
       << "  noise: " << seeds.noise << "\n";
+  out << "  learners: " << learner_seeds_name(seeds.learners)
+      << "  # one_way: each DQN learner's seed, one way from train (a scout process may be given it)\n";
 }
 
 void write_train(std::ostream& out, const TrainSpec& train) {

@@ -47,6 +47,14 @@ bool mode_feedback(EvalMode m) { return m != EvalMode::Norm && m != EvalMode::No
 
 double mode_p(EvalMode m, double channel_p) { return m == EvalMode::Norm ? 0.0 : channel_p; }
 
+EvalMode channel_handling_mode(ChannelHandling handling) {
+  return handling == ChannelHandling::None ? EvalMode::Noised : EvalMode::Crc;
+}
+
+EvalMode train_mode(const TrainSpec& train) {
+  return train.channel.enabled ? channel_handling_mode(train.channel.handling) : EvalMode::Norm;
+}
+
 ModeLink link_for_mode(EvalMode mode, const WorldSpec& world, const LinkSpec& link, double p) {
   ModeLink out;
   p = mode_p(mode, p);

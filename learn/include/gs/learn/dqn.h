@@ -49,7 +49,4 @@ class DqnLearner {
   std::unique_ptr<Impl> impl_;
 };
 
-// ε for an episode: ε_end + (ε_start − ε_end)·exp(−episode/λ), as in the report.
-double epsilon_for(long episode, double start, double end, double decay);
-
 }  // namespace gs

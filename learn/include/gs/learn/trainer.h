@@ -35,16 +35,6 @@ struct TrainProgress {
   long env_steps = 0;
 };
 
-// The noise seed (NoiseKey::seed) of training through the channel: seeds.noise
-// taken one way into the training stream, so training's noise is never the noise
-// an evaluation with the same seeds.noise meets on its episode of the same number.
-inline uint64_t train_noise_seed(uint64_t noise) { return hash_combine(static_cast<uint64_t>(SeedStream::Train), noise); }
-
-// The evaluation mode whose link a handling is: crc -> mode crc, none -> mode noised.
-inline EvalMode channel_handling_mode(ChannelHandling handling) {
-  return handling == ChannelHandling::None ? EvalMode::Noised : EvalMode::Crc;
-}
-
 // What a learner stored, for tests and inspection (training through the channel
 // only): scout i's (o_t, r_t) and (o_{t+1}, r_{t+1}) as it decoded them, its action,
 // the step's outcome, and the guide's view of the state after it (the truth o_{t+1}
@@ -54,11 +44,11 @@ using TransitionObserver = std::function<void(int scout, const Fields& state_aft
 
 class Trainer {
  public:
-  // link and noise_seed matter only with spec.channel.enabled: the link's settings
-  // (V's schedule, the recoverer: the config's link:) and the channel's noise, whose
-  // key seed is train_noise_seed(noise_seed).
-  Trainer(const WorldSpec& world, const TrainSpec& spec, uint64_t seed, const LinkSpec& link = LinkSpec{},
-          uint64_t noise_seed = 1);
+  // The worlds come from seeds.train's training stream, learner i's seed is
+  // dqn_learner_seed(seeds, i). link and seeds.noise matter only with
+  // spec.channel.enabled: the link's settings (V's schedule, the recoverer: the
+  // config's link:) and the channel's noise, whose key seed is train_noise_seed(noise).
+  Trainer(const WorldSpec& world, const TrainSpec& spec, const SeedSpec& seeds, const LinkSpec& link = LinkSpec{});
   ~Trainer();
 
   // Trains until spec.episodes are done or `stop` is set (checked between

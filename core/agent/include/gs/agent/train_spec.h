@@ -1,6 +1,7 @@
 #pragma once
 // The learner's hyper-parameters, as a config file gives them. Torch-free, so the
 // config reader and the tools that only evaluate never pull in LibTorch.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -82,5 +83,13 @@ struct TrainSpec {
   double epsilon_decay = 16000;  // λ, in episodes
   int threads = 1;               // learners optimising in parallel (see docs/TRAINING.md)
 };
+
+// ε for an episode: ε_end + (ε_start − ε_end)·exp(−episode/λ), as in the report.
+inline double epsilon_for(long episode, double start, double end, double decay) {
+  return end + (start - end) * std::exp(-static_cast<double>(episode) / decay);
+}
+inline double epsilon_for(long episode, const TrainSpec& spec) {
+  return epsilon_for(episode, spec.epsilon_start, spec.epsilon_end, spec.epsilon_decay);
+}
 
 }  // namespace gs

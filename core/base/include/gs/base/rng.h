@@ -59,7 +59,7 @@ class Rng {
 
 // Which use a seed serves. Training and evaluation episodes come from different
 // streams, so evaluation never replays a training episode.
-enum class SeedStream : uint64_t { Train = 0x747261696E, Eval = 0x6576616C, Policy = 0x706F6C };
+enum class SeedStream : uint64_t { Train = 0x747261696E, Eval = 0x6576616C, Policy = 0x706F6C, Learners = 0x6C726E };
 
 // The seed of one episode's world: a function of (stream, seed, episode) only.
 constexpr uint64_t episode_seed(SeedStream stream, uint64_t seed, uint64_t episode) {
@@ -85,5 +85,24 @@ constexpr uint64_t policy_seed(uint64_t eval_seed) {
   const uint64_t h = hash_combine(static_cast<uint64_t>(SeedStream::Policy), eval_seed);
   return h ^ mix64(h);
 }
+
+// The seed the learners of a training run draw theirs from, one way from the run's
+// training seed as policy_seed is from the evaluation seed: a scout process that
+// learns is given this (in START), and from it the training worlds,
+// episode_seed(Train, train_seed, e), cannot be computed.
+constexpr uint64_t learners_seed(uint64_t train_seed) {
+  const uint64_t h = hash_combine(static_cast<uint64_t>(SeedStream::Learners), train_seed);
+  return h ^ mix64(h);
+}
+// Learner `index`'s (0-based) own seed: its weights' initialisation, its ε-greedy
+// draws and its replay samples.
+constexpr uint64_t learner_seed(uint64_t learners, int index) {
+  return hash_combine(learners, static_cast<uint64_t>(index + 1));
+}
+
+// The noise seed (NoiseKey::seed) of training through the channel: the noise seed
+// taken one way into the training stream, so training's noise is never the noise
+// an evaluation with the same seed meets on its episode of the same number.
+constexpr uint64_t train_noise_seed(uint64_t noise) { return hash_combine(static_cast<uint64_t>(SeedStream::Train), noise); }
 
 }  // namespace gs

@@ -56,11 +56,24 @@ struct LinkSpec {
 };
 
 
+// How each DQN learner's seed follows from seeds.train (seeds.learners). OneWay:
+// learner_seed(learners_seed(train), i), which a scout process may be told without
+// learning the training worlds (gs/base/rng.h). Invertible: hash_combine(train, i + 1),
+// the derivation before training over DDS existed, from which seeds.train, and so
+// every training world, can be computed; kept so that the models trained with it
+// retrain from their config.yaml bit for bit, and refused by training over DDS.
+enum class LearnerSeeds : uint8_t { OneWay, Invertible };
+
 struct SeedSpec {
   uint64_t train = 1;  // training episodes (SeedStream::Train)
   uint64_t eval = 1;   // evaluation episodes (SeedStream::Eval)
   uint64_t noise = 1;  // the channel's noise (NoiseKey::seed)
+  LearnerSeeds learners = LearnerSeeds::OneWay;
 };
+
+const char* learner_seeds_name(LearnerSeeds s);  // "one_way", "invertible"
+// DQN learner `index`'s (0-based) seed, as seeds.learners derives it.
+uint64_t dqn_learner_seed(const SeedSpec& seeds, int index);
 
 struct Config {
   std::string source;  // the file (or source name) it was read from

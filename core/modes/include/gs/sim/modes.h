@@ -44,6 +44,11 @@ bool mode_feedback(EvalMode m);
 // The p a mode runs its channel at, given the channel's: norm's link is noise-free.
 // The one place p is resolved: the tools, the processes and link_for_mode ask it.
 double mode_p(EvalMode m, double channel_p);
+// The mode whose link a training handling is: crc -> mode crc, none -> mode noised.
+EvalMode channel_handling_mode(ChannelHandling handling);
+// The link a DQN run trains over: through train.channel, its handling's mode; else
+// norm (the noise-free link the report trains over).
+EvalMode train_mode(const TrainSpec& train);
 
 // The link a mode runs: its frame layout, copy policy and recovery.
 struct ModeLink {
