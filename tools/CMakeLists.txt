@@ -13,8 +13,13 @@ add_library(gs_plot STATIC plot/svg_plot.cpp)
 target_include_directories(gs_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gs_plot PUBLIC gs_base PRIVATE gs_warnings)
 
+# The model folder's files, written alike by gs-train and by a training run's processes.
+add_library(gs_model_folder STATIC model_folder/model_folder.cpp)
+target_include_directories(gs_model_folder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gs_model_folder PUBLIC gs_agent gs_config gs_plot PRIVATE gs_cli gs_base gs_warnings)
+
 add_executable(gs-train gs-train/main.cpp)
-target_link_libraries(gs-train PRIVATE gs_learn gs_config gs_cli gs_plot gs_warnings)
+target_link_libraries(gs-train PRIVATE gs_learn gs_config gs_cli gs_model_folder gs_warnings)
 
 add_executable(gs-eval gs-eval/main.cpp)
 target_link_libraries(gs-eval PRIVATE gs_sim gs_config gs_cli gs_plot gs_warnings)

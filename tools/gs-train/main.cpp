@@ -6,24 +6,19 @@
 // curve.svg. DQN: Ctrl-C leaves checkpoint.safetensors, from which --resume continues
 // bit-for-bit. Imitation: Ctrl-C stops and writes nothing; through the channel:
 // Ctrl-C writes the curve only. Neither has --resume.
-#include <sys/stat.h>
-
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <sstream>
 
 #include "cli/cli.h"
 #include "cli/json_file.h"
 #include "cli/main_guard.h"
-#include "gs/base/atomic_file.h"
 #include "gs/config/config.h"
 #include "gs/learn/imitation_trainer.h"
 #include "gs/learn/trainer.h"
-#include "plot/svg_plot.h"
+#include "model_folder/model_folder.h"
 
 namespace {
 
@@ -60,93 +55,12 @@ std::string command_line(int argc, char** argv) {
   return line;
 }
 
-void make_folder(const std::string& dir) {
-  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
-    throw std::runtime_error(dir + ": cannot create folder (" + std::strerror(errno) + ")");
-}
-
 std::string duration(double seconds) {
   const long s = static_cast<long>(seconds);
   char buf[32];
   if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, s % 3600 / 60);
   else std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
   return buf;
-}
-
-// curve.csv: one row per block of 100 episodes; and the same as a plot.
-// DIR/curve.csv as given and DIR/curve.svg of its series (steps per episode, log scale).
-void write_curve_files(const std::string& dir, const std::string& csv, const std::string& title,
-                       const std::string& x_label, std::vector<plot::Series> series) {
-  write_file_atomic(dir + "/curve.csv", csv);
-  plot::Figure fig;
-  fig.title = title;
-  fig.x_label = x_label;
-  fig.y_label = "steps per episode";
-  fig.log_y = true;
-  fig.series = std::move(series);
-  plot::write_svg(dir + "/curve.svg", fig);
-}
-
-void write_curve(const std::string& dir, const std::vector<int>& steps, const TrainSpec& spec) {
-  std::ostringstream csv;
-  csv << "episode,mean_steps_block,mean_steps_last_1000,epsilon\n";
-  plot::Series block{"mean of 100 episodes", {}, {}, {}}, running{"mean of the last 1,000", {}, {}, {}};
-  const size_t kBlock = 100;
-  long window_sum = 0;
-  for (size_t end = kBlock; end <= steps.size(); end += kBlock) {
-    long sum = 0;
-    for (size_t i = end - kBlock; i < end; ++i) sum += steps[i];
-    window_sum = 0;
-    const size_t from = end >= 1000 ? end - 1000 : 0;
-    for (size_t i = from; i < end; ++i) window_sum += steps[i];
-    const double mean_block = static_cast<double>(sum) / kBlock;
-    const double mean_window = static_cast<double>(window_sum) / static_cast<double>(end - from);
-    const double eps = epsilon_for(static_cast<long>(end), spec.epsilon_start, spec.epsilon_end, spec.epsilon_decay);
-    csv << end << ',' << mean_block << ',' << mean_window << ',' << eps << '\n';
-    block.x.push_back(static_cast<double>(end));
-    block.y.push_back(mean_block);
-    running.x.push_back(static_cast<double>(end));
-    running.y.push_back(mean_window);
-  }
-  write_curve_files(dir, csv.str(), "Training: steps per episode (epsilon-greedy)", "episode", {block, running});
-}
-
-void write_model(const std::string& dir, const Config& config, const std::vector<QNetwork>& nets, long episodes) {
-  const bool logits = config.train.method == TrainMethod::Imitation;
-  for (size_t i = 0; i < nets.size(); ++i) {
-    TensorFile f = nets[i].to_tensors();
-    f.metadata["format"] = "guidescout-qnet-1";
-    f.metadata["scenario"] = scenario_name(config.world.scenario);
-    f.metadata["grid"] = std::to_string(config.world.grid);
-    f.metadata["scouts"] = std::to_string(config.world.scouts);
-    f.metadata["items"] = std::to_string(config.world.items);
-    f.metadata["scout"] = std::to_string(i + 1);
-    f.metadata["input"] = "observation fields as float32 raw coordinates: guide, scouts, items (row, col)";
-    f.metadata["output"] = logits ? "logits of actions up, left, right, down, stay (imitation of the exact planner)"
-                                  : "Q-values of actions up, left, right, down, stay";
-    if (logits) f.metadata["method"] = train_method_name(config.train.method);  // a DQN's file stays as it was
-    f.metadata["episodes"] = std::to_string(episodes);
-    write_tensor_file(dir + "/scout" + std::to_string(i + 1) + ".safetensors", f);
-  }
-}
-
-// The effective config (after --episodes, --threads), so the folder says exactly
-// what trained it, and run.json.
-void write_run_files(const std::string& dir, const Config& config, const std::string& config_path,
-                     const std::string& command, long episodes, double seconds, long first) {
-  write_file_atomic(dir + "/config.yaml", "# Trained from " + config_path + " by: " + command + "\n" + to_yaml(config));
-  json::Json info;
-  info["config"] = config_path;
-  info["method"] = train_method_name(config.train.method);
-  if (config.train.channel.enabled) {  // absent for the noise-free link, so those files stay as they were
-    const TrainChannel& c = config.train.channel;
-    info["channel"] = make_channel(c.channel)->describe() + ", handling " + channel_handling_name(c.handling);
-  }
-  info["seed"] = config.seeds.train;
-  info["episodes"] = episodes;
-  info["seconds_this_run"] = seconds;  // gs-sweep reads it back
-  info["resumed_from_episode"] = first;
-  json::write_atomic(dir + "/run.json", info);
 }
 
 // curve.csv: one row per round (states labelled, each scout's accuracy, the greedy
@@ -164,7 +78,7 @@ void write_imitation_curve(const std::string& dir, const std::vector<ImitationRo
     greedy.x.push_back(r.round);
     greedy.y.push_back(r.greedy_mean_steps);
   }
-  write_curve_files(dir, csv.str(), "Imitation (DAgger): steps per episode after each round", "round", {greedy});
+  model_folder::write_curve_files(dir, csv.str(), "Imitation (DAgger): steps per episode after each round", "round", {greedy});
 }
 
 void print_imitation_progress(const ImitationProgress& p, const ImitationParams& params) {
@@ -204,8 +118,8 @@ int train_imitation(const cli::Args& args, const Config& config, const std::stri
     return 130;
   }
   write_imitation_curve(dir, trainer.rounds());
-  write_model(dir, config, trainer.networks(), trainer.episodes_done());
-  write_run_files(dir, config, config_path, command, trainer.episodes_done(), seconds, 0);
+  model_folder::write_models(dir, config, trainer.networks(), trainer.episodes_done());
+  model_folder::write_run_files(dir, config, {config_path, command, trainer.episodes_done(), seconds, 0, ""});
   std::printf("gs-train: done, %d rounds in %s; model in %s\n", p.rounds, duration(seconds).c_str(), dir.c_str());
   return 0;
 }
@@ -217,7 +131,7 @@ int train_dqn(const cli::Args& args, const Config& config, const std::string& co
   if (channel.enabled && args.flag("resume"))
     throw cli::UsageError("--resume: a run through the channel cannot be resumed (its copy counts carry across "
                           "episodes; rerun it: it is deterministic by seed)");
-  Trainer trainer(config.world, config.train, config.seeds.train, config.link, config.seeds.noise);
+  Trainer trainer(config.world, config.train, config.seeds, config.link);
   if (args.flag("resume")) {
     trainer.load_checkpoint(checkpoint);
     std::printf("gs-train: resumed from %s at episode %ld\n", checkpoint.c_str(), trainer.episodes_done());
@@ -244,7 +158,7 @@ int train_dqn(const cli::Args& args, const Config& config, const std::string& co
     std::fflush(stdout);
   });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_curve(dir, trainer.episode_steps(), config.train);
+  model_folder::write_dqn_curve(dir, trainer.episode_steps(), config.train);
   if (g_stop.load() && channel.enabled) {
     std::printf("gs-train: interrupted at episode %ld; curve written, no model and no checkpoint (a run through the channel is not resumable)\n",
                 trainer.episodes_done());
@@ -256,8 +170,8 @@ int train_dqn(const cli::Args& args, const Config& config, const std::string& co
                 trainer.episodes_done(), checkpoint.c_str());
     return 130;
   }
-  write_model(dir, config, trainer.networks(), trainer.episodes_done());
-  write_run_files(dir, config, config_path, command, trainer.episodes_done(), seconds, first);
+  model_folder::write_models(dir, config, trainer.networks(), trainer.episodes_done());
+  model_folder::write_run_files(dir, config, {config_path, command, trainer.episodes_done(), seconds, first, ""});
   std::remove(checkpoint.c_str());
   std::printf("gs-train: done, %ld episodes in %s; model in %s\n", trainer.episodes_done(), duration(seconds).c_str(),
               dir.c_str());
@@ -272,7 +186,7 @@ int run(int argc, char** argv) {
   Config config = load_config(config_path);
   config.train.episodes = args.integer("episodes", config.train.episodes, 1, 1000000000L);
   config.train.threads = static_cast<int>(args.integer("threads", config.train.threads, 1, 64));
-  make_folder(dir);
+  model_folder::make_folder(dir);
 
   // Signals go to a flag checked between episodes; a DQN run then checkpoints.
   struct sigaction sa {};
