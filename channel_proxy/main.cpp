@@ -21,9 +21,9 @@ const std::string kUsage = std::string(
                            node::kCommonUsage;
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, node::option_names({"stats-ms", "channel-state"}), {});
+  const cli::Args args(argc, argv, 1, node::option_names({"stats-ms", "channel-state"}), node::flag_names());
   const node::Options o = node::parse_options(args);
-  node::ProxySettings s{o.config.world, o.config.link, o.config.channel, o.config.seeds.noise, o.mode,
+  node::ProxySettings s{o.config.world, o.config.link, o.channel, o.noise_seed, o.mode,
                         std::chrono::milliseconds(args.integer("stats-ms", 500, 10, 600000))};
   s.channel.p = o.p;
   std::unique_ptr<node::ChannelStateFile> memory;

@@ -6,6 +6,7 @@
 #include "gs/base/atomic_file.h"
 #include "env_server_node.h"
 #include "journal.h"
+#include "model_folder/model_folder.h"
 #include "process.h"
 #include "run_results.h"
 
@@ -25,7 +26,9 @@ const std::string kUsage = std::string(
     "  --step-timeout-ms MS a scout's action this late counts as missing (default 2000)\n"
     "  --on-missing P       stay (a missing action becomes STAY) or abort (the episode ends, marked) (default stay)\n"
     "  --results FILE       write the results as JSON (atomically) at the end\n"
-    "  --journal FILE       append each finished episode; a run restarted on it goes on after the last one\n") +
+    "  --journal FILE       append each finished episode; a run restarted on it goes on after the last one\n"
+    "  --out DIR            training (--train): write DIR's config.yaml, run.json and curve at the end\n"
+    "                       (the scouts write their networks there)\n") +
                            node::kCommonUsage;
 
 node::EnvServerSettings settings(const cli::Args& args, const node::Options& o) {
@@ -35,8 +38,9 @@ node::EnvServerSettings settings(const cli::Args& args, const node::Options& o) 
   s.mode = o.mode;
   s.p = o.p;
   s.seed = o.seed;
-  s.episodes = args.integer("episodes", 100, 1, 100000000);
-  s.max_steps = static_cast<int>(args.integer("max-steps", 5000, 1, 100000000));
+  if (o.train) s.train = o.config.train;
+  s.episodes = args.integer("episodes", o.train ? o.config.train.episodes : 100, 1, 100000000);
+  s.max_steps = static_cast<int>(args.integer("max-steps", o.train ? o.config.train.max_steps : 5000, 1, 100000000));
   s.step_timeout = std::chrono::milliseconds(args.integer("step-timeout-ms", 2000, 1, 600000));
   const std::string on_missing = args.value_or("on-missing", "stay");
   if (on_missing != "stay" && on_missing != "abort")
@@ -45,8 +49,23 @@ node::EnvServerSettings settings(const cli::Args& args, const node::Options& o) 
   return s;
 }
 
+// The model folder's files besides the networks (the scouts write those), as gs-train writes them.
+void write_training_files(const std::string& dir, Config config, const node::EnvServerSettings& s,
+                          const node::EnvServerNode& env, double seconds, const std::string& vendor) {
+  config.train.episodes = s.episodes;
+  config.train.max_steps = s.max_steps;
+  std::vector<int> steps;
+  for (const auto& r : env.runs()) steps.push_back(r.steps);
+  model_folder::write_dqn_curve(dir, steps, config.train);
+  model_folder::write_run_files(dir, config, {config.source, "launch/run --train (gs-env-server over DDS)",
+                                              s.episodes, seconds, env.resumed_from(), vendor});
+}
+
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, node::option_names({"episodes", "max-steps", "step-timeout-ms", "results", "journal", "on-missing"}), {});
+  const cli::Args args(argc, argv, 1,
+                       node::option_names({"episodes", "max-steps", "step-timeout-ms", "results", "journal", "on-missing", "out"}),
+                       node::flag_names());
+  if (args.flag("train") && !args.value("out")) throw cli::UsageError("--train needs --out DIR");
   const node::Options o = node::parse_options(args);
   const node::EnvServerSettings s = settings(args, o);
   auto dds = node::open_dds("gs-env-server", o);
@@ -58,6 +77,7 @@ int run(int argc, char** argv) {
   const std::optional<int> code = node::run_on_dds(env, *dds);
   const double seconds = env.seconds_running();
   if (const auto path = args.value("results")) write_file_atomic(*path, node::results_json(s, dds->vendor(), env, seconds));
+  if (o.train && env.complete()) write_training_files(*args.value("out"), o.config, s, env, seconds, dds->vendor());
   double mean = 0, ci = 0;
   node::mean_steps(env.runs(), mean, ci);
   node::log("done: %zu episodes, mean steps %.3f ± %.3f, %.0f steps/s", env.runs().size(), mean, ci,

@@ -17,7 +17,7 @@ const std::string kUsage = std::string(
                            node::kCommonUsage;
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, node::option_names({"adjust-timeout-ms"}), {});
+  const cli::Args args(argc, argv, 1, node::option_names({"adjust-timeout-ms"}), node::flag_names());
   const node::Options o = node::parse_options(args);
   node::GuideSettings s{o.config.world, o.config.link, o.mode, o.p,
                         std::chrono::milliseconds(args.integer("adjust-timeout-ms", 1000, 1, 600000))};

@@ -18,9 +18,12 @@ target_link_libraries(gs_node_proxy PUBLIC gs_link gs_modes)
 # The scout's node: what a scout may know. Never the world (checked with core's blind libraries).
 gs_node_library(scout scout_node.cpp)
 target_link_libraries(gs_node_scout PUBLIC gs_scout gs_agent gs_modes)
+# A scout's learner when it trains (launch/run --train): the DQN, LibTorch in the .cpp only.
+gs_node_library(learner dqn_scout_learner.cpp)
+target_link_libraries(gs_node_learner PUBLIC gs_config PRIVATE gs_dqn gs_model_folder ${TORCH_LIBRARIES})
 # ... and what the gs-scout program links (its closure is checked at configure time).
-set(GS_BLIND_LIBRARIES ${GS_BLIND_LIBRARIES} gs_node_base gs_node_scout gs_process gs-scout
-    CACHE INTERNAL "libraries and programs that must not link gs_world")
+set(GS_BLIND_LIBRARIES ${GS_BLIND_LIBRARIES} gs_node_base gs_node_scout gs_node_learner gs_model_folder gs_process
+    gs-scout CACHE INTERNAL "libraries and programs that must not link gs_world")
 
 # The DDS driver and what every process shares: options, log, signals.
 add_library(gs_process STATIC process.cpp dds_driver.cpp)
@@ -33,7 +36,7 @@ function(gs_process name folder)
   target_link_libraries(${name} PRIVATE gs_process ${ARGN} gs_warnings)
 endfunction()
 set(GS_PROCESS_gs-env-server_SOURCES ${PROJECT_SOURCE_DIR}/env_server/journal.cpp)
-gs_process(gs-env-server env_server gs_node_env_server)
+gs_process(gs-env-server env_server gs_node_env_server gs_model_folder)
 gs_process(gs-guide guide gs_node_guide)
-gs_process(gs-scout scout gs_node_scout)
+gs_process(gs-scout scout gs_node_scout gs_node_learner)
 gs_process(gs-channel-proxy channel_proxy gs_node_proxy)

@@ -1,5 +1,8 @@
 #include "env_server_node.h"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "cli/json_file.h"
 
 #include "gs/base/rng.h"
@@ -27,13 +30,14 @@ std::string journal_header(const EnvServerSettings& s) {
   gs::json::Json j = {{"journal", 2}, {"config", s.config_source}, {"mode", mode_name(s.mode)},
                       {"p", s.p},       {"seed", s.seed},            {"episodes", s.episodes},
                       {"max_steps", s.max_steps}};
+  if (s.train) j["train"] = true;  // absent in an evaluation's, so those headers stay as they were
   return gs::json::line(j);
 }
 
 EnvServerNode::EnvServerNode(EnvServerSettings settings, EpisodeStore& store)
     : s_(std::move(settings)), store_(store), world_(s_.world), runs_(store.open(journal_header(s_))),
       resumed_from_(static_cast<long>(runs_.size())),
-      policy_seed_(policy_seed(s_.seed)),
+      policy_seed_(s_.train ? learners_seed(s_.seed) : policy_seed(s_.seed)),
       roll_(Roll::of_scouts(s_.world.scouts)) {
   const int scouts = s_.world.scouts;
   ports_.in = {{topics::kScoutAction, transport::WireType::ScoutAction, topics::data_qos(), scouts, "scouts"},
@@ -94,20 +98,22 @@ void EnvServerNode::start_episode(Context& cx) {
   wire::EpisodeControl begin = control(wire::ControlKind::Start);
   begin.episode = episode_;
   begin.seed = policy_seed_;
+  if (s_.train) begin.epsilon = epsilon_for(static_cast<long>(episode_), *s_.train);
   cx.write(kControlOut, begin);
-  world_.reset(episode_seed(SeedStream::Eval, s_.seed, episode_));
+  world_.reset(episode_seed(s_.train ? SeedStream::Train : SeedStream::Eval, s_.seed, episode_));
   rec_ = EpisodeRecord{};
   rec_.episode = episode_;
   t_ = 0;
   reward_ = 0;
+  ending_sent_ = false;
   publish_state(cx);
 }
 
-void EnvServerNode::publish_state(Context& cx) {
+void EnvServerNode::publish_state(Context& cx, wire::Ending ending) {
   world_.observe(fields_);
   cx.write(kState, wire::WorldState{episode_, static_cast<uint32_t>(t_), reward_,
                                     static_cast<uint8_t>(world_.items_in_play()),
-                                    std::vector<uint8_t>(fields_.begin(), fields_.end())});
+                                    std::vector<uint8_t>(fields_.begin(), fields_.end()), static_cast<uint8_t>(ending)});
   std::fill(have_.begin(), have_.end(), 0);
   std::fill(chosen_.begin(), chosen_.end(), Action::Stay);
   got_ = 0;
@@ -154,10 +160,12 @@ bool EnvServerNode::mark_missing(Context& cx) {
   return !newly.empty();
 }
 
-// Every present scout's action is in, or the step timed out: step the world.
+// Every present scout's action is in, or the step timed out: step the world (or,
+// training, with every answer to the last state in, end the episode).
 void EnvServerNode::advance(Context& cx) {
-  if (mark_missing(cx) && s_.abort_on_missing) {
-    rec_.aborted = true;
+  const bool aborting = mark_missing(cx) && s_.abort_on_missing && !ending_sent_;
+  if (aborting || ending_sent_) {
+    rec_.aborted = aborting;
     return end_episode(cx);
   }
   const StepOutcome out = world_.step(chosen_);
@@ -165,9 +173,11 @@ void EnvServerNode::advance(Context& cx) {
   rec_.team_return += out.reward;
   rec_.steps = t_ + 1;
   rec_.play_digest = world_.play_digest();
-  if (out.done || t_ + 1 >= s_.max_steps) return end_episode(cx);
+  const bool over = out.done || t_ + 1 >= s_.max_steps;
+  if (over && !s_.train) return end_episode(cx);
   ++t_;
-  publish_state(cx);
+  ending_sent_ = over;
+  publish_state(cx, !over ? wire::Ending::Running : out.done ? wire::Ending::Done : wire::Ending::Capped);
 }
 
 void EnvServerNode::end_episode(Context& cx) {
@@ -198,8 +208,21 @@ void EnvServerNode::log_progress(Context& cx) {
   if (cx.now() - last_progress_ <= std::chrono::seconds(2) && done != s_.episodes) return;
   last_progress_ = cx.now();
   const double s = std::chrono::duration<double>(last_progress_ - run_start_).count();
-  cx.log("episode %ld/%ld, %.0f steps/s, ETA %.0f s", done, s_.episodes, s > 0 ? static_cast<double>(total_steps_) / s : 0,
+  cx.log("episode %ld/%ld%s, %.0f steps/s, ETA %.0f s", done, s_.episodes, training_progress().c_str(),
+         s > 0 ? static_cast<double>(total_steps_) / s : 0,
          s / static_cast<double>(done - resumed_from_) * static_cast<double>(s_.episodes - done));
+}
+
+// Training: the mean steps of the last 1,000 episodes and ε, as gs-train prints them.
+std::string EnvServerNode::training_progress() const {
+  if (!s_.train || runs_.empty()) return "";
+  const size_t window = std::min<size_t>(1000, runs_.size());
+  long sum = 0;
+  for (size_t i = runs_.size() - window; i < runs_.size(); ++i) sum += runs_[i].steps;
+  char text[96];
+  std::snprintf(text, sizeof text, ", mean steps (last 1000) %.2f, eps %.3f", static_cast<double>(sum) / static_cast<double>(window),
+                epsilon_for(static_cast<long>(runs_.size()), *s_.train));
+  return text;
 }
 
 std::optional<Time> EnvServerNode::next_timer() const {

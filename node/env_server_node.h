@@ -5,6 +5,7 @@
 // STAY, or aborts the episode, as the policy says), and steps the world. Every
 // finished episode goes to the store first, so a restart goes on after it.
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -31,6 +32,11 @@ struct EnvServerSettings {
   Time step_timeout = std::chrono::seconds(2);  // a scout's action this late is missing
   bool abort_on_missing = false;                // else a missing action is STAY
   Time ready_timeout = std::chrono::seconds(60);
+  // Training (launch/run --train): the worlds come from the training stream (seed is
+  // then seeds.train), START carries the learners' seed and the episode's ε by this
+  // schedule, and each episode's last state goes out too (ending done or capped), for
+  // the scouts to learn from; every present scout answers it before the next episode.
+  std::optional<TrainSpec> train;
 };
 
 class EnvServerNode : public Node {
@@ -59,13 +65,14 @@ class EnvServerNode : public Node {
   std::string missing_ready() const;
   void begin_run(Context& cx);
   void start_episode(Context& cx);
-  void publish_state(Context& cx);
+  void publish_state(Context& cx, wire::Ending ending = wire::Ending::Running);
   void on_action(const wire::ScoutAction& a, Context& cx);
   bool present_all_in() const;
   void advance(Context& cx);
   bool mark_missing(Context& cx);
   void end_episode(Context& cx);
   void log_progress(Context& cx);
+  std::string training_progress() const;
 
   EnvServerSettings s_;
   EpisodeStore& store_;
@@ -79,6 +86,7 @@ class EnvServerNode : public Node {
   Time ready_deadline_{}, next_wait_log_{}, step_deadline_{}, run_start_{}, run_end_{}, last_progress_{};
   uint32_t episode_ = 0;
   int t_ = 0, got_ = 0, reward_ = 0;
+  bool ending_sent_ = false;  // training: the episode's last state is out, its answers awaited
   EpisodeRecord rec_;
   std::vector<Action> chosen_;
   std::vector<uint8_t> have_;

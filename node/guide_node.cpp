@@ -37,6 +37,8 @@ std::string GuideNode::check_state(const wire::WorldState& s) const {
     return "items_in_play: " + std::to_string(s.items_in_play) + ", more than the world's " + std::to_string(w.items);
   for (size_t i = 0; i < s.fields.size(); ++i)
     if (s.fields[i] >= w.grid) return "fields: [" + std::to_string(i) + "] = " + std::to_string(s.fields[i]) + ", off the grid";
+  if (s.ending > static_cast<uint8_t>(wire::Ending::Capped))
+    return "ending: " + std::to_string(s.ending) + ", not 0 (running), 1 (done) or 2 (capped)";
   const std::optional<Step> latest = pending_ ? std::optional<Step>(Step{pending_->episode, pending_->step}) : last_sent_;
   // With nothing taken yet (a fresh start, or a restart mid-run) any state will do.
   // Step 0 of the episode in progress again is an env server restarted on its journal,
@@ -107,6 +109,7 @@ void GuideNode::send(const wire::WorldState& s, Context& cx) {
   pack_copies(guide_.frames({fields_, s.reward, s.items_in_play}), guide_.copies(), frame_);
   frame_.episode = s.episode;
   frame_.step = s.step;
+  frame_.ending = s.ending;
   frame_.sender = 0;
   frame_.receiver = 0;
   cx.write(kTx, frame_);

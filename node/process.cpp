@@ -8,6 +8,8 @@
 #include <ctime>
 #include <thread>
 
+#include "gs/base/rng.h"
+
 namespace gs::node {
 
 namespace {
@@ -26,6 +28,8 @@ const char* const kCommonUsage =
     "                  not a scout's: its policy seed comes in START)\n"
     "  --domain D      the DDS domain, 0..232 (default 0)\n"
     "  --dds V         fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n"
+    "  --train         a training run (launch/run --train): the mode, channel and seeds are the config's\n"
+    "                  train: and seeds: sections' (no --mode, --p, --seed)\n"
     "  --help, --version\n";
 
 std::set<std::string> option_names(std::set<std::string> own) {
@@ -33,14 +37,48 @@ std::set<std::string> option_names(std::set<std::string> own) {
   return own;
 }
 
+std::set<std::string> flag_names() { return {"train"}; }
+
+namespace {
+
+// A training run's link and seeds, from the config alone: the same as gs-train's.
+void training_options(const cli::Args& args, Options& o) {
+  for (const char* given : {"mode", "p", "seed"})
+    if (args.value(given))
+      throw cli::UsageError(std::string("--") + given + ": not with --train (a training run's mode, p and seed are "
+                            "the config's train: and seeds: sections')");
+  const Config& c = o.config;
+  if (c.train.method != TrainMethod::Dqn)
+    throw cli::UsageError(c.source + ": train.method: " + train_method_name(c.train.method) +
+                          " trains in one process (gs-train); over DDS the scouts learn by dqn");
+  if (c.seeds.learners == LearnerSeeds::Invertible)
+    throw cli::UsageError(c.source + ": seeds.learners: invertible: each scout would be given a seed from which "
+                          "seeds.train, and so every training world, can be computed; train over DDS with one_way "
+                          "(the default)");
+  o.train = true;
+  o.mode = train_mode(c.train);
+  if (c.train.channel.enabled) o.channel = c.train.channel.channel;
+  o.p = mode_p(o.mode, o.channel.p);
+  o.seed = c.seeds.train;
+  o.noise_seed = train_noise_seed(c.seeds.noise);
+}
+
+}  // namespace
+
 Options parse_options(const cli::Args& args) {
   Options o;
   o.config = load_config(args.required("config"));
-  const std::string mode = args.value_or("mode", "crc");
-  if (!parse_mode(mode, o.mode))
-    throw cli::UsageError("--mode: '" + mode + "' is not a mode (" + mode_names() + ")");
-  o.p = mode_p(o.mode, args.real("p", o.config.channel.p, 0.0, 0.5));
-  o.seed = static_cast<uint64_t>(args.integer("seed", static_cast<long>(o.config.seeds.eval), 0, INT64_MAX));
+  o.channel = o.config.channel;
+  o.noise_seed = o.config.seeds.noise;
+  if (args.flag("train")) {
+    training_options(args, o);
+  } else {
+    const std::string mode = args.value_or("mode", "crc");
+    if (!parse_mode(mode, o.mode))
+      throw cli::UsageError("--mode: '" + mode + "' is not a mode (" + mode_names() + ")");
+    o.p = mode_p(o.mode, args.real("p", o.config.channel.p, 0.0, 0.5));
+    o.seed = static_cast<uint64_t>(args.integer("seed", static_cast<long>(o.config.seeds.eval), 0, INT64_MAX));
+  }
   o.domain = static_cast<int>(args.integer("domain", 0, 0, 232));
   try {
     o.vendor = transport::choose_vendor(args.value("dds"));

@@ -19,15 +19,21 @@ namespace gs::node {
 
 // Options every process takes: --config FILE --mode M [--p P] [--seed N]
 // [--domain D] [--dds fastdds|cyclonedds]. A scout takes no --seed.
+// With --train (a training run, launch/run --train) the mode, the channel and the
+// seeds are the config's train: and seeds: sections', as gs-train takes them.
 struct Options {
-  Config config;
+  Config config;        // as the file says (what a training run writes back as config.yaml)
+  bool train = false;
   EvalMode mode = EvalMode::Crc;
-  double p = 0;         // the channel's p, as the mode runs it (norm: 0)
-  uint64_t seed = 1;    // the run's evaluation seed: the worlds' (the policies get policy_seed of it)
+  ChannelSpec channel;  // the channel the run goes through (training: train.channel's)
+  double p = 0;         // its p, as the mode runs it (norm: 0)
+  uint64_t seed = 1;    // the worlds' seed: the evaluation seed (training: seeds.train)
+  uint64_t noise_seed = 1;  // NoiseKey::seed (training: train_noise_seed of seeds.noise, as gs-train's)
   int domain = 0;
   std::string vendor;
 };
 std::set<std::string> option_names(std::set<std::string> own);  // own plus the common ones
+std::set<std::string> flag_names();                              // the common flags: --train
 extern const char* const kCommonUsage;                            // the common options as --help lists them
 Options parse_options(const cli::Args& args);
 

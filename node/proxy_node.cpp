@@ -95,6 +95,7 @@ void ProxyNode::forward(const wire::LinkFrame& f, Context& cx) {
     pack_copies(noisy_.data(), f.copies, out_, erasing ? erased_.data() : nullptr);
     out_.episode = f.episode;
     out_.step = f.step;
+    out_.ending = f.ending;
     out_.sender = f.sender;
     out_.receiver = static_cast<uint16_t>(id);
     cx.write(id - 1, out_);

@@ -1,5 +1,6 @@
 #include "scout_node.h"
 
+#include "gs/base/rng.h"
 #include "gs/link/vote.h"
 #include "link_wire.h"
 #include "roles.h"
@@ -49,12 +50,19 @@ void ScoutNode::start(Context& cx) {
   next_stats_ = cx.now() + s_.stats_every;
 }
 
-void ScoutNode::build_scout(uint64_t policy_seed) {
+void ScoutNode::build_scout(uint64_t policy_seed, Context& cx) {
   const int index = s_.id - 1;
   const EscapeRule escape{true, policy_seed};  // gs-eval's: every scout escapes loops
-  std::unique_ptr<Policy> policy;
-  if (s_.mode == EvalMode::Random) policy = std::make_unique<RandomPolicy>(policy_seed, index);
-  else policy = std::make_unique<GreedyPolicy>(s_.nets.at(static_cast<size_t>(index)), escape, index);
+  std::unique_ptr<Policy> policy;  // none while training: the learner chooses
+  if (s_.learner) {
+    learner_ = s_.learner(learner_seed(policy_seed, index));
+    next_checkpoint_ = learner_->resumed_at() + s_.checkpoint_every;
+    if (learner_->resumed_at() > 0) cx.log("learner resumed from its checkpoint at episode %ld", learner_->resumed_at());
+  } else if (s_.mode == EvalMode::Random) {
+    policy = std::make_unique<RandomPolicy>(policy_seed, index);
+  } else {
+    policy = std::make_unique<GreedyPolicy>(s_.nets.at(static_cast<size_t>(index)), escape, index);
+  }
   scout_ = std::make_unique<Scout>(index, make_receiver(s_.mode, link_, s_.shape, s_.link, index, s_.nets, escape),
                                    link_.copies->clone(), std::move(policy));
   policy_seed_ = policy_seed;
@@ -87,6 +95,9 @@ void ScoutNode::act_on(const wire::LinkFrame& f, Context& cx) {
     return drops_.drop(cx, rx_topic_, bad);
   if (f.copies > max_copies_)
     return drops_.drop(cx, rx_topic_, "copies: " + std::to_string(f.copies) + " blocks, at most " + std::to_string(max_copies_));
+  if (f.ending > (learner_ ? static_cast<uint8_t>(wire::Ending::Capped) : 0))
+    return drops_.drop(cx, rx_topic_, "ending: " + std::to_string(f.ending) +
+                                          (learner_ ? ", not 0 to 2" : ", but only a training run's last frames end"));
   // A frame for a step already acted on with its frame is stale. One for a step
   // acted on as lost is not: the env server may not have moved on (it was waiting
   // for another scout), so act on it, and the lockstep is whole again.
@@ -99,6 +110,7 @@ void ScoutNode::act_on(const wire::LinkFrame& f, Context& cx) {
   }
   // Another scout's broadcast shows as a new V in the frame: adopt it.
   if (f.copies != scout_->copies()) scout_->on_adjust(f.copies);
+  ending_ = static_cast<wire::Ending>(f.ending);
   scout_->receive(copies_.data(), f.copies, erased_.empty() ? nullptr : erased_.data());
   after_receive(f.episode, f.step, cx);
   try_decide(false, cx);
@@ -132,12 +144,39 @@ void ScoutNode::try_decide(bool timed_out, Context& cx) {
   act_now(at, cx);
 }
 
+// A training episode's last frame asks for no action: the scout learns from it and
+// answers STAY, which tells the env server it has (the next episode waits for that).
 void ScoutNode::act_now(StepKey at, Context& cx) {
-  const Action a = scout_->decide();
+  const bool last = ending_ != wire::Ending::Running;
+  if (last) learn_ending();
+  const Action a = last ? Action::Stay : learner_ ? learn_and_choose() : scout_->decide();
   cx.write(kAction, wire::ScoutAction{at.first, at.second, static_cast<uint16_t>(s_.id),
                                       static_cast<uint8_t>(action_index(a))});
+  if (last) return next_step_.reset();  // no frame is due until the next START
   next_step_ = at.second + 1;
   due_since_ = cx.now();
+}
+
+// As gs-train's Trainer does for each learner: the transition into this step's
+// observation (with the reward its frame carried) is stored and learned from, then
+// the learner chooses on the observation. The receiver hears the choice.
+Action ScoutNode::learn_and_choose() {
+  const Fields* seen = scout_->observation();
+  if (!seen) return scout_->decide(Action::Stay);  // holding for the team's lock: belief's, which does not train
+  if (acted_) learner_->learn(acted_->observation, acted_->action, static_cast<float>(scout_->reward()), *seen, false);
+  const Action chosen = learner_->act(*seen, epsilon_);
+  acted_ = Acted{*seen, chosen};
+  scout_->decide(chosen);
+  return chosen;
+}
+
+void ScoutNode::learn_ending() {
+  const Fields* seen = scout_->observation();
+  if (learner_ && acted_ && seen)
+    learner_->learn(acted_->observation, acted_->action, static_cast<float>(scout_->reward()), *seen,
+                    ending_ == wire::Ending::Done);
+  acted_.reset();
+  ending_ = wire::Ending::Running;
 }
 
 void ScoutNode::on_peer(const wire::CopyAdjust& a, Context& cx) {
@@ -166,6 +205,7 @@ void ScoutNode::on_control(const wire::EpisodeControl& c, const transport::Sampl
   const auto kind = static_cast<wire::ControlKind>(c.kind);
   if (kind == wire::ControlKind::Start) return begin_episode(c, cx);
   if (kind == wire::ControlKind::End) {
+    if (episode_ && c.episode == *episode_) episodes_ended_ = c.episode + 1;
     episode_.reset();
     next_step_.reset();
   } else if (kind == wire::ControlKind::Shutdown) {
@@ -176,10 +216,11 @@ void ScoutNode::on_control(const wire::EpisodeControl& c, const transport::Sampl
 void ScoutNode::begin_episode(const wire::EpisodeControl& c, Context& cx) {
   if (policy_seed_ && *policy_seed_ != c.seed)
     cx.log("a new policy seed from the env server (a new run): the scout starts afresh");
-  if (!policy_seed_ || *policy_seed_ != c.seed) build_scout(c.seed);
+  if (!policy_seed_ || *policy_seed_ != c.seed) build_scout(c.seed, cx);
   episode_ = c.episode;
   last_started_ = c.episode;
   scout_->begin_episode(c.episode);
+  if (learner_) begin_learning(c, cx);
   awaiting_.reset();
   peer_feedback_.erase(peer_feedback_.begin(), peer_feedback_.lower_bound(StepKey{c.episode, 0}));
   next_step_ = 0;
@@ -189,6 +230,19 @@ void ScoutNode::begin_episode(const wire::EpisodeControl& c, Context& cx) {
   waiting.swap(early_);
   for (const auto& held : waiting)
     if (held.episode == *episode_) act_on(held, cx);
+}
+
+// The episode's ε, and a checkpoint every checkpoint_every episodes (the state
+// after the episodes before this one). A restarted scout's replayed STARTs of
+// episodes before its checkpoint's write nothing.
+void ScoutNode::begin_learning(const wire::EpisodeControl& c, Context& cx) {
+  epsilon_ = c.epsilon;
+  acted_.reset();
+  ending_ = wire::Ending::Running;
+  if (static_cast<long>(c.episode) < next_checkpoint_) return;
+  learner_->checkpoint(c.episode);
+  next_checkpoint_ = static_cast<long>(c.episode) + s_.checkpoint_every;
+  cx.log("learner: checkpoint at episode %u", c.episode);
 }
 
 void ScoutNode::act_on_erasure(Context& cx) {
@@ -221,6 +275,11 @@ void ScoutNode::on_timer(Context& cx) {
 }
 
 void ScoutNode::stop(Context& cx) {
+  if (learner_) {
+    learner_->checkpoint(episodes_ended_);
+    learner_->save_model(episodes_ended_);
+    cx.log("learner: model and checkpoint written after %u episodes", episodes_ended_);
+  }
   const ScoutCounters n = scout_ ? scout_->counters() : ScoutCounters{};
   cx.log("stopped: %ld frames voted, %ld failed the check, %ld steps acted on erasures; dropped: %s", n.frames,
          n.failures, n.erasures, drops_.summary().c_str());

@@ -16,6 +16,7 @@
 #include "drop_log.h"
 #include "machine.h"
 #include "roll.h"
+#include "scout_learner.h"
 
 namespace gs::node {
 
@@ -32,6 +33,11 @@ struct ScoutSettings {
   // scout's signal (1 s), so a healthy link never gets here.
   Time erasure_after = std::chrono::milliseconds(1500);
   Time peer_timeout = std::chrono::seconds(1);  // belief: a peer this late is taken as unchanged
+  // Training (launch/run --train): the learner chooses every action and learns from
+  // each frame; null, the scout acts with its network (nets). START carries the
+  // learners' seed (this scout's is learner_seed(it, id - 1)) and the episode's ε.
+  LearnerMaker learner;
+  long checkpoint_every = 1000;  // episodes between the learner's checkpoints
 };
 
 class ScoutNode : public Node {
@@ -55,10 +61,13 @@ class ScoutNode : public Node {
   void on_peer(const wire::CopyAdjust& a, Context& cx);
   void on_control(const wire::EpisodeControl& c, const transport::SampleOrigin& from, Context& cx);
   void begin_episode(const wire::EpisodeControl& c, Context& cx);
-  void build_scout(uint64_t policy_seed);
+  void begin_learning(const wire::EpisodeControl& c, Context& cx);
+  void build_scout(uint64_t policy_seed, Context& cx);
   void after_receive(uint32_t episode, uint32_t step, Context& cx);
   void try_decide(bool timed_out, Context& cx);
   void act_now(StepKey at, Context& cx);
+  Action learn_and_choose();
+  void learn_ending();
   void act_on_erasure(Context& cx);
 
   ScoutSettings s_;
@@ -68,6 +77,17 @@ class ScoutNode : public Node {
   bool exchange_ = false;  // belief: peers' locks decide whether the team moves
   int frame_bits_ = 0, max_copies_ = 0;
   std::unique_ptr<Scout> scout_;  // built at the first START, with its policy seed
+  // Training: the learner, ε of the episode, what it last acted on, the frame in hand's ending.
+  struct Acted {
+    Fields observation;
+    Action action;
+  };
+  std::unique_ptr<ScoutLearner> learner_;
+  double epsilon_ = 0;
+  std::optional<Acted> acted_;
+  wire::Ending ending_ = wire::Ending::Running;
+  long next_checkpoint_ = 0;
+  uint32_t episodes_ended_ = 0;
   std::optional<uint64_t> policy_seed_;
   ControlGate gate_;
   Roll roll_;

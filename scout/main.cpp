@@ -1,6 +1,8 @@
 // gs-scout --id N: the scout node (node/scout_node.h) on DDS. It takes no --seed
 // and links no world: what it knows comes in on its receive topic and in START.
 #include "cli/main_guard.h"
+#include "dqn_scout_learner.h"
+#include "model_folder/model_folder.h"
 #include "process.h"
 #include "scout_node.h"
 
@@ -19,17 +21,20 @@ const std::string kUsage = std::string(
     "  --id I           this scout's id, 1..scouts (required)\n"
     "  --stats-ms MS    how often it publishes ScoutStats (default 500)\n"
     "  --erasure-ms MS  a frame this late is taken as lost (default 1500)\n"
-    "  --peer-ms MS     belief: a peer's feedback this late is taken as unchanged (default 1000)\n") +
+    "  --peer-ms MS     belief: a peer's feedback this late is taken as unchanged (default 1000)\n"
+    "  --out DIR        training (--train): its network goes to DIR/scout<I>.safetensors when it stops\n"
+    "  --checkpoint F   training: its learner's checkpoint, written every --checkpoint-every episodes\n"
+    "                   (default 1000) and when it stops; a scout started on an existing F resumes from it\n") +
                            node::kCommonUsage;
 
 std::set<std::string> scout_options() {
-  auto names = node::option_names({"id", "stats-ms", "erasure-ms", "peer-ms"});
+  auto names = node::option_names({"id", "stats-ms", "erasure-ms", "peer-ms", "out", "checkpoint", "checkpoint-every"});
   names.erase("seed");  // its policy seed comes in START, one-way from the run's
   return names;
 }
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, scout_options(), {});
+  const cli::Args args(argc, argv, 1, scout_options(), node::flag_names());
   const node::Options o = node::parse_options(args);
   const int scouts = o.config.world.scouts;
   if (!args.value("id")) throw cli::UsageError("--id is required (1 to " + std::to_string(scouts) + ")");
@@ -39,10 +44,16 @@ int run(int argc, char** argv) {
   s.mode = o.mode;
   s.p = o.p;
   s.id = static_cast<int>(args.integer("id", 0, 1, scouts));
-  if (mode_needs_model(o.mode)) s.nets = load_model(o.config.model_dir, scouts);
+  if (mode_needs_model(o.mode) && !o.train) s.nets = load_model(o.config.model_dir, scouts);
   s.stats_every = std::chrono::milliseconds(args.integer("stats-ms", 500, 10, 600000));
   s.erasure_after = std::chrono::milliseconds(args.integer("erasure-ms", 1500, 1, 600000));
   s.peer_timeout = std::chrono::milliseconds(args.integer("peer-ms", 1000, 1, 600000));
+  if (o.train) {
+    if (!args.value("out") || !args.value("checkpoint")) throw cli::UsageError("--train needs --out and --checkpoint");
+    s.learner = node::dqn_scout_learner(o.config, s.id, {*args.value("checkpoint"),
+                                                        model_folder::scout_path(*args.value("out"), s.id), true});
+    s.checkpoint_every = args.integer("checkpoint-every", 1000, 1, 100000000);
+  }
   auto dds = node::open_dds("gs-scout-" + std::to_string(s.id), o);
   node::ScoutNode scout(std::move(s));
   return node::run_on_dds(scout, *dds).value_or(0);

@@ -268,4 +268,47 @@ TEST(EnvServerNode, StopSaysShutdown) {
   EXPECT_EQ(c[0].sender, node::kRoleEnvServer);
 }
 
+// Training: the worlds of the training stream, START with the learners' seed and the
+// episode's ε, and each episode's last state sent (ending done or capped) and
+// answered by every scout before END and the next START.
+TEST(EnvServerNode, ATrainingRunSendsEachEpisodesLastStateAndWaitsForItsAnswers) {
+  MemoryEpisodeStore store;
+  node::EnvServerSettings s = settings(2, 1);  // one step an episode: each ends capped unless done
+  s.train = TrainSpec{};
+  s.train->epsilon_start = 0.8;
+  s.train->epsilon_end = 0.1;
+  s.train->epsilon_decay = 2;
+  EnvServer env(s, store);
+  env.all_ready();
+  auto c = env.controls();
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].seed, learners_seed(kSeed));
+  EXPECT_DOUBLE_EQ(c[0].epsilon, 0.8);
+  World w(shipped_config().world);
+  w.reset(episode_seed(SeedStream::Train, kSeed, 0));
+  ASSERT_EQ(env.states().size(), 1u);
+  expect_state(env.states()[0], w, 0, 0, 0);
+  EXPECT_EQ(env.states()[0].ending, static_cast<uint8_t>(wire::Ending::Running));
+  env.cx.clear();
+  env.act(0, Action::Right, Action::Down);
+  const StepOutcome out = w.step({Action::Right, Action::Down});
+  ASSERT_EQ(env.states().size(), 1u);
+  expect_state(env.states()[0], w, 0, 1, out.reward);
+  EXPECT_EQ(env.states()[0].ending, static_cast<uint8_t>(out.done ? wire::Ending::Done : wire::Ending::Capped));
+  EXPECT_TRUE(env.controls().empty()) << "the episode ended before its last state was answered";
+  env.give(EnvServerNode::kActions, action(1, 1, Action::Stay));
+  EXPECT_TRUE(env.controls().empty());
+  env.give(EnvServerNode::kActions, action(1, 2, Action::Stay));
+  c = env.controls();
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].kind, static_cast<uint8_t>(ControlKind::End));
+  EXPECT_EQ(c[0].steps, 1u);
+  EXPECT_EQ(c[0].capped, !out.done);
+  EXPECT_EQ(c[1].kind, static_cast<uint8_t>(ControlKind::Start));
+  EXPECT_EQ(c[1].episode, 1u);
+  EXPECT_DOUBLE_EQ(c[1].epsilon, epsilon_for(1, 0.8, 0.1, 2));
+  ASSERT_EQ(store.records().size(), 1u);
+  EXPECT_EQ(store.records()[0].missed, 0);
+}
+
 }  // namespace

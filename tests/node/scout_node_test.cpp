@@ -265,4 +265,132 @@ TEST(ScoutNode, ObeysShutdownOnlyFromTheWriterOfStart) {
   EXPECT_EQ(s.cx.exit_code(), 0);
 }
 
+// What a training scout's learner is asked, in order (node/scout_learner.h).
+struct LearnerCall {
+  std::string what;  // act, learn, checkpoint, model
+  Fields observation, next;
+  int action = -1;
+  float reward = 0;
+  bool done = false;
+  double epsilon = 0;
+  long episodes = 0;
+};
+
+class RecordingLearner final : public node::ScoutLearner {
+ public:
+  explicit RecordingLearner(std::vector<LearnerCall>& calls) : calls_(calls) {}
+  Action act(const Fields& observation, double epsilon) override {
+    calls_.push_back({"act", observation, {}, -1, 0, false, epsilon, 0});
+    return Action::Right;
+  }
+  void learn(const Fields& o, Action a, float reward, const Fields& next, bool done) override {
+    calls_.push_back({"learn", o, next, action_index(a), reward, done, 0, 0});
+  }
+  void checkpoint(long episodes) override { calls_.push_back({"checkpoint", {}, {}, -1, 0, false, 0, episodes}); }
+  long resumed_at() const override { return 0; }
+  void save_model(long episodes) override { calls_.push_back({"model", {}, {}, -1, 0, false, 0, episodes}); }
+
+ private:
+  std::vector<LearnerCall>& calls_;
+};
+
+TEST(ScoutNode, ATrainingScoutLearnsEveryTransitionAndAnswersTheLastFrame) {
+  std::vector<LearnerCall> calls;
+  std::optional<uint64_t> built_with;
+  node::ScoutSettings st = settings(EvalMode::Norm);
+  st.nets.clear();  // a training scout has no network but its learner's
+  st.learner = [&](uint64_t seed) {
+    built_with = seed;
+    return std::make_unique<RecordingLearner>(calls);
+  };
+  st.checkpoint_every = 2;
+  Driven<ScoutNode> s(std::move(st));
+  s.node.start(s.cx);
+  ReferenceGuide guide(EvalMode::Norm);
+  World w(shipped_config().world);
+  const uint64_t learners = learners_seed(5);
+  auto start = [&](uint32_t episode, double epsilon) {
+    wire::EpisodeControl c = control(ControlKind::Start, node::kRoleEnvServer, episode, learners);
+    c.epsilon = epsilon;
+    s.give(ScoutNode::kControl, c, kEnv);
+  };
+  auto frame = [&](uint32_t episode, uint32_t step, int reward, wire::Ending ending) {
+    wire::LinkFrame f = guide.frame(state_of(w, episode, step, reward));
+    f.ending = static_cast<uint8_t>(ending);
+    s.cx.clear();
+    s.give(ScoutNode::kFrames, f);
+  };
+  auto observed = [&] {
+    Fields f;
+    w.observe(f);
+    return f;
+  };
+  w.reset(episode_seed(SeedStream::Train, 5, 0));
+  start(0, 0.5);
+  EXPECT_EQ(built_with, learner_seed(learners, 0));
+  frame(0, 0, 0, wire::Ending::Running);
+  const Fields o0 = observed();
+  EXPECT_EQ(s.cx.only<wire::ScoutAction>(ScoutNode::kAction).action, action_index(Action::Right));
+  w.step({Action::Right, Action::Stay});
+  frame(0, 1, -3, wire::Ending::Running);
+  const Fields o1 = observed();
+  w.step({Action::Right, Action::Stay});
+  frame(0, 2, 7, wire::Ending::Done);
+  const Fields o2 = observed();
+  const auto answer = s.cx.only<wire::ScoutAction>(ScoutNode::kAction);
+  EXPECT_EQ(answer.step, 2u);
+  EXPECT_EQ(answer.action, action_index(Action::Stay));
+  ASSERT_EQ(calls.size(), 4u) << "the last frame asks for no action";
+  EXPECT_EQ(calls[0].what, "act");
+  EXPECT_EQ(calls[0].observation, o0);
+  EXPECT_DOUBLE_EQ(calls[0].epsilon, 0.5);
+  EXPECT_EQ(calls[1].what, "learn");
+  EXPECT_EQ(calls[1].observation, o0);
+  EXPECT_EQ(calls[1].action, action_index(Action::Right));
+  EXPECT_EQ(calls[1].reward, -3);
+  EXPECT_EQ(calls[1].next, o1);
+  EXPECT_FALSE(calls[1].done);
+  EXPECT_EQ(calls[2].what, "act");
+  EXPECT_EQ(calls[3].what, "learn");
+  EXPECT_EQ(calls[3].observation, o1);
+  EXPECT_EQ(calls[3].reward, 7);
+  EXPECT_EQ(calls[3].next, o2);
+  EXPECT_TRUE(calls[3].done);
+  // Nothing is due after the last frame: no step acted on as erased before START.
+  s.cx.clear();
+  EXPECT_TRUE(s.fire());
+  EXPECT_TRUE(s.cx.on<wire::ScoutAction>(ScoutNode::kAction).empty());
+  s.give(ScoutNode::kControl, control(ControlKind::End, node::kRoleEnvServer, 0, learners), kEnv);
+  // A capped episode's last transition is not terminal; checkpoints every 2 episodes.
+  w.reset(episode_seed(SeedStream::Train, 5, 1));
+  start(1, 0.25);
+  frame(1, 0, 0, wire::Ending::Running);
+  w.step({Action::Right, Action::Stay});
+  frame(1, 1, -1, wire::Ending::Capped);
+  s.give(ScoutNode::kControl, control(ControlKind::End, node::kRoleEnvServer, 1, learners), kEnv);
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls.back().what, "learn");
+  EXPECT_FALSE(calls.back().done) << "a capped episode's last state is not terminal";
+  calls.clear();
+  start(2, 0.1);
+  s.node.stop(s.cx);
+  ASSERT_EQ(calls.size(), 3u);
+  EXPECT_EQ(calls[0].what, "checkpoint");
+  EXPECT_EQ(calls[0].episodes, 2);
+  EXPECT_EQ(calls[1].what, "checkpoint");
+  EXPECT_EQ(calls[2].what, "model");
+  EXPECT_EQ(calls[2].episodes, 2);
+}
+
+TEST(ScoutNode, AnEvaluatingScoutDropsAFrameThatSaysTheEpisodeEnded) {
+  TestScout s;
+  s.start_episode(0);
+  wire::LinkFrame f = s.frame(0, 0);
+  f.ending = static_cast<uint8_t>(wire::Ending::Done);
+  s.cx.clear();
+  s.give(ScoutNode::kFrames, f);
+  EXPECT_TRUE(s.cx.on<wire::ScoutAction>(ScoutNode::kAction).empty());
+  EXPECT_TRUE(s.cx.logged("ending: 1, but only a training run's last frames end"));
+}
+
 }  // namespace

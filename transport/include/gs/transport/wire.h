@@ -60,13 +60,14 @@ struct LinkFrame {
   uint16_t bit_length = 0;
   std::vector<uint8_t> bits;  // copies * bit_length bits, MSB first, at most 8192 bytes
   std::vector<uint8_t> erased;  // empty, or as `bits`: 1 marks a bit the channel erased
+  uint8_t ending = 0;  // Ending: training's last frame of an episode says how it ended
 
   static constexpr auto table() {
     return std::make_tuple(GS_WIRE_FIELD(LinkFrame, episode), GS_WIRE_FIELD(LinkFrame, step),
                            GS_WIRE_FIELD(LinkFrame, sender), GS_WIRE_FIELD(LinkFrame, receiver),
                            GS_WIRE_FIELD(LinkFrame, copies), GS_WIRE_FIELD(LinkFrame, bit_length),
                            GS_WIRE_BOUNDED(LinkFrame, bits, kMaxFrameBytes),
-                           GS_WIRE_BOUNDED(LinkFrame, erased, kMaxFrameBytes));
+                           GS_WIRE_BOUNDED(LinkFrame, erased, kMaxFrameBytes), GS_WIRE_FIELD(LinkFrame, ending));
   }
 };
 
@@ -76,11 +77,12 @@ struct WorldState {
   int32_t reward = 0;
   uint8_t items_in_play = 0;
   std::vector<uint8_t> fields;  // at most 64
+  uint8_t ending = 0;           // Ending
 
   static constexpr auto table() {
     return std::make_tuple(GS_WIRE_FIELD(WorldState, episode), GS_WIRE_FIELD(WorldState, step),
                            GS_WIRE_FIELD(WorldState, reward), GS_WIRE_FIELD(WorldState, items_in_play),
-                           GS_WIRE_BOUNDED(WorldState, fields, kMaxFields));
+                           GS_WIRE_BOUNDED(WorldState, fields, kMaxFields), GS_WIRE_FIELD(WorldState, ending));
   }
 };
 
@@ -113,6 +115,11 @@ struct CopyAdjust {
 
 enum class ControlKind : uint8_t { Ready = 0, Start = 1, End = 2, Shutdown = 3 };
 
+// How a training episode's last state (its terminal frame) came: a learner stores the
+// transition into it as terminal (Done) or not (Capped: the episode was cut). Every
+// other state and frame, and every one of an evaluation, goes on (Running).
+enum class Ending : uint8_t { Running = 0, Done = 1, Capped = 2 };
+
 struct EpisodeControl {
   uint8_t kind = 0;  // ControlKind
   uint16_t sender = 0;
@@ -122,12 +129,14 @@ struct EpisodeControl {
   bool capped = false;
   int64_t team_return = 0;
   uint32_t missed_actions = 0;
+  double epsilon = 0;  // START of a training run: the episode's ε
 
   static constexpr auto table() {
     return std::make_tuple(GS_WIRE_FIELD(EpisodeControl, kind), GS_WIRE_FIELD(EpisodeControl, sender),
                            GS_WIRE_FIELD(EpisodeControl, episode), GS_WIRE_FIELD(EpisodeControl, seed),
                            GS_WIRE_FIELD(EpisodeControl, steps), GS_WIRE_FIELD(EpisodeControl, capped),
-                           GS_WIRE_FIELD(EpisodeControl, team_return), GS_WIRE_FIELD(EpisodeControl, missed_actions));
+                           GS_WIRE_FIELD(EpisodeControl, team_return), GS_WIRE_FIELD(EpisodeControl, missed_actions),
+                           GS_WIRE_FIELD(EpisodeControl, epsilon));
   }
 };
 
