@@ -238,3 +238,20 @@ add_test(NAME System.RecordingReadByMcapCoreAndReplayed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/record_replay_test.py ${gs_bin} 150)
 set_tests_properties(System.RecordingReadByMcapCoreAndReplayed PROPERTIES LABELS integration TIMEOUT 120
                      SKIP_RETURN_CODE 77)
+
+# Training over DDS (issue 16): each scout learns in its own process, and with no
+# fault the networks equal gs-train's bit for bit, on each vendor and mixed.
+set(gs_train_domain 160)
+foreach(dds cyclonedds fastdds mixed)
+  add_test(NAME System.TrainingGivesGsTrainsNetworks.${dds}
+           COMMAND ${gs_expect} "same networks as gs-train in one process, bit for bit: yes" "missed actions +0$" --
+                   ${gs_launch} --train --out ${CMAKE_CURRENT_BINARY_DIR}/train_${dds}/model
+                   --config ${CMAKE_CURRENT_SOURCE_DIR}/configs/train_over_dds.yaml --episodes 2000 --dds ${dds}
+                   --domain ${gs_train_domain} --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/train_${dds}/run
+                   --timeout 150 --compare)
+  set_tests_properties(System.TrainingGivesGsTrainsNetworks.${dds} PROPERTIES LABELS integration TIMEOUT 200)
+  math(EXPR gs_train_domain "${gs_train_domain} + 1")
+endforeach()
+# A scout killed mid-training comes back on its checkpoint; the model ends within 10% of Norm.
+add_test(NAME System.TrainingSurvivesAScoutsDeath COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_restart_test.py ${gs_bin} 163)
+set_tests_properties(System.TrainingSurvivesAScoutsDeath PROPERTIES LABELS integration TIMEOUT 300)
