@@ -6,7 +6,6 @@
 #include "gs/base/atomic_file.h"
 #include "env_server_node.h"
 #include "journal.h"
-#include "model_folder/model_folder.h"
 #include "process.h"
 #include "run_results.h"
 
@@ -49,18 +48,6 @@ node::EnvServerSettings settings(const cli::Args& args, const node::Options& o) 
   return s;
 }
 
-// The model folder's files besides the networks (the scouts write those), as gs-train writes them.
-void write_training_files(const std::string& dir, Config config, const node::EnvServerSettings& s,
-                          const node::EnvServerNode& env, double seconds, const std::string& vendor) {
-  config.train.episodes = s.episodes;
-  config.train.max_steps = s.max_steps;
-  std::vector<int> steps;
-  for (const auto& r : env.runs()) steps.push_back(r.steps);
-  model_folder::write_dqn_curve(dir, steps, config.train);
-  model_folder::write_run_files(dir, config, {config.source, "launch/run --train (gs-env-server over DDS)",
-                                              s.episodes, seconds, env.resumed_from(), vendor});
-}
-
 int run(int argc, char** argv) {
   const cli::Args args(argc, argv, 1,
                        node::option_names({"episodes", "max-steps", "step-timeout-ms", "results", "journal", "on-missing", "out"}),
@@ -77,7 +64,7 @@ int run(int argc, char** argv) {
   const std::optional<int> code = node::run_on_dds(env, *dds);
   const double seconds = env.seconds_running();
   if (const auto path = args.value("results")) write_file_atomic(*path, node::results_json(s, dds->vendor(), env, seconds));
-  if (o.train && env.complete()) write_training_files(*args.value("out"), o.config, s, env, seconds, dds->vendor());
+  if (o.train && env.complete()) node::write_training_files(*args.value("out"), o.config, s, env, seconds, dds->vendor());
   double mean = 0, ci = 0;
   node::mean_steps(env.runs(), mean, ci);
   node::log("done: %zu episodes, mean steps %.3f ± %.3f, %.0f steps/s", env.runs().size(), mean, ci,

@@ -1,6 +1,7 @@
 #include "run_results.h"
 
 #include "cli/json_file.h"
+#include "model_folder/model_folder.h"
 
 namespace gs::node {
 
@@ -49,6 +50,17 @@ std::string results_json(const EnvServerSettings& s, const std::string& vendor, 
   j["episode_missed"] = misses;
   j["episode_digests"] = digests;
   return gs::json::layout(j);
+}
+
+void write_training_files(const std::string& dir, Config config, const EnvServerSettings& s, const EnvServerNode& run,
+                          double seconds, const std::string& vendor) {
+  config.train.episodes = s.episodes;
+  config.train.max_steps = s.max_steps;
+  std::vector<int> steps;
+  for (const auto& r : run.runs()) steps.push_back(r.steps);
+  model_folder::write_dqn_curve(dir, steps, config.train);
+  model_folder::write_run_files(dir, config, {config.source, "launch/run --train (gs-env-server over DDS)", s.episodes,
+                                              seconds, run.resumed_from(), vendor});
 }
 
 }  // namespace gs::node

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "env_server_node.h"
+#include "gs/config/config.h"
 
 namespace gs::node {
 
@@ -14,5 +15,10 @@ void mean_steps(const std::vector<EpisodeRecord>& runs, double& mean, double& ci
 // seconds: this process's time running; its rate counts only the steps it ran.
 std::string results_json(const EnvServerSettings& s, const std::string& vendor, const EnvServerNode& run,
                          double seconds);
+
+// A training run's model folder files besides the networks (the scouts write those),
+// as gs-train writes them: config.yaml (with the run's episodes and step cap), run.json, the curve.
+void write_training_files(const std::string& dir, Config config, const EnvServerSettings& s, const EnvServerNode& run,
+                          double seconds, const std::string& vendor);
 
 }  // namespace gs::node
