@@ -11,24 +11,25 @@ namespace gs::record {
 namespace {
 
 TEST(WireJson, LinkFrameBitsAreHex) {
-  wire::LinkFrame f{3, 4, 0, 2, 5, 12, {0xAB, 0x01}, {}};
-  EXPECT_EQ(to_json(f),
-            R"({"episode":3,"step":4,"sender":0,"receiver":2,"copies":5,"bit_length":12,"bits":"ab01","erased":""})");
+  wire::LinkFrame f{3, 4, 0, 2, 5, 12, {0xAB, 0x01}, {}, 2};
+  EXPECT_EQ(to_json(f), R"({"episode":3,"step":4,"sender":0,"receiver":2,"copies":5,"bit_length":12,"bits":"ab01",)"
+                        R"("erased":"","ending":2})");
   const auto back = from_json<wire::LinkFrame>(to_json(f));
   EXPECT_EQ(back.bits, f.bits);
   EXPECT_EQ(back.copies, 5);
   EXPECT_EQ(back.receiver, 2);
+  EXPECT_EQ(back.ending, 2);
 }
 
 TEST(WireJson, EveryTypeRoundTrips) {
-  wire::WorldState s{1, 2, -3, 4, {5, 6}};
+  wire::WorldState s{1, 2, -3, 4, {5, 6}, 1};
   EXPECT_EQ(to_json(from_json<wire::WorldState>(to_json(s))), to_json(s));
-  EXPECT_EQ(to_json(s), R"({"episode":1,"step":2,"reward":-3,"items_in_play":4,"fields":[5,6]})");
+  EXPECT_EQ(to_json(s), R"({"episode":1,"step":2,"reward":-3,"items_in_play":4,"fields":[5,6],"ending":1})");
   wire::ScoutAction a{1, 2, 3, 4};
   EXPECT_EQ(to_json(from_json<wire::ScoutAction>(to_json(a))), to_json(a));
   wire::CopyAdjust c{1, 2, 3, true, 7, false};
   EXPECT_EQ(to_json(from_json<wire::CopyAdjust>(to_json(c))), to_json(c));
-  wire::EpisodeControl e{1, 901, 3, 1ull << 40, 5, true, -6, 7};
+  wire::EpisodeControl e{1, 901, 3, 1ull << 40, 5, true, -6, 7, 0.25};
   EXPECT_EQ(to_json(from_json<wire::EpisodeControl>(to_json(e))), to_json(e));
   wire::ChannelControl n{1, "bsc \"q\"", 0.25, 32, 0.1, 64, 9};
   EXPECT_EQ(to_json(n), R"({"sequence":1,"model":"bsc \"q\"","p":0.25,"burst":32.0,"depth":0.1,"period":64,"seed":9})");
@@ -57,7 +58,7 @@ TEST(WireJson, DecodingNamesTheField) {
   EXPECT_EQ(error_of(R"({"episode":-1,"step":2,"scout":3,"action":2})"), "ScoutAction.episode: -1 is out of range");
   EXPECT_EQ(error_of(R"({"episode":1.5,"step":2,"scout":3,"action":2})"), "ScoutAction.episode: not an integer");
   try {
-    from_json<wire::LinkFrame>(R"({"episode":1,"step":2,"sender":0,"receiver":1,"copies":1,"bit_length":8,"bits":"zz","erased":""})");
+    from_json<wire::LinkFrame>(R"({"episode":1,"step":2,"sender":0,"receiver":1,"copies":1,"bit_length":8,"bits":"zz","erased":"","ending":0})");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "LinkFrame.bits: not a hex string of whole bytes");
@@ -69,7 +70,7 @@ TEST(WireJson, SchemasDescribeEveryField) {
   EXPECT_EQ(schema["title"], "gs.wire.LinkFrame");
   EXPECT_EQ(schema["properties"]["copies"]["maximum"], 255);
   EXPECT_EQ(schema["properties"]["bits"]["type"], "string");
-  EXPECT_EQ(schema["required"].size(), 8u);
+  EXPECT_EQ(schema["required"].size(), 9u);
   EXPECT_EQ(schema_name(transport::WireType::ScoutStats), "gs.wire.ScoutStats");
 }
 
