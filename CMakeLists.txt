@@ -66,6 +66,7 @@ add_subdirectory(node)
 add_subdirectory(simulate)
 add_subdirectory(tools)
 add_subdirectory(record)
+add_subdirectory(view)
 add_subdirectory(python)
 add_subdirectory(bench)
 add_subdirectory(tests)
@@ -81,5 +82,5 @@ configure_package_config_file(cmake/guidescoutConfig.cmake.in ${PROJECT_BINARY_D
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/guidescoutConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/guidescoutConfig.cmake ${PROJECT_BINARY_DIR}/guidescoutConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guidescout COMPONENT development)
-install(TARGETS gs-env-server gs-guide gs-scout gs-channel-proxy gs-eval gs-train gs-sweep gs-floor gsctl gs-record gs-replay gs-simulate
+install(TARGETS gs-env-server gs-guide gs-scout gs-channel-proxy gs-eval gs-train gs-sweep gs-floor gsctl gs-record gs-replay gs-simulate gs-view
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

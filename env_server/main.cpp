@@ -26,6 +26,7 @@ const std::string kUsage = std::string(
     "  --on-missing P       stay (a missing action becomes STAY) or abort (the episode ends, marked) (default stay)\n"
     "  --results FILE       write the results as JSON (atomically) at the end\n"
     "  --journal FILE       append each finished episode; a run restarted on it goes on after the last one\n"
+    "  --view-every N       every N-th episode's states also go to gs/view/world, for gs-view (default 0: none)\n"
     "  --out DIR            training (--train): write DIR's config.yaml, run.json and curve at the end\n"
     "                       (the scouts write their networks there)\n") +
                            node::kCommonUsage;
@@ -45,12 +46,15 @@ node::EnvServerSettings settings(const cli::Args& args, const node::Options& o) 
   if (on_missing != "stay" && on_missing != "abort")
     throw cli::UsageError("--on-missing: '" + on_missing + "' is not stay or abort");
   s.abort_on_missing = on_missing == "abort";
+  s.view_every = args.integer("view-every", 0, 0, 100000000);
+  s.stats_every = std::chrono::milliseconds(500);
   return s;
 }
 
 int run(int argc, char** argv) {
   const cli::Args args(argc, argv, 1,
-                       node::option_names({"episodes", "max-steps", "step-timeout-ms", "results", "journal", "on-missing", "out"}),
+                       node::option_names({"episodes", "max-steps", "step-timeout-ms", "results", "journal", "on-missing", "out",
+                                           "view-every"}),
                        node::flag_names());
   if (args.flag("train") && !args.value("out")) throw cli::UsageError("--train needs --out DIR");
   const node::Options o = node::parse_options(args);

@@ -44,7 +44,9 @@ EnvServerNode::EnvServerNode(EnvServerSettings settings, EpisodeStore& store)
                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 0, ""}};
   ports_.out = {{topics::kWorldState, transport::WireType::WorldState, topics::data_qos(), 1, "guide"},
                 {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), scouts + 2,
-                 "every process"}};
+                 "every process"},
+                {topics::kViewWorld, transport::WireType::WorldState, topics::stats_qos(), 0, ""},
+                {topics::kRunStats, transport::WireType::RunStats, topics::stats_qos(), 0, ""}};
   expected_ = {kRoleGuide, kRoleProxy};
   for (int i = 1; i <= scouts; ++i) expected_.insert(static_cast<uint16_t>(i));
   chosen_.assign(static_cast<size_t>(scouts), Action::Stay);
@@ -85,6 +87,7 @@ std::string EnvServerNode::missing_ready() const {
 void EnvServerNode::begin_run(Context& cx) {
   phase_ = Phase::Running;
   run_start_ = last_progress_ = cx.now();
+  next_stats_ = cx.now() + s_.stats_every;
   episode_ = static_cast<uint32_t>(resumed_from_);
   if (complete()) {  // the store holds the whole run
     phase_ = Phase::Done;
@@ -111,9 +114,11 @@ void EnvServerNode::start_episode(Context& cx) {
 
 void EnvServerNode::publish_state(Context& cx, wire::Ending ending) {
   world_.observe(fields_);
-  cx.write(kState, wire::WorldState{episode_, static_cast<uint32_t>(t_), reward_,
-                                    static_cast<uint8_t>(world_.items_in_play()),
-                                    std::vector<uint8_t>(fields_.begin(), fields_.end()), static_cast<uint8_t>(ending)});
+  const wire::WorldState state{episode_, static_cast<uint32_t>(t_), reward_,
+                               static_cast<uint8_t>(world_.items_in_play()),
+                               std::vector<uint8_t>(fields_.begin(), fields_.end()), static_cast<uint8_t>(ending)};
+  cx.write(kState, state);
+  if (s_.view_every > 0 && episode_ % s_.view_every == 0) cx.write(kViewWorld, state);
   std::fill(have_.begin(), have_.end(), 0);
   std::fill(chosen_.begin(), chosen_.end(), Action::Stay);
   got_ = 0;
@@ -213,6 +218,20 @@ void EnvServerNode::log_progress(Context& cx) {
          s / static_cast<double>(done - resumed_from_) * static_cast<double>(s_.episodes - done));
 }
 
+void EnvServerNode::publish_run_stats(Context& cx) {
+  next_stats_ = cx.now() + s_.stats_every;
+  wire::RunStats r;
+  r.episodes = runs_.size();
+  r.total_episodes = static_cast<uint64_t>(s_.episodes);
+  long steps = 0;
+  for (const auto& e : runs_) steps += e.steps;
+  r.steps = static_cast<uint64_t>(steps);
+  r.mean_steps = runs_.empty() ? 0 : static_cast<double>(steps) / static_cast<double>(runs_.size());
+  const double s = std::chrono::duration<double>(cx.now() - run_start_).count();
+  r.steps_per_second = s > 0 ? static_cast<double>(total_steps_) / s : 0;
+  cx.write(kRunStats, r);
+}
+
 // Training: the mean steps of the last 1,000 episodes and ε, as gs-train prints them.
 std::string EnvServerNode::training_progress() const {
   if (!s_.train || runs_.empty()) return "";
@@ -227,12 +246,15 @@ std::string EnvServerNode::training_progress() const {
 
 std::optional<Time> EnvServerNode::next_timer() const {
   if (phase_ == Phase::WaitingReady) return std::min(ready_deadline_, next_wait_log_);
-  if (phase_ == Phase::Running && got_ < s_.world.scouts) return step_deadline_;
+  const bool stats = phase_ == Phase::Running && s_.stats_every > Time{};
+  if (phase_ == Phase::Running && got_ < s_.world.scouts) return stats ? std::min(step_deadline_, next_stats_) : step_deadline_;
+  if (stats) return next_stats_;
   return std::nullopt;
 }
 
 void EnvServerNode::on_timer(Context& cx) {
   if (phase_ == Phase::Running) {
+    if (s_.stats_every > Time{} && cx.now() >= next_stats_) publish_run_stats(cx);
     if (cx.now() >= step_deadline_ && got_ < s_.world.scouts) advance(cx);
     return;
   }

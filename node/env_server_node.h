@@ -37,6 +37,8 @@ struct EnvServerSettings {
   // schedule, and each episode's last state goes out too (ending done or capped), for
   // the scouts to learn from; every present scout answers it before the next episode.
   std::optional<TrainSpec> train;
+  long view_every = 0;  // every view_every-th episode's states also go to gs/view/world (0: none)
+  Time stats_every{};  // how often RunStats go to gs/run/stats (0: never; the process: every 500 ms)
 };
 
 class EnvServerNode : public Node {
@@ -44,7 +46,7 @@ class EnvServerNode : public Node {
   // Opens the store (its errors are thrown here, before the run).
   EnvServerNode(EnvServerSettings settings, EpisodeStore& store);
   enum InPort { kActions, kControlIn };
-  enum OutPort { kState, kControlOut };
+  enum OutPort { kState, kControlOut, kViewWorld, kRunStats };
 
   const Ports& ports() const override { return ports_; }
   void start(Context& cx) override;
@@ -72,6 +74,7 @@ class EnvServerNode : public Node {
   bool mark_missing(Context& cx);
   void end_episode(Context& cx);
   void log_progress(Context& cx);
+  void publish_run_stats(Context& cx);
   std::string training_progress() const;
 
   EnvServerSettings s_;
@@ -83,7 +86,7 @@ class EnvServerNode : public Node {
   uint64_t policy_seed_;  // what START and END carry: the scouts' policies', from which no world can be drawn
   Phase phase_ = Phase::WaitingReady;
   std::set<uint16_t> ready_, expected_;
-  Time ready_deadline_{}, next_wait_log_{}, step_deadline_{}, run_start_{}, run_end_{}, last_progress_{};
+  Time ready_deadline_{}, next_wait_log_{}, step_deadline_{}, run_start_{}, run_end_{}, last_progress_{}, next_stats_{};
   uint32_t episode_ = 0;
   int t_ = 0, got_ = 0, reward_ = 0;
   bool ending_sent_ = false;  // training: the episode's last state is out, its answers awaited

@@ -35,7 +35,8 @@ ScoutNode::ScoutNode(ScoutSettings settings)
   ports_.out = {{topics::kScoutAction, transport::WireType::ScoutAction, topics::data_qos(), 1, "env server"},
                 {topics::kCopyAdjust, transport::WireType::CopyAdjust, topics::data_qos(), 1, "guide"},
                 {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 0, ""},
-                {topics::kScoutStats, transport::WireType::ScoutStats, topics::stats_qos(), 0, ""}};
+                {topics::kScoutStats, transport::WireType::ScoutStats, topics::stats_qos(), 0, ""},
+                {topics::kViewScout, transport::WireType::ScoutView, topics::stats_qos(), 0, ""}};
   if (!exchange_) return;
   // Belief: this scout's feedback to its peers, and theirs, on per-scout topics.
   for (uint16_t peer : peer_ids(scouts, id))
@@ -149,12 +150,32 @@ void ScoutNode::try_decide(bool timed_out, Context& cx) {
 void ScoutNode::act_now(StepKey at, Context& cx) {
   const bool last = ending_ != wire::Ending::Running;
   if (last) learn_ending();
-  const Action a = last ? Action::Stay : learner_ ? learn_and_choose() : scout_->decide();
+  const Action a = last ? Action::Stay : decide(at, cx);
   cx.write(kAction, wire::ScoutAction{at.first, at.second, static_cast<uint16_t>(s_.id),
                                       static_cast<uint8_t>(action_index(a))});
   if (last) return next_step_.reset();  // no frame is due until the next START
   next_step_ = at.second + 1;
   due_since_ = cx.now();
+}
+
+// The step's action, by the learner or the scout's policy; in a viewed episode what
+// the scout acted on goes to the view too (asked before deciding: the receiver is
+// asked once a step, and the scout keeps its answer until it decides).
+Action ScoutNode::decide(StepKey at, Context& cx) {
+  if (s_.view_every <= 0 || at.first % s_.view_every != 0) return learner_ ? learn_and_choose() : scout_->decide();
+  const Fields* seen = scout_->observation();
+  wire::ScoutView v;
+  v.scout = static_cast<uint16_t>(s_.id);
+  v.episode = at.first;
+  v.step = at.second;
+  if (seen) v.fields.assign(seen->begin(), seen->end());
+  v.check_passed = scout_->last_passed();
+  v.locked = scout_->feedback().locked;
+  v.copies = static_cast<uint8_t>(scout_->copies());
+  const Action a = learner_ ? learn_and_choose() : scout_->decide();
+  v.action = static_cast<uint8_t>(action_index(a));
+  cx.write(kView, v);
+  return a;
 }
 
 // As gs-train's Trainer does for each learner: the transition into this step's

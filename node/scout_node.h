@@ -38,13 +38,14 @@ struct ScoutSettings {
   // learners' seed (this scout's is learner_seed(it, id - 1)) and the episode's ε.
   LearnerMaker learner;
   long checkpoint_every = 1000;  // episodes between the learner's checkpoints
+  long view_every = 0;  // every view_every-th episode, what it made of each frame goes to gs/view/scout (0: none)
 };
 
 class ScoutNode : public Node {
  public:
   explicit ScoutNode(ScoutSettings settings);
   enum InPort { kFrames, kControl, kFirstPeer };  // belief: each peer's feedback from kFirstPeer on
-  enum OutPort { kAction, kAdjust, kControlOut, kStats, kFeedback };
+  enum OutPort { kAction, kAdjust, kControlOut, kStats, kView, kFeedback };
 
   const Ports& ports() const override { return ports_; }
   void start(Context& cx) override;
@@ -67,6 +68,7 @@ class ScoutNode : public Node {
   void try_decide(bool timed_out, Context& cx);
   void act_now(StepKey at, Context& cx);
   Action learn_and_choose();
+  Action decide(StepKey at, Context& cx);
   void learn_ending();
   void act_on_erasure(Context& cx);
 

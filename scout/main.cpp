@@ -22,13 +22,15 @@ const std::string kUsage = std::string(
     "  --stats-ms MS    how often it publishes ScoutStats (default 500)\n"
     "  --erasure-ms MS  a frame this late is taken as lost (default 1500)\n"
     "  --peer-ms MS     belief: a peer's feedback this late is taken as unchanged (default 1000)\n"
+    "  --view-every N   every N-th episode, what it made of each frame goes to gs/view/scout (default 0: none)\n"
     "  --out DIR        training (--train): its network goes to DIR/scout<I>.safetensors when it stops\n"
     "  --checkpoint F   training: its learner's checkpoint, written every --checkpoint-every episodes\n"
     "                   (default 1000) and when it stops; a scout started on an existing F resumes from it\n") +
                            node::kCommonUsage;
 
 std::set<std::string> scout_options() {
-  auto names = node::option_names({"id", "stats-ms", "erasure-ms", "peer-ms", "out", "checkpoint", "checkpoint-every"});
+  auto names = node::option_names({"id", "stats-ms", "erasure-ms", "peer-ms", "out", "checkpoint", "checkpoint-every",
+                                    "view-every"});
   names.erase("seed");  // its policy seed comes in START, one-way from the run's
   return names;
 }
@@ -48,6 +50,7 @@ int run(int argc, char** argv) {
   s.stats_every = std::chrono::milliseconds(args.integer("stats-ms", 500, 10, 600000));
   s.erasure_after = std::chrono::milliseconds(args.integer("erasure-ms", 1500, 1, 600000));
   s.peer_timeout = std::chrono::milliseconds(args.integer("peer-ms", 1000, 1, 600000));
+  s.view_every = args.integer("view-every", 0, 0, 100000000);
   if (o.train) {
     if (!args.value("out") || !args.value("checkpoint")) throw cli::UsageError("--train needs --out and --checkpoint");
     s.learner = node::dqn_scout_learner(o.config, s.id, {*args.value("checkpoint"),

@@ -8,23 +8,24 @@ packages=(
   libfastrtps-dev fastddsgen fastdds-tools
   cyclonedds-dev cyclonedds-tools
   libtorch-dev libopenblas0-serial
-  libeigen3-dev libyaml-cpp-dev libfec-dev nlohmann-json3-dev
+  libeigen3-dev libyaml-cpp-dev libfec-dev nlohmann-json3-dev libcivetweb-dev
   libgtest-dev libgmock-dev
   clang libclang-rt-14-dev
   iproute2 openssl slurm-wlm munge
   python3 python3-dev pybind11-dev python3-yaml python3-torch python3-numpy
+  chromium fonts-dejavu-core
 )
 
-# The web tests' npm clients (tests/web: @mcap/core), exactly as package-lock.json pins
+# The web tests' npm clients (tests/web: @mcap/core, @foxglove/ws-protocol, ws, puppeteer-core), exactly as package-lock.json pins
 # them, whenever the lock is newer than what is installed. Without node or npm (or the
 # registry) those tests skip and say why; nothing else needs them.
 web_clients() {
   local web
   web="$(cd "$(dirname "$0")/.." && pwd)/tests/web"
   if ! command -v npm >/dev/null 2>&1; then
-    echo "install-deps: npm not found: the MCAP recording test will skip (apt-get install nodejs npm)"
+    echo "install-deps: npm not found: the MCAP and live view tests will skip (apt-get install nodejs npm)"
   elif [ ! -f "$web/node_modules/.package-lock.json" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
-    (cd "$web" && npm ci --no-audit --no-fund --loglevel=error) || echo "install-deps: npm ci failed in tests/web: the MCAP recording test will skip"
+    (cd "$web" && npm ci --no-audit --no-fund --loglevel=error) || echo "install-deps: npm ci failed in tests/web: the MCAP and live view tests will skip"
   fi
 }
 web_clients

@@ -21,6 +21,7 @@ target_link_libraries(pytorch_interop_test PRIVATE nlohmann_json::nlohmann_json)
 gs_unit_tests(learn gs_learn)
 gs_unit_tests(node gs_process gs_node_env_server gs_node_guide gs_node_scout gs_node_proxy)
 gs_unit_tests(record gs_record nlohmann_json::nlohmann_json)
+gs_unit_tests(view gs_view nlohmann_json::nlohmann_json)
 # Training in the nodes (the processes' logic, no DDS) against gs-train's Trainer.
 gs_unit_tests(train gs_learn gs_node_env_server gs_node_guide gs_node_scout gs_node_proxy gs_node_learner
               gs_model_folder)

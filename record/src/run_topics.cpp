@@ -47,6 +47,10 @@ std::vector<RunTopic> run_topics(int scouts, bool belief) {
   t.push_back({topics::kChannelControl, W::ChannelControl, topics::channel_control_qos(), {}});  // gsctl noise, when used
   t.push_back({topics::kChannelStats, W::ChannelStats, topics::stats_qos(), {{P::Proxy, 1}}});
   t.push_back({topics::kScoutStats, W::ScoutStats, topics::stats_qos(), {{P::Scouts, scouts}}});
+  // The live view's: written in viewed episodes only (launch/run --view), the run's progress always.
+  t.push_back({topics::kViewWorld, W::WorldState, topics::stats_qos(), {{P::EnvServer, 1}}});
+  t.push_back({topics::kViewScout, W::ScoutView, topics::stats_qos(), {{P::Scouts, scouts}}});
+  t.push_back({topics::kRunStats, W::RunStats, topics::stats_qos(), {{P::EnvServer, 1}}});
   return t;
 }
 

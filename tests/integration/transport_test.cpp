@@ -322,6 +322,7 @@ std::vector<uint8_t> world_state_cdr(uint32_t episode, uint32_t length, const st
   out.insert(out.end(), {2, 0, 0, 0});
   word(length);
   out.insert(out.end(), bytes.begin(), bytes.end());
+  if (length == bytes.size()) out.push_back(0);  // ending; a sample whose length lies has none
   return out;
 }
 

@@ -76,13 +76,14 @@ TEST(WireJson, SchemasDescribeEveryField) {
 
 TEST(RunTopics, EveryTopicOnceWithItsWriters) {
   const auto t = run_topics(2, false);
-  EXPECT_EQ(t.size(), 12u);  // state, tx, 2 rx, 2 feedback, action, adjust, control, channel control, 2 stats
+  // state, tx, 2 rx, 2 feedback, action, adjust, control, channel control, 2 stats, 2 view, run stats
+  EXPECT_EQ(t.size(), 15u);
   int writers = 0;
   for (const auto& x : t) writers += x.writers_but(std::nullopt);
-  EXPECT_EQ(writers, 1 + 1 + 2 + 2 + 2 + 5 + 1 + 2);
+  EXPECT_EQ(writers, 1 + 1 + 2 + 2 + 2 + 5 + 1 + 2 + 1 + 2 + 1);
   int but_scouts = 0;
   for (const auto& x : t) but_scouts += x.writers_but(Party::Scouts);
-  EXPECT_EQ(but_scouts, 1 + 1 + 2 + 3 + 1);
+  EXPECT_EQ(but_scouts, 1 + 1 + 2 + 3 + 1 + 1 + 1);
   EXPECT_EQ(parse_party("channel_proxy"), Party::Proxy);
   EXPECT_THROW(parse_party("proxy"), std::invalid_argument);
   EXPECT_EQ(t[0].name, "gs/world/state");

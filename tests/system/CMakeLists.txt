@@ -255,3 +255,11 @@ endforeach()
 # A scout killed mid-training comes back on its checkpoint; the model ends within 10% of Norm.
 add_test(NAME System.TrainingSurvivesAScoutsDeath COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_restart_test.py ${gs_bin} 163)
 set_tests_properties(System.TrainingSurvivesAScoutsDeath PROPERTIES LABELS integration TIMEOUT 300)
+
+# The live view (issue 12): launch/run --view; the Foxglove client (npm) and headless
+# Chromium on the page; the noise from the browser; gsctl stats agrees. It writes the
+# README's screenshot (docs/view.png is that file, copied). Skipped (77) without node,
+# the npm packages or Chromium.
+add_test(NAME System.LiveViewInTheBrowser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.py ${gs_bin} 170 ${CMAKE_CURRENT_BINARY_DIR}/view.png)
+set_tests_properties(System.LiveViewInTheBrowser PROPERTIES LABELS integration TIMEOUT 200 SKIP_RETURN_CODE 77)

@@ -24,6 +24,11 @@ inline const std::string kEpisodeControl = "gs/episode/control";
 inline const std::string kChannelControl = "gs/channel/control";
 inline const std::string kChannelStats = "gs/channel/stats";
 inline const std::string kScoutStats = "gs/scout/stats";
+// The live view's (gs-view): the true state and what each scout made of it at each
+// step of the viewed episodes (every --view-every-th), and the run's progress.
+inline const std::string kViewWorld = "gs/view/world";
+inline const std::string kViewScout = "gs/view/scout";
+inline const std::string kRunStats = "gs/run/stats";
 
 inline transport::TopicQos data_qos() { return {true, false, 64}; }
 inline transport::TopicQos control_qos() { return {true, true, 64}; }

@@ -183,6 +183,43 @@ struct ScoutStats {
   }
 };
 
+// What a scout made of one step's frame, for a live view (gs-view): the fields it
+// acted on (decoded, recovered or believed: only what crossed the link), its check,
+// lock, V and action. Sent for the steps of viewed episodes only.
+struct ScoutView {
+  uint16_t scout = 0;
+  uint32_t episode = 0;
+  uint32_t step = 0;
+  std::vector<uint8_t> fields;  // at most 64; empty while it holds still (belief, unlocked)
+  bool check_passed = false;
+  bool locked = true;
+  uint8_t copies = 0;
+  uint8_t action = 0;
+
+  static constexpr auto table() {
+    return std::make_tuple(GS_WIRE_FIELD(ScoutView, scout), GS_WIRE_FIELD(ScoutView, episode),
+                           GS_WIRE_FIELD(ScoutView, step), GS_WIRE_BOUNDED(ScoutView, fields, kMaxFields),
+                           GS_WIRE_FIELD(ScoutView, check_passed), GS_WIRE_FIELD(ScoutView, locked),
+                           GS_WIRE_FIELD(ScoutView, copies), GS_WIRE_FIELD(ScoutView, action));
+  }
+};
+
+// The run's progress, from the env server every 500 ms: episodes and steps so far,
+// the mean steps per episode, and the rate.
+struct RunStats {
+  uint64_t episodes = 0;
+  uint64_t total_episodes = 0;
+  uint64_t steps = 0;
+  double mean_steps = 0;
+  double steps_per_second = 0;
+
+  static constexpr auto table() {
+    return std::make_tuple(GS_WIRE_FIELD(RunStats, episodes), GS_WIRE_FIELD(RunStats, total_episodes),
+                           GS_WIRE_FIELD(RunStats, steps), GS_WIRE_FIELD(RunStats, mean_steps),
+                           GS_WIRE_FIELD(RunStats, steps_per_second));
+  }
+};
+
 }  // namespace gs::wire
 
 // Every wire type, by its name in gs::wire and in the IDL's module gs::idl, in the
@@ -196,4 +233,6 @@ struct ScoutStats {
   X(EpisodeControl)      \
   X(ChannelControl)      \
   X(ChannelStats)        \
-  X(ScoutStats)
+  X(ScoutStats)          \
+  X(ScoutView)           \
+  X(RunStats)
