@@ -1,20 +1,26 @@
 #!/usr/bin/python3
-"""What recording costs a run: the same run's steps/s with and without --record.
+"""What recording and the live view cost a run: the same run's steps/s without them,
+with --record, with --view, and with a DDS recorder that subscribes to every topic.
 
 The main command's run (FindingTreat, mode crc, p 0.1, Cyclone DDS on loopback) for
 EPISODES episodes, REPEATS times each way, interleaved so drift hits all alike; the
-median of each, and their ratio (with / without; the goal is at least 0.9: recording
-costs at most 10%). A third way splits the cost: gs-record --discard on the run's
-domain receives every sample and writes nothing, so its ratio is what one more DDS
-participant reading every topic costs (each writer sends each sample to it too, and
-it takes and acknowledges each), the rest is gs-record's JSON and MCAP. On the 2-core
-machine all of it shares the cores with the five processes of the run.
+median of each, and the ratios to the run without (the goal is at least 0.9: each
+costs at most 10%). --record: each process records what it writes (its tap) and
+gs-record --merge makes the MCAP file after the run, outside its time. --view:
+gs-view serves the page and the Foxglove protocol while a client (the npm Foxglove
+client, when tests/web has it) is subscribed to every channel; the env server and
+the scouts publish every 100th episode for it. "subscribing recorder": gs-record
+--discard on the run's domain, what recording by subscribing costs (each writer
+sends each sample to one more process, which takes and acknowledges each); that is
+why launch/run records by taps. On the 2-core machine all of it shares the cores
+with the five processes of the run.
 Writes bench/results/record.json (atomically) and prints a table.
 
 usage: bench/record_bench.py [BIN_DIR] [EPISODES] [REPEATS]
 """
 import json
 import os
+import socket
 import statistics
 import subprocess
 import sys
@@ -29,31 +35,60 @@ REPEATS = int(sys.argv[3]) if len(sys.argv) > 3 else 3
 DOMAIN = 152
 
 
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def view_client(port):
+    """The npm Foxglove client subscribed to gs-view for the run's whole length (None without node)."""
+    script = os.path.join(ROOT, "tests", "web", "foxglove_view_client.mjs")
+    if not os.path.isdir(os.path.join(ROOT, "tests", "web", "node_modules", "@foxglove")):
+        return None
+    for _ in range(100):  # until gs-view listens
+        try:
+            socket.create_connection(("127.0.0.1", port), 0.1).close()
+            break
+        except OSError:
+            time.sleep(0.05)
+    return subprocess.Popen(["node", script, f"ws://127.0.0.1:{port}/ws", "2", "2", "--stay"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
 def run(way):
     run_dir = "/tmp/gs-record-bench"
     recording = os.path.join(run_dir, "run.mcap")
-    record = way == "record"
     cmd = [os.path.join(ROOT, "launch", "run"), "--mode", "crc", "--p", "0.1", "--episodes", EPISODES, "--dds",
            "cyclonedds", "--domain", str(DOMAIN), "--bin-dir", BIN, "--run-dir", run_dir, "--timeout", "300", "--fresh"]
-    discard = None
-    if way == "discard":  # on the domain well before the run, so matched before its first step; SHUTDOWN ends it
+    side = None
+    if way == "subscribing":  # on the domain well before the run, so matched before its first step; SHUTDOWN ends it
         env = dict(os.environ, CYCLONEDDS_URI="file://" + os.path.join(ROOT, "launch", "dds", "cyclone_lo.xml"))
-        discard = subprocess.Popen([os.path.join(BIN, "gs-record"), "--discard", "--config",
-                                    os.path.join(ROOT, "models", "finding_treat", "config.yaml"), "--domain", str(DOMAIN),
-                                    "--dds", "cyclonedds", "--repair-ms", "0"], stdout=subprocess.DEVNULL, env=env)
+        side = subprocess.Popen([os.path.join(BIN, "gs-record"), "--discard", "--config",
+                                 os.path.join(ROOT, "models", "finding_treat", "config.yaml"), "--domain", str(DOMAIN),
+                                 "--dds", "cyclonedds", "--repair-ms", "0"], stdout=subprocess.DEVNULL, env=env)
         time.sleep(1.0)
-    subprocess.run(cmd + (["--record", recording] if record else []), check=True, stdout=subprocess.DEVNULL)
-    if discard:
-        discard.wait(30)
+    if way == "record":
+        cmd += ["--record", recording]
+    port = free_port()
+    if way == "view":
+        cmd += ["--view", str(port)]
+    launched = subprocess.Popen(cmd, stdout=subprocess.DEVNULL)
+    client = view_client(port) if way == "view" else None
+    if launched.wait() != 0:
+        raise SystemExit(f"launch/run exited {launched.returncode} ({way})")
+    for p in (side, client):
+        if p:
+            p.terminate() if p is client else p.wait(30)
     with open(os.path.join(run_dir, "results.json")) as f:
         r = json.load(f)
-    size = os.path.getsize(recording) if record else 0
-    if record:
+    size = os.path.getsize(recording) if way == "record" else 0
+    if way == "record":
         os.remove(recording)
     return r, size
 
 
-WAYS = ("without", "discard", "record")
+WAYS = ("without", "record", "view", "subscribing")
 rates = {way: [] for way in WAYS}
 sizes, steps = [], 0
 for i in range(REPEATS):
@@ -64,19 +99,17 @@ for i in range(REPEATS):
         if way == "record":
             sizes.append(size)
         print(f"  run {i + 1}/{REPEATS} {way}: {r['steps_per_second']:.0f} steps/s", file=sys.stderr)
-without, with_record = statistics.median(rates["without"]), statistics.median(rates["record"])
-discarding = statistics.median(rates["discard"])
-ratio = with_record / without
-# Per step: a state, a frame, a noisy frame and an action and copy-adjust per scout.
-messages = steps * (2 + 3 * 2)
+median = {way: statistics.median(rates[way]) for way in WAYS}
+without = median["without"]
 row = {"run": f"finding_treat crc p 0.1, {EPISODES} episodes, cyclonedds", "steps": steps,
-       "steps_per_second_without": without, "steps_per_second_with_record": with_record, "ratio": ratio,
-       "cost_percent": 100 * (1 - ratio), "goal": "ratio >= 0.9",
-       "steps_per_second_with_discarding_reader": discarding, "ratio_discarding_reader": discarding / without,
-       "runs_without": rates["without"], "runs_with_discarding_reader": rates["discard"],
-       "runs_with_record": rates["record"], "recording_bytes": statistics.median(sizes),
-       "recording_messages_per_run_at_least": messages}
-print(f"without {without:7.0f} steps/s   a discarding reader {discarding:7.0f} ({discarding / without:.3f})   "
-      f"with --record {with_record:7.0f} steps/s   ratio {ratio:.3f} (cost {100 * (1 - ratio):.1f}%)   "
-      f"recording {row['recording_bytes'] / 1e6:.1f} MB")
-write_results("record", "the cost of launch/run --record (gs-record: every topic to MCAP) on the run's steps/s", [row])
+       "steps_per_second_without": without, "goal": "ratio >= 0.9 for --record and --view",
+       "recording_bytes": statistics.median(sizes)}
+for way in WAYS[1:]:
+    row[f"steps_per_second_{way}"] = median[way]
+    row[f"ratio_{way}"] = median[way] / without
+for way in WAYS:
+    row[f"runs_{way}"] = rates[way]
+print("   ".join(f"{way} {median[way]:7.0f} steps/s" + ("" if way == "without" else f" ({median[way] / without:.3f})")
+                 for way in WAYS) + f"   recording {row['recording_bytes'] / 1e6:.1f} MB")
+write_results("record", "the cost of launch/run --record (taps merged to MCAP) and --view on the run's steps/s, "
+              "against a recorder subscribing to every topic", [row])

@@ -30,7 +30,7 @@ int run(int argc, char** argv) {
   if (const auto path = args.value("channel-state")) memory = std::make_unique<node::ChannelStateFile>(*path);
   auto dds = node::open_dds("gs-channel-proxy", o);
   node::ProxyNode proxy(s, memory.get());
-  return node::run_on_dds(proxy, *dds).value_or(0);
+  return node::run_on_dds(proxy, *dds, o.tap).value_or(0);
 }
 
 }  // namespace

@@ -65,7 +65,7 @@ int run(int argc, char** argv) {
   if (const auto path = args.value("journal")) journal = std::make_unique<JournalStore>(*path);
   node::EnvServerNode env(s, journal ? static_cast<EpisodeStore&>(*journal) : memory);
   node::log("seed %llu, %ld episodes", static_cast<unsigned long long>(s.seed), s.episodes);
-  const std::optional<int> code = node::run_on_dds(env, *dds);
+  const std::optional<int> code = node::run_on_dds(env, *dds, o.tap);
   const double seconds = env.seconds_running();
   if (const auto path = args.value("results")) write_file_atomic(*path, node::results_json(s, dds->vendor(), env, seconds));
   if (o.train && env.complete()) node::write_training_files(*args.value("out"), o.config, s, env, seconds, dds->vendor());

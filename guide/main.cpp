@@ -23,7 +23,7 @@ int run(int argc, char** argv) {
                         std::chrono::milliseconds(args.integer("adjust-timeout-ms", 1000, 1, 600000))};
   auto dds = node::open_dds("gs-guide", o);
   node::GuideNode guide(s);
-  return node::run_on_dds(guide, *dds).value_or(0);
+  return node::run_on_dds(guide, *dds, o.tap).value_or(0);
 }
 
 }  // namespace

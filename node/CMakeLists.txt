@@ -22,13 +22,13 @@ target_link_libraries(gs_node_scout PUBLIC gs_scout gs_agent gs_modes)
 gs_node_library(learner dqn_scout_learner.cpp)
 target_link_libraries(gs_node_learner PUBLIC gs_config PRIVATE gs_dqn gs_model_folder ${TORCH_LIBRARIES})
 # ... and what the gs-scout program links (its closure is checked at configure time).
-set(GS_BLIND_LIBRARIES ${GS_BLIND_LIBRARIES} gs_node_base gs_node_scout gs_node_learner gs_model_folder gs_process
+set(GS_BLIND_LIBRARIES ${GS_BLIND_LIBRARIES} gs_node_base gs_node_scout gs_node_learner gs_model_folder gs_record gs_mcap gs_process
     gs-scout CACHE INTERNAL "libraries and programs that must not link gs_world")
 
 # The DDS driver and what every process shares: options, log, signals.
 add_library(gs_process STATIC process.cpp dds_driver.cpp)
 target_link_libraries(gs_process PUBLIC gs_node_base gs_modes gs_config gs_cli gs_transport Threads::Threads
-                      PRIVATE gs_warnings)
+                      PRIVATE gs_record gs_warnings)
 
 # One thin executable per process.
 function(gs_process name folder)

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "gs/record/tap.h"
 #include "process.h"
 
 namespace gs::node {
@@ -29,8 +30,9 @@ struct OutEnd {
 
 class DdsDriver : public Context {
  public:
-  DdsDriver(Node& node, transport::Participant& dds) : node_(node) {
-    for (const Port& port : node.ports().out) outs_.push_back(open_writer(dds, port));
+  DdsDriver(Node& node, transport::Participant& dds, const std::string& tap) : node_(node) {
+    if (!tap.empty()) tap_ = std::make_unique<record::TapWriter>(tap);
+    for (const Port& port : node.ports().out) outs_.push_back(open_writer(dds, port, tap_.get()));
     // Before any reader opens: a transient-local sample may be delivered as it does.
     reading_.assign(node.ports().in.size(), true);
     for (size_t i = 0; i < node.ports().in.size(); ++i) {
@@ -86,12 +88,17 @@ class DdsDriver : public Context {
     transport::SampleOrigin from;
   };
 
-  static OutEnd open_writer(transport::Participant& dds, const Port& port) {
+  static OutEnd open_writer(transport::Participant& dds, const Port& port, record::TapWriter* tap) {
     OutEnd end;
     transport::with_wire_type(port.type, [&](auto* tag) {
       using T = std::remove_pointer_t<decltype(tag)>;
       auto w = std::make_shared<transport::Writer<T>>(dds.writer<T>(port.topic, port.qos));
-      end.write = [w](const void* s) { w->write(*static_cast<const T*>(s)); };
+      // Stamped before it goes: a reader may answer before write() returns, and the
+      // answer must not come first in the recording.
+      end.write = [w, tap, topic = port.topic, type = port.type](const void* s) {
+        if (tap) tap->add(topic, type, s);
+        w->write(*static_cast<const T*>(s));
+      };
       end.matched = [w] { return w->matched(); };
     });
     return end;
@@ -102,9 +109,12 @@ class DdsDriver : public Context {
     std::unique_ptr<transport::Subscription> sub;
     transport::with_wire_type(port.type, [&](auto* tag) {
       using T = std::remove_pointer_t<decltype(tag)>;
-      sub = dds.subscribe_with_origin<T>(port.topic, port.qos, [this, index](const T& s, const transport::SampleOrigin& o) {
-        deliver(index, s, o);
-      });
+      record::TapWriter* tap = port.tap_reads ? tap_.get() : nullptr;
+      sub = dds.subscribe_with_origin<T>(port.topic, port.qos,
+                                         [this, index, tap, &port](const T& s, const transport::SampleOrigin& o) {
+                                           if (tap) tap->add(port.topic, port.type, &s);
+                                           deliver(index, s, o);
+                                         });
     });
     return sub;
   }
@@ -242,6 +252,7 @@ class DdsDriver : public Context {
   }
 
   Node& node_;
+  std::unique_ptr<record::TapWriter> tap_;  // first in, last out: every writer and reader uses it
   std::recursive_mutex mutex_;
   std::condition_variable_any wake_;
   std::deque<Pending> pending_;   // samples in, waiting for start or for a handler to return
@@ -257,8 +268,9 @@ class DdsDriver : public Context {
 
 }  // namespace
 
-std::optional<int> run_on_dds(Node& node, transport::Participant& dds, std::chrono::seconds match_timeout) {
-  DdsDriver driver(node, dds);
+std::optional<int> run_on_dds(Node& node, transport::Participant& dds, const std::string& tap,
+                              std::chrono::seconds match_timeout) {
+  DdsDriver driver(node, dds, tap);
   return driver.run(match_timeout);
 }
 

@@ -50,6 +50,9 @@ struct Port {
   transport::TopicQos qos;
   int peers = 0;
   std::string peer_name;  // whom those peers are, for "waiting for ..." lines
+  // Recording (--tap): every process records what it writes; an in-port marked so
+  // also records what it receives (a topic no process of the run writes: gsctl's).
+  bool tap_reads = false;
 };
 struct Ports {
   std::vector<Port> in, out;

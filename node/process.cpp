@@ -28,12 +28,13 @@ const char* const kCommonUsage =
     "                  not a scout's: its policy seed comes in START)\n"
     "  --domain D      the DDS domain, 0..232 (default 0)\n"
     "  --dds V         fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n"
+    "  --tap FILE      record every sample this process writes into FILE (launch/run --record merges them)\n"
     "  --train         a training run (launch/run --train): the mode, channel and seeds are the config's\n"
     "                  train: and seeds: sections' (no --mode, --p, --seed)\n"
     "  --help, --version\n";
 
 std::set<std::string> option_names(std::set<std::string> own) {
-  for (const char* name : {"config", "mode", "p", "seed", "domain", "dds"}) own.insert(name);
+  for (const char* name : {"config", "mode", "p", "seed", "domain", "dds", "tap"}) own.insert(name);
   return own;
 }
 
@@ -80,6 +81,7 @@ Options parse_options(const cli::Args& args) {
     o.seed = static_cast<uint64_t>(args.integer("seed", static_cast<long>(o.config.seeds.eval), 0, INT64_MAX));
   }
   o.domain = static_cast<int>(args.integer("domain", 0, 0, 232));
+  o.tap = args.value_or("tap", "");
   try {
     o.vendor = transport::choose_vendor(args.value("dds"));
   } catch (const std::invalid_argument& e) {

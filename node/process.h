@@ -31,6 +31,7 @@ struct Options {
   uint64_t noise_seed = 1;  // NoiseKey::seed (training: train_noise_seed of seeds.noise, as gs-train's)
   int domain = 0;
   std::string vendor;
+  std::string tap;  // --tap FILE: record every sample this process writes (launch/run --record)
 };
 std::set<std::string> option_names(std::set<std::string> own);  // own plus the common ones
 std::set<std::string> flag_names();                              // the common flags: --train
@@ -54,8 +55,9 @@ std::unique_ptr<transport::Participant> open_dds(const std::string& program, con
 bool signalled();
 
 // Runs `node` on `dds` until it finishes (its exit code) or a signal comes (nullopt);
-// 3 when its ports found no peers in `match_timeout`.
-std::optional<int> run_on_dds(Node& node, transport::Participant& dds,
+// 3 when its ports found no peers in `match_timeout`. With a tap path, every sample the
+// node writes (and those of its tap_reads in-ports) is recorded there (record/tap.h).
+std::optional<int> run_on_dds(Node& node, transport::Participant& dds, const std::string& tap = "",
                               std::chrono::seconds match_timeout = std::chrono::seconds(60));
 
 }  // namespace gs::node

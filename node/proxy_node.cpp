@@ -16,7 +16,7 @@ ProxyNode::ProxyNode(const ProxySettings& settings, ChannelMemory* memory)
       erased_(kMaxCopies) {
   ports_.in = {{topics::kLinkTx, transport::WireType::LinkFrame, topics::data_qos(), 1, "guide"},
                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 1, "env server"},
-               {topics::kChannelControl, transport::WireType::ChannelControl, topics::channel_control_qos(), 0, ""}};
+               {topics::kChannelControl, transport::WireType::ChannelControl, topics::channel_control_qos(), 0, "", true}};
   for (int id = 1; id <= s_.world.scouts; ++id)
     ports_.out.push_back({topics::link_rx(id), transport::WireType::LinkFrame, topics::data_qos(), 1,
                           "scout " + std::to_string(id)});

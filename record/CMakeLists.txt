@@ -7,7 +7,7 @@ target_include_directories(gs_mcap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gs_mcap PRIVATE gs_warnings)
 
 # The wire structs are plain C++ (transport/include holds them); no DDS is linked.
-add_library(gs_record STATIC src/wire_json.cpp src/run_topics.cpp src/audit.cpp)
+add_library(gs_record STATIC src/wire_json.cpp src/run_topics.cpp src/audit.cpp src/tap.cpp)
 target_include_directories(gs_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/transport/include)
 target_link_libraries(gs_record PUBLIC gs_mcap PRIVATE nlohmann_json::nlohmann_json gs_warnings)
 

@@ -59,7 +59,7 @@ int run(int argc, char** argv) {
   }
   auto dds = node::open_dds("gs-scout-" + std::to_string(s.id), o);
   node::ScoutNode scout(std::move(s));
-  return node::run_on_dds(scout, *dds).value_or(0);
+  return node::run_on_dds(scout, *dds, o.tap).value_or(0);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <mutex>
+#include <queue>
 #include <thread>
 
 #include "cli/cli.h"
@@ -15,6 +16,7 @@
 #include "gs/record/audit.h"
 #include "gs/record/mcap.h"
 #include "gs/record/run_topics.h"
+#include "gs/record/tap.h"
 #include "gs/record/wire_json.h"
 #include "gs/record/wire_type.h"
 #include "gs/sim/modes.h"
@@ -27,6 +29,7 @@ namespace {
 
 const char* const kUsage =
     "usage: gs-record --out FILE.mcap --config FILE [options]\n"
+    "       gs-record --merge --out FILE.mcap --config FILE [--mode M] TAP...\n"
     "  Records every topic of a run into one MCAP file: a JSON Schema per wire type (encoding\n"
     "  jsonschema), a channel per topic, each sample JSON-encoded (messageEncoding json) with\n"
     "  log time = publish time = its receive time (ns since the epoch; no sample carries a time\n"
@@ -39,6 +42,9 @@ const char* const kUsage =
     "  file (the END messages give the counts).\n"
     "  Exit status: 0 the file is written; 1 an error (the file cannot be written); 2 bad input.\n"
     "  --out FILE        the MCAP file to write (required unless --discard)\n"
+    "  --merge TAP...    instead of subscribing, merge the taps of a run's processes (their --tap\n"
+    "                    files: every sample each wrote, stamped when it wrote it) into FILE.mcap,\n"
+    "                    in time order; launch/run --record does this at the run's end\n"
     "  --discard         receive everything, write nothing: what the DDS side of recording\n"
     "                    costs a run (bench/record_bench.py)\n"
     "  --config FILE     the run's config: its scout count (required)\n"
@@ -83,11 +89,12 @@ class Recording {
                                  {"transient_local", t.qos.transient_local ? "true" : "false"},
                                  {"depth", std::to_string(t.qos.depth)}});
   }
-  void add(uint16_t channel, const std::string& json) {
+  // At `time` (default: now). Log times never go back, even if the wall clock does:
+  // readers expect them ordered.
+  void add(uint16_t channel, const std::string& json, uint64_t time = 0) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (closed_) return;
-    // Log times never go back, even if the wall clock does: readers expect them ordered.
-    last_ = std::max(last_, now_ns());
+    last_ = std::max(last_, time ? time : now_ns());
     writer_->write(channel, last_, last_, json);
   }
   // The summary and footer, then the rename: a reader never sees half a file.
@@ -117,13 +124,65 @@ struct Stop {
   std::optional<Clock::time_point> shutdown_at;  // when the env server's SHUTDOWN came
 };
 
+// The RunAudit's view of one sample.
+void audit_sample(record::RunAudit& audit, const wire::Sample& sample) {
+  if (const auto* s = std::get_if<wire::WorldState>(&sample)) audit.state(*s);
+  if (const auto* a = std::get_if<wire::ScoutAction>(&sample)) audit.action(*a);
+  if (const auto* c = std::get_if<wire::EpisodeControl>(&sample)) audit.control(*c);
+}
+
+// --merge: the taps of a run's processes into one recording, every sample at the time
+// its writer wrote it, in time order (each tap is; the merge keeps it so).
+int merge(const cli::Args& args, const Config& config, EvalMode mode, const std::string& out) {
+  node::init_log("gs-record");
+  if (args.positionals().empty()) throw cli::UsageError("--merge: name the tap files to merge");
+  Recording recording(out);
+  record::RunAudit audit(config.world.scouts);
+  const auto topics = record::run_topics(config.world.scouts, mode_locks(mode));
+  std::map<std::string, uint16_t> channels;
+  for (const auto& t : topics) channels[t.name] = recording.channel(t);
+  std::vector<std::unique_ptr<record::TapReader>> taps;
+  std::vector<record::TapRecord> heads;
+  using Head = std::pair<uint64_t, size_t>;  // (time, tap)
+  std::priority_queue<Head, std::vector<Head>, std::greater<Head>> order;
+  for (const std::string& path : args.positionals()) {
+    taps.push_back(std::make_unique<record::TapReader>(path));
+    heads.emplace_back();
+    if (taps.back()->next(heads.back())) order.push({heads.back().time_ns, taps.size() - 1});
+  }
+  uint64_t messages = 0;
+  while (!order.empty()) {
+    const size_t i = order.top().second;
+    order.pop();
+    const record::TapRecord& r = heads[i];
+    const auto channel = channels.find(r.topic);
+    if (channel == channels.end())
+      throw std::runtime_error(args.positionals()[i] + ": topic " + r.topic + " is not one of the run's");
+    std::visit([&](const auto& s) { recording.add(channel->second, record::to_json(s), r.time_ns); }, r.sample);
+    audit_sample(audit, r.sample);
+    ++messages;
+    if (taps[i]->next(heads[i])) order.push({heads[i].time_ns, i});
+  }
+  recording.finish();
+  for (size_t i = 0; i < taps.size(); ++i)
+    if (taps[i]->truncated()) node::log("%s ends in a torn record (its process was killed): dropped", args.positionals()[i].c_str());
+  const std::string gaps = audit.gaps();
+  node::log("merged %zu taps into %s: %llu messages on %zu channels; %s", taps.size(), out.c_str(),
+            static_cast<unsigned long long>(messages), topics.size(),
+            (gaps.empty() ? "every state and action of the " + std::to_string(audit.episodes_ended()) + " episodes that ended"
+                          : "warning: the recording misses samples: " + gaps).c_str());
+  return 0;
+}
+
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, {"out", "config", "mode", "ready-file", "later", "settle-ms", "linger-ms", "repair-ms", "progress-s", "domain", "dds"}, {"discard"});
+  const cli::Args args(argc, argv, 1, {"out", "config", "mode", "ready-file", "later", "settle-ms", "linger-ms", "repair-ms", "progress-s", "domain", "dds"}, {"discard", "merge"});
   const bool discard = args.flag("discard");
   const std::string out = discard ? args.value_or("out", "") : args.required("out");
   const Config config = load_config(args.required("config"));
   EvalMode mode = EvalMode::Crc;
   if (!parse_mode(args.value_or("mode", "crc"), mode)) throw cli::UsageError("--mode: '" + args.value_or("mode", "") + "' is not a mode");
+  if (args.flag("merge")) return merge(args, config, mode, out);
+  if (!args.positionals().empty()) throw cli::UsageError("unexpected argument '" + args.positionals()[0] + "'");
   const auto linger = std::chrono::milliseconds(args.integer("linger-ms", 300, 0, 600000));
   const auto settle = std::chrono::milliseconds(args.integer("settle-ms", 500, 0, 600000));
   const auto repair = std::chrono::milliseconds(args.integer("repair-ms", 4000, 0, 600000));

@@ -87,7 +87,7 @@ def check_recording(recording, results):
     check(s["agree"], "the indexed and stream readers disagree with the summary's counts")
     want = expected_counts(results, 2)
     got = {topic: t["count"] for topic, t in s["topics"].items()}
-    extra = set(got) - set(want) - {"gs/channel/stats", "gs/scout/stats"}
+    extra = set(got) - set(want) - {"gs/channel/stats", "gs/scout/stats", "gs/run/stats", "gs/view/world", "gs/view/scout"}
     check(not extra and set(want) <= set(got), f"channels {sorted(got)}, expected one per topic {sorted(want)}")
     for topic, n in want.items():
         check(got[topic] == n, f"{topic}: {got[topic]} messages recorded, the run published {n}")

@@ -1,8 +1,9 @@
-// usage: node foxglove_view_client.mjs URL SCOUTS ITEMS
+// usage: node foxglove_view_client.mjs URL SCOUTS ITEMS [--stay]
 // The npm package @foxglove/ws-protocol's client against gs-view: it must say
 // serverInfo, advertise each channel with its JSON Schema, and send the state and link
 // channels' messages, which decode as the wire types they name. Prints what it got;
 // exit 0, 1 on a failure or a timeout, 77 (skip) when the npm packages are missing.
+// --stay: stay subscribed, checking every message, until killed (bench/record_bench.py).
 let wsp, WebSocket;
 try {
   wsp = (await import('@foxglove/ws-protocol')).default;
@@ -13,11 +14,12 @@ try {
 }
 const { FoxgloveClient } = wsp;
 const [url, scouts, items] = [process.argv[2], Number(process.argv[3]), Number(process.argv[4])];
+const stay = process.argv[5] === '--stay';
 const fields = 2 * (1 + scouts + items);
 const want = { 'gs/view/world': 5, 'gs/view/scout': 5, 'gs/channel/stats': 2 };
 const got = {}, seen = {}, topics = new Map();
 const fail = (why) => { console.log(`FAIL: ${why}`); process.exit(1); };
-setTimeout(() => fail(`timeout; got ${JSON.stringify(got)}`), 20000).unref();
+if (!stay) setTimeout(() => fail(`timeout; got ${JSON.stringify(got)}`), 20000).unref();
 
 const client = new FoxgloveClient({ ws: new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]) });
 client.on('serverInfo', (info) => {
@@ -43,7 +45,7 @@ client.on('message', ({ subscriptionId, data }) => {
   if (!checks[topic](m)) fail(`${topic}: ${JSON.stringify(m)}`);
   got[topic] = (got[topic] ?? 0) + 1;
   seen[topic] = m;
-  if (Object.entries(want).every(([t, n]) => (got[t] ?? 0) >= n)) {
+  if (!stay && Object.entries(want).every(([t, n]) => (got[t] ?? 0) >= n)) {
     console.log(JSON.stringify({ got, last: seen }));
     client.close();
     process.exit(0);
