@@ -16,7 +16,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 BUILD = os.path.abspath(sys.argv[1])
 PROGRAMS = ["gs-env-server", "gs-guide", "gs-scout", "gs-channel-proxy", "gs-eval", "gs-train", "gs-sweep",
-            "gs-floor", "gsctl", "gs-record", "gs-replay", "gs-simulate"]
+            "gs-floor", "gsctl", "gs-record", "gs-replay", "gs-simulate", "gs-view"]
 
 
 def run(cmd, **kw):
