@@ -1,7 +1,8 @@
 # libFuzzer targets with ASan and UBSan, built by clang on their own (scripts/fuzz):
 # the frame decoder and the wire frame unpacker, the vote/check/recover path, the
 # YAML config loader, the coded frame (gather, Viterbi, compact decode), the MCAP reader with
-# the wire types' JSON decoders (record/). They compile the sources directly.
+# the wire types' JSON decoders (record/), and gs-view's Foxglove session (what a WebSocket
+# client sends, view/). They compile the sources directly.
 cmake_minimum_required(VERSION 3.22)
 project(guidescout_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -40,3 +41,10 @@ foreach(target frame_decoder vote_recover config_loader coded_frame)
   target_compile_options(fuzz_${target} PRIVATE ${sanitizers} -fsanitize=fuzzer)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# view/'s Foxglove session: what a WebSocket client may send gs-view.
+find_package(nlohmann_json REQUIRED)
+add_executable(fuzz_foxglove_session foxglove_session_fuzz.cpp ${root}/view/src/foxglove.cpp)
+target_include_directories(fuzz_foxglove_session PRIVATE ${root}/view/include)
+target_link_libraries(fuzz_foxglove_session PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(fuzz_foxglove_session PRIVATE ${sanitizers} -fsanitize=fuzzer)
+target_link_options(fuzz_foxglove_session PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -245,11 +245,11 @@ TEST(WireIdl, AMismatchIsFound) {
   auto problems = [&](const std::string& from, const std::string& to) {
     return joined(mismatches(parse_idl(edited(text, from, to))));
   };
-  EXPECT_EQ(problems("uint8 action;", "uint16 action;"), "ScoutAction.action: uint16 in the IDL, uint8 in wire.h\n");
-  EXPECT_EQ(problems("sequence<uint8, 64> fields;", "sequence<uint8, 65> fields;"),
+  EXPECT_EQ(problems("uint8 action;   // 0 up", "uint16 action;   // 0 up"), "ScoutAction.action: uint16 in the IDL, uint8 in wire.h\n");
+  EXPECT_EQ(problems("sequence<uint8, 64> fields;     // o_t", "sequence<uint8, 65> fields;     // o_t"),
             "WorldState.fields: sequence<uint8,65> in the IDL, sequence<uint8,64> in wire.h\n");
   EXPECT_EQ(problems("string<16> model;", "string model;"), "ChannelControl.model: string in the IDL, string<16> in wire.h\n");
-  EXPECT_EQ(problems("boolean locked;", "boolean locked; uint8 extra;"), "CopyAdjust.extra: in the IDL, not in wire.h\n");
+  EXPECT_EQ(problems("boolean locked; // the scout", "boolean locked; uint8 extra; // the scout"), "CopyAdjust.extra: in the IDL, not in wire.h\n");
   EXPECT_EQ(problems("uint64 check_failures;", ""), "ScoutStats: field 2 is copies in the IDL, check_failures in wire.h\n"
                                                      "ScoutStats.copies: in wire.h, not in the IDL\n");
   EXPECT_EQ(problems("struct ScoutStats", "struct ScoutStatistics"),

@@ -65,7 +65,8 @@ add_test(NAME System.ProcessDeathStopsTheRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/process_death_test.py ${gs_bin} 76)
 set_tests_properties(System.ProcessDeathStopsTheRun PROPERTIES LABELS integration TIMEOUT 60)
 
-# The libFuzzer targets (frame decoder, vote/recover, config loader, coded frame), 20 s each,
+# The libFuzzer targets (frame decoder, vote/recover, config loader, coded frame, MCAP reader,
+# gs-view's Foxglove session), 20 s each,
 # under ASan and UBSan: no crash, no sanitizer report.
 add_test(NAME Fuzz.EveryTargetRunsClean COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz 20)
 set_tests_properties(Fuzz.EveryTargetRunsClean PROPERTIES LABELS fuzz TIMEOUT 600)
