@@ -2,11 +2,7 @@
 // episodes equal gs-eval's evaluate() for the same seeds, length, return and digest.
 #include <gtest/gtest.h>
 
-#include "env_server_node.h"
-#include "fake_context.h"
-#include "guide_node.h"
-#include "proxy_node.h"
-#include "scout_node.h"
+#include "wired_nodes.h"
 
 namespace {
 
@@ -23,7 +19,6 @@ TEST_P(NodesWired, EpisodesEqualGsEvals) {
   const Config& c = shipped_config();
   const auto [mode, channel_p] = GetParam();
   const double p = mode_p(mode, channel_p);
-  const int scouts = c.world.scouts;
 
   node::EnvServerSettings es;
   es.world = c.world;
@@ -33,35 +28,10 @@ TEST_P(NodesWired, EpisodesEqualGsEvals) {
   es.seed = kSeed;
   es.episodes = kEpisodes;
   es.max_steps = kMaxSteps;
-  MemoryEpisodeStore store;
-  node::EnvServerNode env(es, store);
-  node::GuideNode guide({c.world, c.link, mode, p});
-  node::ProxySettings ps{c.world, c.link, c.channel, c.seeds.noise, mode};
-  ps.channel.p = p;
-  node::ProxyNode proxy(ps, nullptr);
-  std::vector<std::unique_ptr<node::ScoutNode>> scout_nodes;
-  Wiring wiring;
-  wiring.add(env);
-  wiring.add(guide);
-  wiring.add(proxy);
-  for (int id = 1; id <= scouts; ++id) {
-    node::ScoutSettings s;
-    s.shape = c.world;
-    s.link = c.link;
-    s.mode = mode;
-    s.p = p;
-    s.id = id;
+  WiredNodes nodes(c, es, c.channel, c.seeds.noise, [&](node::ScoutSettings& s) {
     if (mode_needs_model(mode)) s.nets = shipped_nets();
-    scout_nodes.push_back(std::make_unique<node::ScoutNode>(std::move(s)));
-    wiring.add(*scout_nodes.back());
-  }
-  wiring.start();
-  ASSERT_TRUE(wiring.run([&] { return wiring.cx(0).exit_code().has_value(); })) << "the run stalled";
-  EXPECT_EQ(wiring.cx(0).exit_code(), 0);
-  EXPECT_EQ(wiring.cx(0).now(), Time(0)) << "a timer fired: the lockstep waited";
-  wiring.stop(0);  // SHUTDOWN to everyone
-  wiring.run([] { return false; }, 100);
-  for (size_t i = 1; i < 3 + static_cast<size_t>(scouts); ++i) EXPECT_EQ(wiring.cx(i).exit_code(), 0) << "node " << i;
+  });
+  nodes.run();
 
   EvalSpec spec;
   spec.modes = {mode};
@@ -77,7 +47,7 @@ TEST_P(NodesWired, EpisodesEqualGsEvals) {
                spec, [](const EvalProgress&) {});
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].p, p);
-  const auto& runs = env.runs();
+  const auto& runs = nodes.env->runs();
   ASSERT_EQ(runs.size(), static_cast<size_t>(kEpisodes));
   for (int e = 0; e < kEpisodes; ++e) {
     const EpisodeRecord& r = runs[static_cast<size_t>(e)];

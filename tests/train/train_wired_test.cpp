@@ -9,14 +9,10 @@
 #include <iterator>
 
 #include "dqn_scout_learner.h"
-#include "env_server_node.h"
-#include "fake_context.h"
 #include "gs/base/rng.h"
 #include "gs/learn/trainer.h"
-#include "guide_node.h"
 #include "model_folder/model_folder.h"
-#include "proxy_node.h"
-#include "scout_node.h"
+#include "wired_nodes.h"
 
 namespace {
 
@@ -42,62 +38,23 @@ std::string bytes_of(const std::string& path) {
 }
 
 // The nodes as the processes build them with --train (node/process.cpp's training options).
-struct TrainingRun {
-  TrainingRun(const Config& c, const std::string& dir) {
-    const EvalMode mode = train_mode(c.train);
-    const ChannelSpec channel = c.train.channel.enabled ? c.train.channel.channel : c.channel;
-    const double p = mode_p(mode, channel.p);
-    node::EnvServerSettings es;
-    es.world = c.world;
-    es.config_source = c.source;
-    es.mode = mode;
-    es.p = p;
-    es.seed = c.seeds.train;
-    es.episodes = c.train.episodes;
-    es.max_steps = c.train.max_steps;
-    es.train = c.train;
-    env = std::make_unique<node::EnvServerNode>(es, store);
-    guide = std::make_unique<node::GuideNode>(node::GuideSettings{c.world, c.link, mode, p});
-    node::ProxySettings ps{c.world, c.link, channel, train_noise_seed(c.seeds.noise), mode};
-    ps.channel.p = p;
-    proxy = std::make_unique<node::ProxyNode>(ps, nullptr);
-    wiring.add(*env);
-    wiring.add(*guide);
-    wiring.add(*proxy);
-    for (int id = 1; id <= c.world.scouts; ++id) {
-      node::ScoutSettings s;
-      s.shape = c.world;
-      s.link = c.link;
-      s.mode = mode;
-      s.p = p;
-      s.id = id;
-      s.learner = node::dqn_scout_learner(
-          c, id, {dir + "/scout" + std::to_string(id) + ".checkpoint", model_folder::scout_path(dir, id), false});
-      s.checkpoint_every = 50;
-      scouts.push_back(std::make_unique<node::ScoutNode>(std::move(s)));
-      wiring.add(*scouts.back());
-    }
-  }
-  // Runs every episode, then SHUTDOWN: the scouts write their networks.
-  void run() {
-    wiring.start();
-    ASSERT_TRUE(wiring.run([&] { return wiring.cx(0).exit_code().has_value(); })) << "the run stalled";
-    EXPECT_EQ(wiring.cx(0).exit_code(), 0);
-    EXPECT_EQ(wiring.cx(0).now(), Time(0)) << "a timer fired: the lockstep waited";
-    wiring.stop(0);  // SHUTDOWN
-    wiring.run([] { return false; }, 100);
-    for (size_t i = 3; i < 3 + scouts.size(); ++i) {
-      EXPECT_EQ(wiring.cx(i).exit_code(), 0) << "scout " << i - 2 << " did not obey SHUTDOWN";
-      wiring.stop(i);  // as the driver stops a node that finished
-    }
-  }
-  MemoryEpisodeStore store;
-  std::unique_ptr<node::EnvServerNode> env;
-  std::unique_ptr<node::GuideNode> guide;
-  std::unique_ptr<node::ProxyNode> proxy;
-  std::vector<std::unique_ptr<node::ScoutNode>> scouts;
-  Wiring wiring;
-};
+std::unique_ptr<WiredNodes> training_nodes(const Config& c, const std::string& dir) {
+  node::EnvServerSettings es;
+  es.world = c.world;
+  es.config_source = c.source;
+  es.mode = train_mode(c.train);
+  const ChannelSpec channel = c.train.channel.enabled ? c.train.channel.channel : c.channel;
+  es.p = mode_p(es.mode, channel.p);
+  es.seed = c.seeds.train;
+  es.episodes = c.train.episodes;
+  es.max_steps = c.train.max_steps;
+  es.train = c.train;
+  return std::make_unique<WiredNodes>(c, es, channel, train_noise_seed(c.seeds.noise), [&](node::ScoutSettings& s) {
+    s.learner = node::dqn_scout_learner(
+        c, s.id, {dir + "/scout" + std::to_string(s.id) + ".checkpoint", model_folder::scout_path(dir, s.id), false});
+    s.checkpoint_every = 50;
+  });
+}
 
 // (train.channel enabled, its handling)
 class TrainWired : public ::testing::TestWithParam<std::tuple<bool, ChannelHandling>> {};
@@ -110,15 +67,15 @@ TEST_P(TrainWired, TheScoutsLearnGsTrainsNetworksBitForBit) {
   fs::remove_all(dir);
   fs::create_directories(dir / "nodes");
   fs::create_directories(dir / "gs-train");
-  TrainingRun nodes(c, (dir / "nodes").string());
-  nodes.run();
+  const auto nodes = training_nodes(c, (dir / "nodes").string());
+  nodes->run();
 
   Trainer trainer(c.world, c.train, c.seeds, c.link);
   std::atomic<bool> stop{false};
   trainer.run(stop, [](const TrainProgress&) {});
   model_folder::write_models((dir / "gs-train").string(), c, trainer.networks(), trainer.episodes_done());
 
-  const auto& runs = nodes.env->runs();
+  const auto& runs = nodes->env->runs();
   ASSERT_EQ(runs.size(), static_cast<size_t>(c.train.episodes));
   int capped = 0;
   for (size_t e = 0; e < runs.size(); ++e) {
