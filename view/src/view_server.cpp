@@ -92,7 +92,7 @@ ViewServer::ViewServer(ServerSettings settings, std::vector<Channel> channels, s
   const char* options[] = {"listening_ports", ports.c_str(), "num_threads", "4", nullptr};
   mg_callbacks callbacks{};
   m.ctx = mg_start(&callbacks, &m, options);
-  if (!m.ctx) throw std::runtime_error("gs-view: cannot listen on " + ports + " (in use, or not an address of this host)");
+  if (!m.ctx) throw std::runtime_error("--port, --listen: cannot listen on " + ports + " (in use, or not an address of this host)");
   mg_server_port bound[1]{};
   if (mg_get_server_ports(m.ctx, 1, bound) > 0) m.bound_port = bound[0].port;
   mg_set_request_handler(
