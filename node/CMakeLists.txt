@@ -18,11 +18,18 @@ target_link_libraries(gs_node_proxy PUBLIC gs_link gs_modes)
 # The scout's node: what a scout may know. Never the world (checked with core's blind libraries).
 gs_node_library(scout scout_node.cpp)
 target_link_libraries(gs_node_scout PUBLIC gs_scout gs_agent gs_modes)
-# A scout's learner when it trains (launch/run --train): the DQN, LibTorch in the .cpp only.
+# A scout's learner when it trains (launch/run --train): the DQN, LibTorch in the .cpp only;
+# gs-scout loads it as a plugin (libgs_scout_learner.so, beside the programs) only with
+# --train, so a scout that acts starts without LibTorch.
 gs_node_library(learner dqn_scout_learner.cpp)
 target_link_libraries(gs_node_learner PUBLIC gs_config PRIVATE gs_dqn gs_model_folder ${TORCH_LIBRARIES})
+set_target_properties(gs_node_learner gs_node_base PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(gs_scout_learner MODULE scout_learner_plugin.cpp)
+target_link_libraries(gs_scout_learner PRIVATE gs_node_learner gs_warnings)
+set_target_properties(gs_scout_learner PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS gs_scout_learner LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/guidescout COMPONENT runtime)
 # ... and what the gs-scout program links (its closure is checked at configure time).
-set(GS_BLIND_LIBRARIES ${GS_BLIND_LIBRARIES} gs_node_base gs_node_scout gs_node_learner gs_model_folder gs_record gs_mcap gs_process
+set(GS_BLIND_LIBRARIES ${GS_BLIND_LIBRARIES} gs_node_base gs_node_scout gs_node_learner gs_scout_learner gs_model_folder gs_record gs_mcap gs_process
     gs-scout CACHE INTERNAL "libraries and programs that must not link gs_world")
 
 # The DDS driver and what every process shares: options, log, signals.
@@ -38,5 +45,10 @@ endfunction()
 set(GS_PROCESS_gs-env-server_SOURCES ${PROJECT_SOURCE_DIR}/env_server/journal.cpp)
 gs_process(gs-env-server env_server gs_node_env_server)
 gs_process(gs-guide guide gs_node_guide)
-gs_process(gs-scout scout gs_node_scout gs_node_learner)
+set(GS_PROCESS_gs-scout_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/learner_plugin.cpp)
+gs_process(gs-scout scout gs_node_scout gs_model_folder ${CMAKE_DL_LIBS})
+add_dependencies(gs-scout gs_scout_learner)
+# Where an installed gs-scout finds the plugin, from its own folder.
+file(RELATIVE_PATH gs_plugin_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/guidescout)
+target_compile_definitions(gs-scout PRIVATE GS_INSTALLED_PLUGIN_DIR="${gs_plugin_from_bin}")
 gs_process(gs-channel-proxy channel_proxy gs_node_proxy)

@@ -1,7 +1,7 @@
 // gs-scout --id N: the scout node (node/scout_node.h) on DDS. It takes no --seed
 // and links no world: what it knows comes in on its receive topic and in START.
 #include "cli/main_guard.h"
-#include "dqn_scout_learner.h"
+#include "learner_plugin.h"
 #include "model_folder/model_folder.h"
 #include "process.h"
 #include "scout_node.h"
@@ -53,7 +53,7 @@ int run(int argc, char** argv) {
   s.view_every = args.integer("view-every", 0, 0, 100000000);
   if (o.train) {
     if (!args.value("out") || !args.value("checkpoint")) throw cli::UsageError("--train needs --out and --checkpoint");
-    s.learner = node::dqn_scout_learner(o.config, s.id, {*args.value("checkpoint"),
+    s.learner = node::load_dqn_scout_learner(o.config, s.id, {*args.value("checkpoint"),
                                                         model_folder::scout_path(*args.value("out"), s.id), true});
     s.checkpoint_every = args.integer("checkpoint-every", 1000, 1, 100000000);
   }

@@ -17,6 +17,8 @@ target_link_libraries(gs_plot PUBLIC gs_base PRIVATE gs_warnings)
 add_library(gs_model_folder STATIC model_folder/model_folder.cpp)
 target_include_directories(gs_model_folder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gs_model_folder PUBLIC gs_agent gs_config gs_plot PRIVATE gs_cli gs_base gs_warnings)
+# Linked into the scout's learner plugin (node/): position independent, as the core is.
+set_target_properties(gs_model_folder gs_plot gs_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(gs-train gs-train/main.cpp)
 target_link_libraries(gs-train PRIVATE gs_learn gs_config gs_cli gs_model_folder gs_warnings)
