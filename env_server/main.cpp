@@ -22,7 +22,8 @@ const std::string kUsage = std::string(
     "options:\n"
     "  --episodes N         episodes to run (default 100)\n"
     "  --max-steps N        the step cap (default 5000)\n"
-    "  --step-timeout-ms MS a scout's action this late counts as missing (default 2000)\n"
+    "  --step-timeout-ms MS a scout's action this late counts as missing (default 2000; 10000 with --train,\n"
+    "                       where a step taken without an action would part the run from gs-train's)\n"
     "  --on-missing P       stay (a missing action becomes STAY) or abort (the episode ends, marked) (default stay)\n"
     "  --results FILE       write the results as JSON (atomically) at the end\n"
     "  --journal FILE       append each finished episode; a run restarted on it goes on after the last one\n"
@@ -41,7 +42,7 @@ node::EnvServerSettings settings(const cli::Args& args, const node::Options& o) 
   if (o.train) s.train = o.config.train;
   s.episodes = args.integer("episodes", o.train ? o.config.train.episodes : 100, 1, 100000000);
   s.max_steps = static_cast<int>(args.integer("max-steps", o.train ? o.config.train.max_steps : 5000, 1, 100000000));
-  s.step_timeout = std::chrono::milliseconds(args.integer("step-timeout-ms", 2000, 1, 600000));
+  s.step_timeout = std::chrono::milliseconds(args.integer("step-timeout-ms", o.train ? 10000 : 2000, 1, 600000));
   const std::string on_missing = args.value_or("on-missing", "stay");
   if (on_missing != "stay" && on_missing != "abort")
     throw cli::UsageError("--on-missing: '" + on_missing + "' is not stay or abort");

@@ -20,7 +20,8 @@ const std::string kUsage = std::string(
     "options:\n"
     "  --id I           this scout's id, 1..scouts (required)\n"
     "  --stats-ms MS    how often it publishes ScoutStats (default 500)\n"
-    "  --erasure-ms MS  a frame this late is taken as lost (default 1500)\n"
+    "  --erasure-ms MS  a frame this late is taken as lost (default 1500; 8000 with --train, where acting\n"
+    "                   on a late frame's erasure would part the run from gs-train's)\n"
     "  --peer-ms MS     belief: a peer's feedback this late is taken as unchanged (default 1000)\n"
     "  --view-every N   every N-th episode, what it made of each frame goes to gs/view/scout (default 0: none)\n"
     "  --out DIR        training (--train): its network goes to DIR/scout<I>.safetensors when it stops\n"
@@ -48,7 +49,7 @@ int run(int argc, char** argv) {
   s.id = static_cast<int>(args.integer("id", 0, 1, scouts));
   if (mode_needs_model(o.mode) && !o.train) s.nets = load_model(o.config.model_dir, scouts);
   s.stats_every = std::chrono::milliseconds(args.integer("stats-ms", 500, 10, 600000));
-  s.erasure_after = std::chrono::milliseconds(args.integer("erasure-ms", 1500, 1, 600000));
+  s.erasure_after = std::chrono::milliseconds(args.integer("erasure-ms", o.train ? 8000 : 1500, 1, 600000));
   s.peer_timeout = std::chrono::milliseconds(args.integer("peer-ms", 1000, 1, 600000));
   s.view_every = args.integer("view-every", 0, 0, 100000000);
   if (o.train) {
