@@ -198,6 +198,9 @@ void ScoutNode::learn_ending() {
                     ending_ == wire::Ending::Done);
   acted_.reset();
   ending_ = wire::Ending::Running;
+  // Counted here, not at END: the env server waits for this frame's answer, not for its
+  // END (nor its SHUTDOWN) to arrive before it stops.
+  if (episode_) episodes_learned_ = std::max(episodes_learned_, *episode_ + 1);
 }
 
 void ScoutNode::on_peer(const wire::CopyAdjust& a, Context& cx) {
@@ -226,7 +229,6 @@ void ScoutNode::on_control(const wire::EpisodeControl& c, const transport::Sampl
   const auto kind = static_cast<wire::ControlKind>(c.kind);
   if (kind == wire::ControlKind::Start) return begin_episode(c, cx);
   if (kind == wire::ControlKind::End) {
-    if (episode_ && c.episode == *episode_) episodes_ended_ = c.episode + 1;
     episode_.reset();
     next_step_.reset();
   } else if (kind == wire::ControlKind::Shutdown) {
@@ -297,9 +299,9 @@ void ScoutNode::on_timer(Context& cx) {
 
 void ScoutNode::stop(Context& cx) {
   if (learner_) {
-    learner_->checkpoint(episodes_ended_);
-    learner_->save_model(episodes_ended_);
-    cx.log("learner: model and checkpoint written after %u episodes", episodes_ended_);
+    learner_->checkpoint(episodes_learned_);
+    learner_->save_model(episodes_learned_);
+    cx.log("learner: model and checkpoint written after %u episodes", episodes_learned_);
   }
   const ScoutCounters n = scout_ ? scout_->counters() : ScoutCounters{};
   cx.log("stopped: %ld frames voted, %ld failed the check, %ld steps acted on erasures; dropped: %s", n.frames,

@@ -89,7 +89,7 @@ class ScoutNode : public Node {
   std::optional<Acted> acted_;
   wire::Ending ending_ = wire::Ending::Running;
   long next_checkpoint_ = 0;
-  uint32_t episodes_ended_ = 0;
+  uint32_t episodes_learned_ = 0;  // episodes whose last frame it learned from
   std::optional<uint64_t> policy_seed_;
   ControlGate gate_;
   Roll roll_;

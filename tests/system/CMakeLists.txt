@@ -69,7 +69,8 @@ set_tests_properties(System.ProcessDeathStopsTheRun PROPERTIES LABELS integratio
 # gs-view's Foxglove session), 20 s each,
 # under ASan and UBSan: no crash, no sanitizer report.
 add_test(NAME Fuzz.EveryTargetRunsClean COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz 20)
-set_tests_properties(Fuzz.EveryTargetRunsClean PROPERTIES LABELS fuzz TIMEOUT 600)
+# Alone: its clang build and fuzzers take both cores, and the DDS tests beside it are timed.
+set_tests_properties(Fuzz.EveryTargetRunsClean PROPERTIES LABELS fuzz TIMEOUT 600 RUN_SERIAL TRUE)
 
 # A rogue participant floods every topic with malformed samples during a run.
 add_executable(rogue_publisher rogue_publisher.cpp)
@@ -250,12 +251,13 @@ foreach(dds cyclonedds fastdds mixed)
                    --config ${CMAKE_CURRENT_SOURCE_DIR}/configs/train_over_dds.yaml --episodes 2000 --dds ${dds}
                    --domain ${gs_train_domain} --bin-dir ${gs_bin} --run-dir ${CMAKE_CURRENT_BINARY_DIR}/train_${dds}/run
                    --timeout 150 --compare)
-  set_tests_properties(System.TrainingGivesGsTrainsNetworks.${dds} PROPERTIES LABELS integration TIMEOUT 200)
+  # Alone: two learning scouts take both cores, and a timed test beside them would starve.
+  set_tests_properties(System.TrainingGivesGsTrainsNetworks.${dds} PROPERTIES LABELS integration TIMEOUT 200 RUN_SERIAL TRUE)
   math(EXPR gs_train_domain "${gs_train_domain} + 1")
 endforeach()
 # A scout killed mid-training comes back on its checkpoint; the model ends within 10% of Norm.
 add_test(NAME System.TrainingSurvivesAScoutsDeath COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_restart_test.py ${gs_bin} 163)
-set_tests_properties(System.TrainingSurvivesAScoutsDeath PROPERTIES LABELS integration TIMEOUT 300)
+set_tests_properties(System.TrainingSurvivesAScoutsDeath PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
 
 # The live view (issue 12): launch/run --view; the Foxglove client (npm) and headless
 # Chromium on the page; the noise from the browser; gsctl stats agrees. It writes the
@@ -263,4 +265,4 @@ set_tests_properties(System.TrainingSurvivesAScoutsDeath PROPERTIES LABELS integ
 # the npm packages or Chromium.
 add_test(NAME System.LiveViewInTheBrowser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.py ${gs_bin} 170 ${CMAKE_CURRENT_BINARY_DIR}/view.png)
-set_tests_properties(System.LiveViewInTheBrowser PROPERTIES LABELS integration TIMEOUT 200 SKIP_RETURN_CODE 77)
+set_tests_properties(System.LiveViewInTheBrowser PROPERTIES LABELS integration TIMEOUT 200 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
