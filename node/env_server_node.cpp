@@ -39,6 +39,7 @@ EnvServerNode::EnvServerNode(EnvServerSettings settings, EpisodeStore& store)
       resumed_from_(static_cast<long>(runs_.size())),
       policy_seed_(s_.train ? learners_seed(s_.seed) : policy_seed(s_.seed)),
       roll_(Roll::of_scouts(s_.world.scouts)) {
+  for (const auto& e : runs_) resumed_steps_ += e.steps;
   const int scouts = s_.world.scouts;
   ports_.in = {{topics::kScoutAction, transport::WireType::ScoutAction, topics::data_qos(), scouts, "scouts"},
                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 0, ""}};
@@ -223,8 +224,7 @@ void EnvServerNode::publish_run_stats(Context& cx) {
   wire::RunStats r;
   r.episodes = runs_.size();
   r.total_episodes = static_cast<uint64_t>(s_.episodes);
-  long steps = 0;
-  for (const auto& e : runs_) steps += e.steps;
+  const long steps = resumed_steps_ + total_steps_;
   r.steps = static_cast<uint64_t>(steps);
   r.mean_steps = runs_.empty() ? 0 : static_cast<double>(steps) / static_cast<double>(runs_.size());
   const double s = std::chrono::duration<double>(cx.now() - run_start_).count();

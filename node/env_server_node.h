@@ -83,6 +83,7 @@ class EnvServerNode : public Node {
   World world_;
   std::vector<EpisodeRecord> runs_;  // this run's, the store's first
   long resumed_from_ = 0, total_steps_ = 0;
+  long resumed_steps_ = 0;  // the store's episodes' steps, counted once
   uint64_t policy_seed_;  // what START and END carry: the scouts' policies', from which no world can be drawn
   Phase phase_ = Phase::WaitingReady;
   std::set<uint16_t> ready_, expected_;

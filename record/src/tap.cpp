@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
@@ -120,49 +119,53 @@ void TapWriter::flush() {
   std::fflush(file_);
 }
 
-TapReader::TapReader(const std::string& path) : path_(path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::ostringstream all;
-  all << in.rdbuf();
-  bytes_ = all.str();
-  if (bytes_.size() < sizeof kTapMagic || std::memcmp(bytes_.data(), kTapMagic, sizeof kTapMagic) != 0)
+TapReader::TapReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+  if (!in_) throw std::runtime_error(path + ": cannot open");
+  char magic[sizeof kTapMagic];
+  if (!in_.read(magic, sizeof magic) || std::memcmp(magic, kTapMagic, sizeof magic) != 0)
     throw std::runtime_error(path + ": not a tap (no GSTAP1 magic)");
   at_ = sizeof kTapMagic;
 }
 
+// Reads n bytes of the record in progress into buffer_; false when the file ends first.
+bool TapReader::read(size_t n) {
+  buffer_.resize(n);
+  if (n > 0 && !in_.read(buffer_.data(), static_cast<std::streamsize>(n))) return false;
+  at_ += n;
+  return true;
+}
+
 bool TapReader::next(TapRecord& out) {
-  while (at_ < bytes_.size()) {
-    const size_t start = at_;
-    const char* p = bytes_.data() + at_ + 1;
-    const char* end = bytes_.data() + bytes_.size();
-    Decode d{p, end};
-    const auto kind = static_cast<uint8_t>(bytes_[at_]);
+  char kind_byte = 0;
+  while (in_.get(kind_byte)) {
+    const uint64_t start = at_++;
+    const auto kind = static_cast<uint8_t>(kind_byte);
     auto where = [&] { return path_ + ": offset " + std::to_string(start) + ": "; };
     if (kind == kTopic) {
       uint16_t id = 0, length = 0;
-      d(id);
-      d(length);
-      if (!d.ok || static_cast<size_t>(end - p) < length) return truncated_ = true, false;
-      topics_[id] = std::string(p, length);
-      at_ = static_cast<size_t>(p - bytes_.data()) + length;
+      if (!read(4)) return truncated_ = true, false;
+      std::memcpy(&id, buffer_.data(), 2);
+      std::memcpy(&length, buffer_.data() + 2, 2);
+      if (!read(length)) return truncated_ = true, false;
+      topics_[id] = buffer_;
       continue;
     }
     if (kind != kSample) throw std::runtime_error(where() + "unknown record kind " + std::to_string(kind));
     uint16_t topic = 0;
     uint8_t type = 0;
     uint32_t length = 0;
-    d(out.time_ns);
-    d(topic);
-    d(type);
-    d(length);
-    if (!d.ok || static_cast<size_t>(end - p) < length) return truncated_ = true, false;
+    if (!read(15)) return truncated_ = true, false;
+    std::memcpy(&out.time_ns, buffer_.data(), 8);
+    std::memcpy(&topic, buffer_.data() + 8, 2);
+    std::memcpy(&type, buffer_.data() + 10, 1);
+    std::memcpy(&length, buffer_.data() + 11, 4);
     const auto name = topics_.find(topic);
     if (name == topics_.end()) throw std::runtime_error(where() + "a sample on topic id " + std::to_string(topic) + ", never named");
     if (type >= std::variant_size_v<wire::Sample>) throw std::runtime_error(where() + "wire type " + std::to_string(type) + " unknown");
+    if (!read(length)) return truncated_ = true, false;
     out.topic = name->second;
-    const char* body = p;
-    const char* body_end = p + length;
+    const char* body = buffer_.data();
+    const char* body_end = body + length;
     bool ok = true;
     transport::with_wire_type(static_cast<transport::WireType>(type), [&](auto* tag) {
       using T = std::remove_pointer_t<decltype(tag)>;
@@ -173,7 +176,6 @@ bool TapReader::next(TapRecord& out) {
       out.sample = std::move(s);
     });
     if (!ok) throw std::runtime_error(where() + "a sample's fields do not fill its " + std::to_string(length) + " bytes");
-    at_ = static_cast<size_t>(body_end - bytes_.data());
     return true;
   }
   return false;

@@ -10,6 +10,7 @@
 // 2 sample (u64 time ns, u16 topic id, u8 wire type, u32 length, fields).
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <string>
@@ -48,9 +49,9 @@ struct TapRecord {
   wire::Sample sample;
 };
 
-// Reads a tap record by record. A truncated last record (a process killed while it
-// wrote) ends the file; anything else wrong is a std::runtime_error naming the file
-// and the offset.
+// Reads a tap record by record, streaming (a merge holds one record of each tap). A
+// truncated last record (a process killed while it wrote) ends the file; anything
+// else wrong is a std::runtime_error naming the file and the offset.
 class TapReader {
  public:
   explicit TapReader(const std::string& path);
@@ -58,8 +59,12 @@ class TapReader {
   bool truncated() const { return truncated_; }
 
  private:
-  std::string path_, bytes_;
-  size_t at_ = 0;
+  bool read(size_t n);
+
+  std::string path_;
+  std::ifstream in_;
+  std::string buffer_;
+  uint64_t at_ = 0;  // the offset of the next byte
   std::map<uint16_t, std::string> topics_;
   bool truncated_ = false;
 };
