@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <queue>
+#include <set>
 #include <thread>
 
 #include "cli/cli.h"
@@ -51,8 +53,9 @@ const char* const kUsage =
     "  --mode M          the run's mode: belief scouts also write gs/link/feedback/<i> (default crc)\n"
     "  --ready-file F    written once every writer of the run but --later's is matched and\n"
     "                    --settle-ms have passed (launch/run starts that party then; default none)\n"
-    "  --later P         the party started after the ready file: env_server, guide,\n"
-    "                    channel_proxy or scouts (default scouts)\n"
+    "  --later P[,P...]  the parties started after the ready file: env_server, guide,\n"
+    "                    channel_proxy, scouts (default scouts; a replay into scouts waits for\n"
+    "                    theirs alone with --later env_server,guide,channel_proxy)\n"
     "  --settle-ms MS    how long to wait after matching before the ready file: a match seen\n"
     "                    here may not yet be seen by the writer, which delivers only once it is\n"
     "                    (default 500)\n"
@@ -188,9 +191,9 @@ int run(int argc, char** argv) {
   const auto repair = std::chrono::milliseconds(args.integer("repair-ms", 4000, 0, 600000));
   const auto progress_every = std::chrono::seconds(args.integer("progress-s", 10, 1, 86400));
   const int domain = static_cast<int>(args.integer("domain", 0, 0, 232));
-  record::Party later = record::Party::Scouts;
+  std::set<record::Party> later;
   try {
-    later = record::parse_party(args.value_or("later", "scouts"));
+    later = record::parse_parties(args.value_or("later", "scouts"));
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(std::string("--later: ") + e.what());
   }
@@ -239,7 +242,7 @@ int run(int argc, char** argv) {
   }
 
   // Whether every writer the run puts on each topic is matched (but the later party's, or all).
-  auto matched_all = [&](std::optional<record::Party> left_out) {
+  auto matched_all = [&](const std::set<record::Party>& left_out) {
     for (size_t i = 0; i < topics.size(); ++i)
       if (subs[i]->matched() < topics[i].writers_but(left_out)) return false;
     return true;
@@ -260,12 +263,12 @@ int run(int argc, char** argv) {
     if (!matched_at && matched_all(later)) matched_at = Clock::now();
     if (!ready && matched_at && Clock::now() >= *matched_at + settle) {
       ready = true;
-      node::log("matched every writer but the %s's", record::party_name(later));
+      node::log("matched every writer but those of %s", record::party_names(later).c_str());
       if (ready_file) write_file_atomic(*ready_file, "matched\n");
     }
-    if (ready && !all && matched_all(std::nullopt)) {
+    if (ready && !all && matched_all({})) {
       all = true;
-      node::log("matched the %s's writers too: every writer of the run", record::party_name(later));
+      node::log("matched those of %s too: every writer of the run", record::party_names(later).c_str());
     }
     if (Clock::now() - last_progress >= progress_every) {
       last_progress = Clock::now();

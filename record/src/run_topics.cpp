@@ -1,5 +1,6 @@
 #include "gs/record/run_topics.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "gs/transport/topics.h"
@@ -22,10 +23,26 @@ Party parse_party(const std::string& name) {
   throw std::invalid_argument("'" + name + "' is not env_server, guide, channel_proxy or scouts");
 }
 
-int RunTopic::writers_but(std::optional<Party> left_out) const {
+std::set<Party> parse_parties(const std::string& list) {
+  std::set<Party> out;
+  for (size_t at = 0; at <= list.size();) {
+    const size_t comma = std::min(list.find(',', at), list.size());
+    out.insert(parse_party(list.substr(at, comma - at)));
+    at = comma + 1;
+  }
+  return out;
+}
+
+std::string party_names(const std::set<Party>& parties) {
+  std::string out;
+  for (Party p : parties) out += (out.empty() ? "" : ", ") + std::string(party_name(p));
+  return out;
+}
+
+int RunTopic::writers_but(const std::set<Party>& left_out) const {
   int n = 0;
   for (const auto& [party, count] : writers)
-    if (party != left_out) n += count;
+    if (!left_out.count(party)) n += count;
   return n;
 }
 

@@ -79,11 +79,17 @@ TEST(RunTopics, EveryTopicOnceWithItsWriters) {
   // state, tx, 2 rx, 2 feedback, action, adjust, control, channel control, 2 stats, 2 view, run stats
   EXPECT_EQ(t.size(), 15u);
   int writers = 0;
-  for (const auto& x : t) writers += x.writers_but(std::nullopt);
+  for (const auto& x : t) writers += x.writers_but({});
   EXPECT_EQ(writers, 1 + 1 + 2 + 2 + 2 + 5 + 1 + 2 + 1 + 2 + 1);
   int but_scouts = 0;
-  for (const auto& x : t) but_scouts += x.writers_but(Party::Scouts);
+  for (const auto& x : t) but_scouts += x.writers_but({Party::Scouts});
   EXPECT_EQ(but_scouts, 1 + 1 + 2 + 3 + 1 + 1 + 1);
+  // A replay into scouts: only theirs (feedback none in crc, action, adjust, READY, stats, view).
+  int scouts_only = 0;
+  for (const auto& x : t) scouts_only += x.writers_but(parse_parties("env_server,guide,channel_proxy"));
+  EXPECT_EQ(scouts_only, 2 + 2 + 2 + 2 + 2);
+  EXPECT_EQ(party_names(parse_parties("guide,env_server")), "env_server, guide");
+  EXPECT_THROW(parse_parties("guide,"), std::invalid_argument);
   EXPECT_EQ(parse_party("channel_proxy"), Party::Proxy);
   EXPECT_THROW(parse_party("proxy"), std::invalid_argument);
   EXPECT_EQ(t[0].name, "gs/world/state");

@@ -103,19 +103,24 @@ def check_recording(recording, results):
 def replay_into_fresh_scouts(bin_dir, domain, work, recording, recorded):
     env = loopback_env()
     logs = {name: open(os.path.join(work, f"replay_{name}.log"), "w") for name in ("record", "scout1", "scout2", "replay")}
-    out = os.path.join(work, "replayed.mcap")
+    out, ready = os.path.join(work, "replayed.mcap"), os.path.join(work, "recorder.ready")
     common = ["--config", CONFIG, "--mode", "crc", "--domain", str(domain), "--dds", "cyclonedds"]
-    procs = {"record": subprocess.Popen([os.path.join(bin_dir, "gs-record"), "--out", out] + common,
+    # gs-replay plays the env server and the proxy; the ready file says gs-record has matched
+    # every scout's writers (a scout's action before that match would be lost to it).
+    procs = {"record": subprocess.Popen([os.path.join(bin_dir, "gs-record"), "--out", out, "--ready-file", ready,
+                                         "--later", "env_server,guide,channel_proxy"] + common,
                                         stdout=logs["record"], stderr=subprocess.STDOUT, env=env)}
     for i in (1, 2):
         procs[f"scout{i}"] = subprocess.Popen([os.path.join(bin_dir, "gs-scout"), "--id", str(i), "--p", "0.1"] + common,
                                               stdout=logs[f"scout{i}"], stderr=subprocess.STDOUT, env=env)
     try:
         # The scouts wait for gs-replay's writers (their proxy and env server) and queue what
-        # comes before; gs-replay waits for their readers. Two seconds first let gs-record and
-        # the scouts find each other (loopback discovery takes tens of ms), so their first
-        # actions are recorded.
-        time.sleep(2.0)
+        # comes before; gs-replay waits for their readers.
+        deadline = time.time() + 30
+        while not os.path.exists(ready):
+            check(time.time() < deadline and procs["record"].poll() is None,
+                  "gs-record did not match both scouts' writers in 30 s")
+            time.sleep(0.05)
         replay = subprocess.run([os.path.join(bin_dir, "gs-replay"), recording, "--topics",
                                  "gs/link/rx/1,gs/link/rx/2,gs/episode/control", "--domain", str(domain),
                                  "--dds", "cyclonedds"], stdout=logs["replay"], stderr=subprocess.STDOUT, env=env,
