@@ -24,7 +24,8 @@ const char* const kUsage =
     "usage: gs-replay FILE.mcap [options]\n"
     "  Publishes a recording's messages (gs-record's: JSON with gs.wire.* schemas) on their\n"
     "  topics, with the QoS the channel records, in log-time order: at the recorded pace, or\n"
-    "  --fast. Waits first until every topic it writes has a matched reader (or --wait-ms).\n"
+    "  --fast. Waits first until every topic it writes has a matched reader (or --readers,\n"
+    "  or --wait-ms).\n"
     "  Replaying gs/link/rx/<i> and gs/episode/control into fresh gs-scout processes of the\n"
     "  same config and mode gives the recorded gs/scout/action samples.\n"
     "  Topics: writes the recording's topics (or --topics); reads nothing.\n"
@@ -32,6 +33,8 @@ const char* const kUsage =
     "  unknown topic, a message its schema does not describe).\n"
     "  --topics T,T...   only these topics (default every topic in the file)\n"
     "  --fast            as fast as possible, not at the recorded pace\n"
+    "  --readers T=N,... wait for N matched readers on topic T, not 1 (a topic gs-record reads\n"
+    "                    too has one more than the processes replayed into)\n"
     "  --wait-ms MS      how long to wait for readers before publishing anyway (default 10000)\n"
     "  --linger-ms MS    how long to stay after the last message, for delivery (default 500)\n"
     "  --progress-s S    a progress line every S seconds (default 10)\n"
@@ -134,8 +137,23 @@ std::vector<Item> load(const std::string& path, const std::set<std::string>& wan
   return items;
 }
 
+// --readers: how many matched readers to wait for on each named topic.
+std::map<std::string, int> wanted_readers(const cli::Args& args) {
+  std::map<std::string, int> out;
+  const std::string list = args.value_or("readers", "");
+  for (size_t at = 0; at < list.size();) {
+    const size_t comma = std::min(list.find(',', at), list.size());
+    const std::string item = list.substr(at, comma - at);
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) throw cli::UsageError("--readers: '" + item + "' is not TOPIC=N");
+    out[item.substr(0, eq)] = static_cast<int>(cli::parse_integer(item.substr(eq + 1), "--readers " + item.substr(0, eq), 1, 1000));
+    at = comma + 1;
+  }
+  return out;
+}
+
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, 1, {"topics", "wait-ms", "linger-ms", "progress-s", "domain", "dds"}, {"fast"});
+  const cli::Args args(argc, argv, 1, {"topics", "readers", "wait-ms", "linger-ms", "progress-s", "domain", "dds"}, {"fast"});
   if (args.positionals().size() != 1) throw cli::UsageError("give one recording (FILE.mcap)");
   const std::string path = args.positionals()[0];
   const bool fast = args.flag("fast");
@@ -149,6 +167,7 @@ int run(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(e.what());
   }
+  const auto readers = wanted_readers(args);
   std::vector<Topic> topics;
   std::vector<Item> items;
   try {
@@ -157,6 +176,9 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "gs-replay: %s\n", e.what());
     return 2;
   }
+  for (const auto& [name, n] : readers)
+    if (std::none_of(topics.begin(), topics.end(), [&](const Topic& t) { return t.name == name; }))
+      throw cli::UsageError("--readers: " + name + " is not a topic this replay writes");
   node::init_log("gs-replay");
   std::atomic<bool> stopped{false};
   node::handle_termination([&] { stopped = true; });
@@ -177,8 +199,11 @@ int run(int argc, char** argv) {
     });
   const auto wait_end = Clock::now() + wait;
   for (size_t i = 0; i < topics.size(); ++i) {
-    while (matched[i]() < 1 && Clock::now() < wait_end && !stopped) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    if (matched[i]() < 1) node::log("warning: no reader on %s: publishing anyway", topics[i].name.c_str());
+    const auto it = readers.find(topics[i].name);
+    const int want = it == readers.end() ? 1 : it->second;
+    while (matched[i]() < want && Clock::now() < wait_end && !stopped) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (matched[i]() < want)
+      node::log("warning: %d of %d readers on %s: publishing anyway", matched[i](), want, topics[i].name.c_str());
   }
 
   const auto start = Clock::now();

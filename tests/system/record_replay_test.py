@@ -122,7 +122,9 @@ def replay_into_fresh_scouts(bin_dir, domain, work, recording, recorded):
                   "gs-record did not match both scouts' writers in 30 s")
             time.sleep(0.05)
         replay = subprocess.run([os.path.join(bin_dir, "gs-replay"), recording, "--topics",
-                                 "gs/link/rx/1,gs/link/rx/2,gs/episode/control", "--domain", str(domain),
+                                 "gs/link/rx/1,gs/link/rx/2,gs/episode/control",
+                                 # each scout and gs-record read the frames; both scouts and gs-record the control
+                                 "--readers", "gs/link/rx/1=2,gs/link/rx/2=2,gs/episode/control=3", "--domain", str(domain),
                                  "--dds", "cyclonedds"], stdout=logs["replay"], stderr=subprocess.STDOUT, env=env,
                                 timeout=60)
         check(replay.returncode == 0, f"gs-replay exited {replay.returncode}")
