@@ -39,7 +39,10 @@ struct ImitationLearner::Impl {
   static at::Tensor labels_of(const LabelledStates& states, int scout) {
     const at::Tensor all = at::from_blob(const_cast<int64_t*>(states.labels().data()), {states.rows(), states.scouts()},
                                          at::kLong);
-    return all.select(1, scout).contiguous();
+    if (scout != kJoint) return all.select(1, scout).contiguous();
+    at::Tensor joint = mlp::zeros({states.rows()}, at::kLong);
+    for (int i = states.scouts(); i-- > 0;) joint.mul_(kActionCount).add_(all.select(1, i));
+    return joint;
   }
   void shuffle(std::vector<int64_t>& order) {
     for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.uniform(static_cast<uint32_t>(i))]);
@@ -117,14 +120,14 @@ double ImitationLearner::accuracy(const LabelledStates& states, int scout) const
   return static_cast<double>(right) / static_cast<double>(rows);
 }
 
-Action ImitationLearner::act(const Fields& observation) const {
+int ImitationLearner::best_output(const Fields& observation) const {
   const Impl& m = *impl_;
   if (static_cast<int64_t>(observation.size()) != m.widths.front())
     throw std::invalid_argument("imitation: an observation of " + std::to_string(observation.size()) +
                                 " fields for a network of " + std::to_string(m.widths.front()) + " inputs");
   float x[kMaxFields];
   for (size_t i = 0; i < observation.size(); ++i) x[i] = static_cast<float>(observation[i] * m.input_scale);
-  return action_from_index(mlp::argmax_output(m.net, m.widths, x));
+  return mlp::argmax_output(m.net, m.widths, x);
 }
 
 QNetwork ImitationLearner::network() const { return mlp::deployed(impl_->net, impl_->widths, impl_->input_scale); }

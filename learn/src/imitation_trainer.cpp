@@ -30,16 +30,29 @@ struct ImitationTrainer::Impl {
       : spec(s), seed(sd), world(w), link(w), expert(w), states(w.field_count(), w.scouts),
         mix(hash_combine(sd, kMixStream)) {
     at::set_num_threads(1);  // one core, and OpenBLAS's results stay the same (docs/TRAINING.md)
-    for (int i = 0; i < w.scouts; ++i)
-      learners.emplace_back(w.field_count(), kActionCount, s.dqn.hidden, s.dqn.input_scale, s.imitation,
-                            hash_combine(seed, static_cast<uint64_t>(i + 1)));
+    // A joint run's one network takes the first scout's seed.
+    const int networks = s.imitation.joint ? 1 : w.scouts;
+    for (int i = 0; i < networks; ++i)
+      learners.emplace_back(w.field_count(), s.imitation.joint ? joint_action_count(w.scouts) : kActionCount, s.dqn.hidden,
+                            s.dqn.input_scale, s.imitation, hash_combine(seed, static_cast<uint64_t>(i + 1)));
   }
 
   const std::vector<Action>& expert_label();
   int rollout(long episode, int round);
   double greedy_mean_steps();
   void greedy_actions(const Message& observation, std::vector<Action>& actions) const {
-    for (size_t i = 0; i < learners.size(); ++i) actions[i] = learners[i].act(observation.fields);
+    if (!spec.imitation.joint) {
+      for (size_t i = 0; i < learners.size(); ++i) actions[i] = learners[i].act(observation.fields);
+      return;
+    }
+    int joint = learners.front().best_output(observation.fields);
+    for (Action& a : actions) {
+      a = action_from_index(joint % kActionCount);
+      joint /= kActionCount;
+    }
+  }
+  int label_column(size_t learner) const {
+    return spec.imitation.joint ? ImitationLearner::kJoint : static_cast<int>(learner);
   }
 
   TrainSpec spec;
@@ -71,7 +84,7 @@ const std::vector<Action>& ImitationTrainer::Impl::expert_label() {
 int ImitationTrainer::Impl::rollout(long episode, int round) {
   world.reset(episode_seed(SeedStream::Train, seed, static_cast<uint64_t>(episode)));
   Message observation;
-  std::vector<Action> actions(learners.size());
+  std::vector<Action> actions(static_cast<size_t>(states.scouts()));
   int reward = 0;
   for (int t = 0; t < spec.max_steps; ++t) {
     link.receive(world, reward, observation);
@@ -90,7 +103,7 @@ double ImitationTrainer::Impl::greedy_mean_steps() {
   const long first = static_cast<long>(spec.imitation.rounds) * spec.imitation.episodes_per_round;
   long steps = 0;
   Message observation;
-  std::vector<Action> actions(learners.size());
+  std::vector<Action> actions(static_cast<size_t>(states.scouts()));
   for (long e = first; e < first + kCurveEpisodes; ++e) {
     world.reset(episode_seed(SeedStream::Train, seed, static_cast<uint64_t>(e)));
     int reward = 0, t = 0;
@@ -145,8 +158,8 @@ void ImitationTrainer::run(const std::atomic<bool>& stop, const std::function<vo
     done.round = round;
     done.states = m.states.rows();
     for (size_t i = 0; i < m.learners.size() && !stop.load(); ++i) {
-      m.learners[i].fit(m.states, static_cast<int>(i));
-      done.accuracy.push_back(m.learners[i].accuracy(m.states, static_cast<int>(i)));
+      m.learners[i].fit(m.states, m.label_column(i));
+      done.accuracy.push_back(m.learners[i].accuracy(m.states, m.label_column(i)));
     }
     if (stop.load()) break;
     done.greedy_mean_steps = m.greedy_mean_steps();
@@ -164,7 +177,13 @@ long ImitationTrainer::episodes_done() const {
 
 std::vector<QNetwork> ImitationTrainer::networks() const {
   std::vector<QNetwork> nets;
-  for (const auto& l : impl_->learners) nets.push_back(l.network());
+  if (!impl_->spec.imitation.joint) {
+    for (const auto& l : impl_->learners) nets.push_back(l.network());
+    return nets;
+  }
+  const QNetwork team = impl_->learners.front().network();
+  const int scouts = impl_->states.scouts();
+  for (int i = 0; i < scouts; ++i) nets.emplace_back(team.layers(), JointRole{scouts, i});
   return nets;
 }
 

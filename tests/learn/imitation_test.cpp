@@ -66,6 +66,25 @@ TEST(ImitationLearner, IsDeterministicBySeed) {
   EXPECT_EQ(a.network().to_tensors().tensors.at("0.weight").data, b.network().to_tensors().tensors.at("0.weight").data);
 }
 
+// One network for the team: its labels are the joint action (scout 1's the lowest
+// digit), and each scout's deployed copy acts on its digit of the argmax.
+TEST(ImitationLearner, AJointNetworkFitsTheTeamsActionAndEachScoutTakesItsDigit) {
+  const LabelledStates states = expert_labelled(64);
+  ImitationLearner learner(states.inputs(), joint_action_count(2), {64, 64}, 0.25, small_fit(600, 16), 5);
+  learner.fit(states, ImitationLearner::kJoint);
+  EXPECT_EQ(learner.accuracy(states, ImitationLearner::kJoint), 1.0);
+  const QNetwork team = learner.network();
+  const QNetwork scout1(team.layers(), JointRole{2, 0}), scout2(team.layers(), JointRole{2, 1});
+  for (long row = 0; row < states.rows(); ++row) {
+    const auto first = states.fields().begin() + row * states.inputs();
+    const Fields observation(first, first + states.inputs());
+    const int64_t* label = states.labels().data() + row * 2;
+    EXPECT_EQ(learner.best_output(observation), label[0] + kActionCount * label[1]);
+    EXPECT_EQ(action_index(scout1.greedy(observation)), label[0]);
+    EXPECT_EQ(action_index(scout2.greedy(observation)), label[1]);
+  }
+}
+
 // A test-sized DAgger run on FindingTreat 5x5/2/2: the greedy networks end most
 // episodes, and better after the networks' own states are labelled.
 TEST(ImitationTrainer, LearnsFindingTreat5x5) {
@@ -84,6 +103,34 @@ TEST(ImitationTrainer, LearnsFindingTreat5x5) {
   for (double accuracy : rounds.back().accuracy) EXPECT_GT(accuracy, 0.9);
   EXPECT_LT(rounds.back().greedy_mean_steps, rounds.front().greedy_mean_steps);
   EXPECT_EQ(trainer.episodes_done(), 1200);
+}
+
+// train.imitation.joint: one network fitted, deployed to every scout with its role;
+// the team it makes ends most episodes, and better than after round 0.
+TEST(ImitationTrainer, AJointRunDeploysOneNetworkToEveryScout) {
+  TrainSpec spec;
+  spec.method = TrainMethod::Imitation;
+  spec.max_steps = 40;
+  spec.dqn.hidden = {128, 128};
+  spec.dqn.input_scale = 0.25;
+  spec.imitation = {3, 400, 30, 64, 1e-3, 0.2};
+  spec.imitation.joint = true;
+  ImitationTrainer trainer(WorldSpec::finding_treat(), spec, 1);
+  const std::atomic<bool> stop{false};
+  trainer.run(stop, [](const ImitationProgress&) {});
+  const auto& rounds = trainer.rounds();
+  ASSERT_EQ(rounds.size(), 3u);
+  ASSERT_EQ(rounds.back().accuracy.size(), 1u);  // the joint network's
+  EXPECT_GT(rounds.back().accuracy[0], 0.8);
+  EXPECT_LT(rounds.back().greedy_mean_steps, rounds.front().greedy_mean_steps);
+  const std::vector<QNetwork> nets = trainer.networks();
+  ASSERT_EQ(nets.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(nets[i].outputs(), 25);
+    EXPECT_EQ(nets[i].joint().scouts, 2);
+    EXPECT_EQ(nets[i].joint().scout_index, i);
+  }
+  EXPECT_EQ(nets[0].to_tensors().tensors.at("0.weight").data, nets[1].to_tensors().tensors.at("0.weight").data);
 }
 
 }  // namespace

@@ -492,6 +492,8 @@ TEST(ConfigTrainMethod, DefaultsToDqnAndReadsImitation) {
   EXPECT_EQ(c.train.imitation.lr, 0.01);
   EXPECT_EQ(c.train.imitation.expert_mix, 0.5);
   EXPECT_EQ(c.train.imitation.expert, gs::ImitationExpert::Plan);
+  EXPECT_FALSE(c.train.imitation.joint);
+  EXPECT_TRUE(gs::parse_config("scenario: spread\ntrain:\n  imitation:\n    joint: true\n", "cfg.yaml").train.imitation.joint);
 }
 
 TEST(ConfigTrainMethod, ErrorsNameTheKeyAndItsLine) {
@@ -501,6 +503,9 @@ TEST(ConfigTrainMethod, ErrorsNameTheKeyAndItsLine) {
             "cfg.yaml:4:17: train.imitation.expert_mix: must be in [0, 1], got 1.5");
   EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    expert: mcts\n"),
             "cfg.yaml:4:13: train.imitation.expert: unknown expert 'mcts' (expected one of: exact, plan)");
+  EXPECT_EQ(error_of("scenario: spread\nscouts: 5\nitems: 5\ngrid: 5\ntrain:\n  imitation:\n    joint: true\n"),
+            "cfg.yaml:7:12: train.imitation.joint: a joint network has 5^scouts outputs, at most 4 scouts (this world "
+            "has 5)");
   EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    lr: 0\n"),
             "cfg.yaml:4:9: train.imitation.lr: must be positive, got 0");
   EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    rounds: 0\n"),

@@ -58,6 +58,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(t.imitation.lr, u.imitation.lr);
   EXPECT_EQ(t.imitation.expert_mix, u.imitation.expert_mix);
   EXPECT_EQ(t.imitation.expert, u.imitation.expert);
+  EXPECT_EQ(t.imitation.joint, u.imitation.joint);
   EXPECT_EQ(t.episodes, u.episodes);
   EXPECT_EQ(t.max_steps, u.max_steps);
   EXPECT_EQ(t.threads, u.threads);
@@ -130,7 +131,7 @@ Config everything_changed() {
   c.train.dqn.input_scale = 1.0 / 7.0;
   c.train.dqn.reward_scale = 0.01;
   c.train.method = gs::TrainMethod::Imitation;
-  c.train.imitation = {17, 12345, 3, 48, 1.0 / 3e3, 0.1 + 0.2, gs::ImitationExpert::Plan};
+  c.train.imitation = {17, 12345, 3, 48, 1.0 / 3e3, 0.1 + 0.2, gs::ImitationExpert::Plan, true};
   return c;
 }
 
@@ -203,7 +204,8 @@ TEST(ConfigYaml, SaysTheSameSeesEveryFieldItIsGiven) {
         x.train.imitation.expert = x.train.imitation.expert == gs::ImitationExpert::Plan ? gs::ImitationExpert::Exact
                                                                                            : gs::ImitationExpert::Plan;
       },
-      [](Config& x) { x.train.epsilon_decay += 1; },     [](Config& x) { x.link.fixed_copies += 1; }};
+      [](Config& x) { x.train.epsilon_decay += 1; },     [](Config& x) { x.link.fixed_copies += 1; },
+      [](Config& x) { x.train.imitation.joint = !x.train.imitation.joint; }};
   for (size_t i = 0; i < changes.size(); ++i) {
     Config d = c;
     changes[i](d);

@@ -190,5 +190,78 @@ TEST(QNetwork, RejectsLayersThatDoNotChain) {
   EXPECT_THROW(QNetwork::from_tensors(f, "m"), std::runtime_error);
 }
 
+// 1 input -> 25 joint actions of 2 scouts; q = bias, largest at joint action 13
+// (scout 1: 13 % 5 = 3, down; scout 2: 13 / 5 = 2, right).
+TensorFile joint_file(int scout) {
+  TensorFile f;
+  f.tensors["0.weight"] = {{25, 1}, std::vector<float>(25, 0)};
+  std::vector<float> bias(25, 0);
+  bias[13] = 1;
+  f.tensors["0.bias"] = {{25}, bias};
+  f.metadata["joint_scouts"] = "2";
+  f.metadata["joint_scout"] = std::to_string(scout);
+  return f;
+}
+
+TEST(QNetwork, AJointNetworkGivesEachScoutItsDigitOfTheBestJointAction) {
+  EXPECT_EQ(joint_action_count(2), 25);
+  EXPECT_EQ(joint_action_count(4), 625);
+  EXPECT_EQ(joint_action_count(5), 0);  // 3,125 outputs: wider than a layer may be
+  const QNetwork scout1 = QNetwork::from_tensors(joint_file(1), "s1"), scout2 = QNetwork::from_tensors(joint_file(2), "s2");
+  EXPECT_EQ(scout1.greedy({0}), Action::Down);
+  EXPECT_EQ(scout2.greedy({0}), Action::Right);
+  const TensorFile back = scout2.to_tensors();
+  EXPECT_EQ(back.metadata.at("joint_scouts"), "2");
+  EXPECT_EQ(back.metadata.at("joint_scout"), "2");
+  EXPECT_EQ(QNetwork::from_tensors(back, "again").joint().scout_index, 1);
+}
+
+// q = bias: joint action 13 best, then 7 (scout 1 left, scout 2 right... 7 = 2 + 5 x 1),
+// then 0; a repeated observation is met with the next rank, every scout alike.
+TEST(QNetwork, AJointTeamEscapesALoopByItsNextBestJointAction) {
+  TensorFile f = joint_file(1);
+  auto& bias = f.tensors["0.bias"].data;
+  bias[7] = 0.5f;
+  const auto scout1 = std::make_shared<const QNetwork>(QNetwork::from_tensors(f, "s1"));
+  f.metadata["joint_scout"] = "2";
+  const auto scout2 = std::make_shared<const QNetwork>(QNetwork::from_tensors(f, "s2"));
+  EXPECT_EQ(scout1->greedy({0}, 1), Action::Right);  // 7 % 5 = 2
+  EXPECT_EQ(scout2->greedy({0}, 1), Action::Left);   // 7 / 5 = 1
+  EXPECT_EQ(scout1->greedy({0}, 2), Action::Up);     // 0: the first of the tied rest
+  const EscapeRule escape{true, 3};
+  GreedyPolicy p1(scout1, escape, 0), p2(scout2, escape, 1);
+  p1.begin_episode(0);
+  p2.begin_episode(0);
+  const std::vector<Action> first = {p1.act({0}), p2.act({0})}, again = {p1.act({0}), p2.act({0})};
+  EXPECT_EQ(first, (std::vector<Action>{Action::Down, Action::Right}));   // 13
+  EXPECT_EQ(again, (std::vector<Action>{Action::Right, Action::Left}));  // 7
+  EXPECT_EQ(p1.escapes(), 1);
+  for (int k = 2; k <= EscapeRule::kRankedEscapes; ++k) EXPECT_TRUE(EscapeRule::ranked(*scout1, k));
+  EXPECT_FALSE(EscapeRule::ranked(*scout1, EscapeRule::kRankedEscapes + 1));  // then random draws
+}
+
+TEST(QNetwork, AJointRoleThatDoesNotFitIsRefused) {
+  TensorFile f = joint_file(3);
+  try {
+    QNetwork::from_tensors(f, "m.safetensors");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "m.safetensors: QNetwork: a joint network of 25 outputs for scout 3 of 2 (it needs "
+                           "5^scouts outputs and a scout among them)");
+  }
+  f.metadata["joint_scouts"] = "3";
+  f.metadata["joint_scout"] = "1";
+  EXPECT_THROW(QNetwork::from_tensors(f, "m"), std::runtime_error);  // 25 outputs, not 125
+  f.metadata["joint_scouts"] = "two";
+  try {
+    QNetwork::from_tensors(f, "m.safetensors");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "m.safetensors: metadata joint_scouts 'two' is not a number");
+  }
+  f.metadata.erase("joint_scouts");
+  EXPECT_THROW(QNetwork::from_tensors(f, "m"), std::runtime_error);  // one without the other
+}
+
 }  // namespace
 }  // namespace gs

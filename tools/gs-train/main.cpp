@@ -63,12 +63,13 @@ std::string duration(double seconds) {
   return buf;
 }
 
-// curve.csv: one row per round (states labelled, each scout's accuracy, the greedy
-// policy's mean steps); curve.svg: the mean steps per round.
-void write_imitation_curve(const std::string& dir, const std::vector<ImitationRound>& rounds) {
+// curve.csv: one row per round (states labelled, each scout's accuracy or the joint
+// network's, the greedy policy's mean steps); curve.svg: the mean steps per round.
+void write_imitation_curve(const std::string& dir, const std::vector<ImitationRound>& rounds, bool joint) {
   std::ostringstream csv;
   csv << "round,states,greedy_mean_steps";
-  for (size_t i = 0; !rounds.empty() && i < rounds[0].accuracy.size(); ++i) csv << ",accuracy_scout" << i + 1;
+  if (joint) csv << ",accuracy_joint";
+  for (size_t i = 0; !joint && !rounds.empty() && i < rounds[0].accuracy.size(); ++i) csv << ",accuracy_scout" << i + 1;
   csv << "\n";
   plot::Series greedy{"greedy policy, " + std::to_string(ImitationTrainer::kCurveEpisodes) + " episodes", {}, {}, {}};
   for (const ImitationRound& r : rounds) {
@@ -102,9 +103,10 @@ int train_imitation(const cli::Args& args, const Config& config, const std::stri
   if (args.value("episodes"))
     throw cli::UsageError("--episodes: imitation's episodes are train.imitation.rounds x episodes_per_round");
   const ImitationParams& p = config.train.imitation;
-  std::printf("gs-train: imitation of the exact planner, %s %dx%d, %d scouts, %d items; %d rounds x %ld episodes, "
+  std::printf("gs-train: imitation of the exact planner%s, %s %dx%d, %d scouts, %d items; %d rounds x %ld episodes, "
               "seed %llu -> %s\n",
-              scenario_name(config.world.scenario), config.world.grid, config.world.grid, config.world.scouts,
+              p.joint ? " (one joint network)" : "", scenario_name(config.world.scenario), config.world.grid,
+              config.world.grid, config.world.scouts,
               config.world.items, p.rounds, p.episodes_per_round, static_cast<unsigned long long>(config.seeds.train),
               dir.c_str());
   std::fflush(stdout);
@@ -117,7 +119,7 @@ int train_imitation(const cli::Args& args, const Config& config, const std::stri
                 trainer.rounds().size() + 1);
     return 130;
   }
-  write_imitation_curve(dir, trainer.rounds());
+  write_imitation_curve(dir, trainer.rounds(), p.joint);
   model_folder::write_models(dir, config, trainer.networks(), trainer.episodes_done());
   model_folder::write_run_files(dir, config, {config_path, command, trainer.episodes_done(), seconds, 0, ""});
   std::printf("gs-train: done, %d rounds in %s; model in %s\n", p.rounds, duration(seconds).c_str(), dir.c_str());

@@ -64,8 +64,11 @@ TensorFile scout_file(const QNetwork& net, const Config& config, int scout, long
   f.metadata["items"] = std::to_string(config.world.items);
   f.metadata["scout"] = std::to_string(scout);
   f.metadata["input"] = "observation fields as float32 raw coordinates: guide, scouts, items (row, col)";
-  f.metadata["output"] = logits ? "logits of actions up, left, right, down, stay (imitation of the exact planner)"
-                                : "Q-values of actions up, left, right, down, stay";
+  f.metadata["output"] = net.joint().scouts > 0
+                             ? "logits of the team's joint actions (scout 1's action the lowest base-5 digit: up, left, "
+                               "right, down, stay); this scout acts on its digit of the argmax (imitation of the exact planner)"
+                         : logits ? "logits of actions up, left, right, down, stay (imitation of the exact planner)"
+                                  : "Q-values of actions up, left, right, down, stay";
   if (logits) f.metadata["method"] = train_method_name(config.train.method);  // a DQN's file stays as it was
   f.metadata["episodes"] = std::to_string(episodes);
   return f;

@@ -1,6 +1,8 @@
 #include "gs/agent/q_network.h"
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace gs {
@@ -11,7 +13,16 @@ using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 
 }  // namespace
 
-QNetwork::QNetwork(std::vector<DenseLayer> layers) : layers_(std::move(layers)) {
+int joint_action_count(int scouts) {
+  int n = 1;
+  for (int i = 0; i < scouts; ++i) {
+    n *= kActionCount;
+    if (n > QNetwork::kMaxWidth) return 0;
+  }
+  return n;
+}
+
+QNetwork::QNetwork(std::vector<DenseLayer> layers, JointRole joint) : layers_(std::move(layers)), joint_(joint) {
   if (layers_.empty() || layers_.size() > static_cast<size_t>(kMaxLayers))
     throw std::invalid_argument("QNetwork: " + std::to_string(layers_.size()) + " layers; 1 to " +
                                 std::to_string(kMaxLayers) + " are supported");
@@ -29,7 +40,35 @@ QNetwork::QNetwork(std::vector<DenseLayer> layers) : layers_(std::move(layers)) 
                                   " inputs but layer " + std::to_string(i - 1) + " gives " +
                                   std::to_string(layers_[i - 1].outputs));
   }
+  if (joint_.scouts == 0) return;
+  if (joint_.scouts < 1 || joint_action_count(joint_.scouts) != outputs() || joint_.scout_index < 0 ||
+      joint_.scout_index >= joint_.scouts)
+    throw std::invalid_argument("QNetwork: a joint network of " + std::to_string(outputs()) + " outputs for scout " +
+                                std::to_string(joint_.scout_index + 1) + " of " + std::to_string(joint_.scouts) +
+                                " (it needs 5^scouts outputs and a scout among them)");
 }
+
+namespace {
+
+int metadata_number(const TensorFile& file, const std::string& key, const std::string& where) {
+  const std::string& text = file.metadata.at(key);
+  try {
+    size_t used = 0;
+    const int n = std::stoi(text, &used);
+    if (used == text.size()) return n;
+  } catch (const std::exception&) {
+  }
+  throw std::runtime_error(where + ": metadata " + key + " '" + text + "' is not a number");
+}
+
+JointRole joint_role_of(const TensorFile& file, const std::string& where) {
+  const bool scouts = file.metadata.count("joint_scouts") > 0, scout = file.metadata.count("joint_scout") > 0;
+  if (!scouts && !scout) return {};
+  if (!scouts || !scout) throw std::runtime_error(where + ": metadata has one of joint_scouts and joint_scout, not both");
+  return {metadata_number(file, "joint_scouts", where), metadata_number(file, "joint_scout", where) - 1};
+}
+
+}  // namespace
 
 QNetwork QNetwork::from_tensors(const TensorFile& file, const std::string& where) {
   // nn.Sequential(Linear, ReLU, Linear, ...): Linear k is entry 2k.
@@ -52,8 +91,9 @@ QNetwork QNetwork::from_tensors(const TensorFile& file, const std::string& where
     layers.push_back(std::move(l));
   }
   if (layers.empty()) throw std::runtime_error(where + ": no layers named 0.weight, 0.bias, 2.weight, ...");
+  const JointRole joint = joint_role_of(file, where);
   try {
-    return QNetwork(std::move(layers));
+    return QNetwork(std::move(layers), joint);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(where + ": " + e.what());
   }
@@ -66,6 +106,10 @@ TensorFile QNetwork::to_tensors() const {
     const std::string prefix = std::to_string(2 * k);
     file.tensors[prefix + ".weight"] = {{l.outputs, l.inputs}, l.weight};
     file.tensors[prefix + ".bias"] = {{l.outputs}, l.bias};
+  }
+  if (joint_.scouts > 0) {
+    file.metadata["joint_scouts"] = std::to_string(joint_.scouts);
+    file.metadata["joint_scout"] = std::to_string(joint_.scout_index + 1);
   }
   return file;
 }
@@ -113,7 +157,7 @@ void QNetwork::evaluate(const float* x, float* q) const {
   mlp_forward(views, static_cast<int>(layers_.size()), x, q);
 }
 
-Action QNetwork::greedy(const Fields& observation) const {
+Action QNetwork::greedy(const Fields& observation, int rank) const {
   if (static_cast<int>(observation.size()) != inputs())
     throw std::invalid_argument("QNetwork: observation has " + std::to_string(observation.size()) +
                                 " fields, the network takes " + std::to_string(inputs()));
@@ -121,7 +165,13 @@ Action QNetwork::greedy(const Fields& observation) const {
   for (size_t i = 0; i < observation.size(); ++i) x[i] = observation[i];
   float q[kMaxWidth];
   evaluate(x, q);
-  return action_from_index(argmax(q, outputs()));
+  int best = argmax(q, outputs());
+  for (int r = 0; r < std::min(rank, outputs() - 1); ++r) {  // the next best: first on ties, as argmax
+    q[best] = -std::numeric_limits<float>::infinity();
+    best = argmax(q, outputs());
+  }
+  for (int i = 0; i < joint_.scout_index; ++i) best /= kActionCount;
+  return action_from_index(best % kActionCount);
 }
 
 Rng EscapeRule::episode_rng(int scout_index, uint64_t episode) const {
@@ -143,11 +193,11 @@ void GreedyPolicy::begin_episode(uint64_t episode) {
 }
 
 Action GreedyPolicy::act(const Fields& observation) {
-  if (escape_.enabled && !seen_.insert(EscapeRule::key(observation)).second) {
-    ++escapes_;
-    return EscapeRule::draw(rng_);
-  }
-  return net_->greedy(observation);
+  if (!escape_.enabled) return net_->greedy(observation);
+  const int repeats = seen_[EscapeRule::key(observation)]++;
+  if (repeats == 0) return net_->greedy(observation);
+  ++escapes_;
+  return EscapeRule::ranked(*net_, repeats) ? net_->greedy(observation, repeats) : EscapeRule::draw(rng_);
 }
 
 std::string scout_model_path(const std::string& model_dir, int scout_index) {
@@ -159,9 +209,14 @@ std::vector<std::shared_ptr<const QNetwork>> load_model(const std::string& model
   for (int i = 0; i < scouts; ++i) {
     const std::string path = scout_model_path(model_dir, i);
     auto net = std::make_shared<const QNetwork>(QNetwork::from_tensors(read_tensor_file(path), path));
-    if (net->outputs() != kActionCount)
+    const JointRole& joint = net->joint();
+    if (joint.scouts == 0 && net->outputs() != kActionCount)
       throw std::runtime_error(path + ": the network has " + std::to_string(net->outputs()) + " outputs, not " +
                                std::to_string(kActionCount) + " actions");
+    if (joint.scouts > 0 && (joint.scouts != scouts || joint.scout_index != i))
+      throw std::runtime_error(path + ": a joint network for scout " + std::to_string(joint.scout_index + 1) + " of " +
+                               std::to_string(joint.scouts) + ", in the folder of scout " + std::to_string(i + 1) +
+                               " of " + std::to_string(scouts));
     nets.push_back(std::move(net));
   }
   return nets;

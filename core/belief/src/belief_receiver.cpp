@@ -219,11 +219,20 @@ void BeliefReceiver::acted(Action taken) {
   beam_.front().world.observe(fields_);
   const uint64_t acted_on = EscapeRule::key(fields_);
   branch(taken);
-  acted_on_.insert(acted_on);
+  ++acted_on_[acted_on];
 }
 
-bool BeliefReceiver::escapes(const Fields& observation) const {
-  return params_.peer_escape.enabled && acted_on_.count(EscapeRule::key(observation)) > 0;
+int BeliefReceiver::repeats(const Fields& observation) const {
+  if (!params_.peer_escape.enabled) return 0;
+  const auto it = acted_on_.find(EscapeRule::key(observation));
+  return it == acted_on_.end() ? 0 : it->second;
+}
+
+Action BeliefReceiver::escape_of(int peer, int times_seen) const {
+  const QNetwork& net = *nets_[static_cast<size_t>(peer)];
+  if (EscapeRule::ranked(net, times_seen)) return net.greedy(fields_, times_seen);
+  Rng draw = peer_escapes_[static_cast<size_t>(peer)];
+  return EscapeRule::draw(draw);
 }
 
 void BeliefReceiver::branch(Action own) {
@@ -243,11 +252,12 @@ void BeliefReceiver::branch(Action own) {
     top_child = std::max(top_child, children_[it->second].log_weight);
   };
   std::vector<Action> predicted(static_cast<size_t>(spec_.scouts));
-  // Where the team meets a state it acted on, every peer escapes with its next
-  // random action; the track the scout acts on says whose generators moved on.
-  const bool team_escapes = [&] {
+  // Where the team meets a state it acted on, every peer escapes (EscapeRule: its next
+  // random action, or a joint team's next-ranked one); the track the scout acts on
+  // says whose generators moved on.
+  const int team_repeats = [&] {
     beam_.front().world.observe(fields_);
-    return escapes(fields_);
+    return repeats(fields_);
   }();
   for (const Hypothesis& h : beam_) {
     // The beam is sorted: once a parent's likeliest child would fall kBeyondReach
@@ -259,13 +269,11 @@ void BeliefReceiver::branch(Action own) {
     // leaves open either way): the same episodes, without their networks and steps.
     if (h.log_weight + keep * (spec_.scouts - 1) < top_child - kBeyondReach) break;
     h.world.observe(fields_);
-    const bool escaping = escapes(fields_);
-    for (int j = 0; j < spec_.scouts; ++j) {
-      Rng draw = peer_escapes_[static_cast<size_t>(j)];
-      predicted[static_cast<size_t>(j)] = j == index_ ? own
-                                          : escaping  ? EscapeRule::draw(draw)
-                                                      : nets_[static_cast<size_t>(j)]->greedy(fields_);
-    }
+    const int times_seen = repeats(fields_);
+    for (int j = 0; j < spec_.scouts; ++j)
+      predicted[static_cast<size_t>(j)] = j == index_         ? own
+                                          : times_seen > 0 ? escape_of(j, times_seen)
+                                                           : nets_[static_cast<size_t>(j)]->greedy(fields_);
     add(h, predicted, keep * (spec_.scouts - 1));
     // One peer off its predicted action (two at once are rarer than the beam keeps).
     for (int j = 0; j < spec_.scouts; ++j) {
@@ -279,8 +287,8 @@ void BeliefReceiver::branch(Action own) {
       }
     }
   }
-  if (team_escapes)
-    for (Rng& g : peer_escapes_) EscapeRule::draw(g);
+  for (int j = 0; team_repeats > 0 && j < spec_.scouts; ++j)
+    if (!EscapeRule::ranked(*nets_[static_cast<size_t>(j)], team_repeats)) EscapeRule::draw(peer_escapes_[static_cast<size_t>(j)]);
   if (children_.empty()) {  // every branch ends the episode: keep the beam for the frame that says otherwise
     return;
   }

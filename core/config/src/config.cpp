@@ -244,7 +244,10 @@ ImitationExpert read_imitation_expert(MapReader& imitation) {
   imitation.fail("expert", "unknown expert '" + name + "' (expected one of: exact, plan)");
 }
 
-void read_imitation(MapReader imitation, ImitationParams& spec) {
+// A joint network's outputs, 5^scouts, must fit a layer (QNetwork::kMaxWidth, 1,024).
+constexpr int kMaxJointScouts = 4;
+
+void read_imitation(MapReader imitation, ImitationParams& spec, int scouts) {
   imitation.get("rounds", spec.rounds, 1, 1000);
   imitation.get("episodes_per_round", spec.episodes_per_round, 1, 100000000L);
   imitation.get("epochs", spec.epochs, 1, 100000);
@@ -253,14 +256,18 @@ void read_imitation(MapReader imitation, ImitationParams& spec) {
     imitation.fail("lr", "must be positive, got " + imitation.value("lr")->Scalar());
   imitation.get("expert_mix", spec.expert_mix, 0.0, 1.0);
   spec.expert = read_imitation_expert(imitation);
+  imitation.get("joint", spec.joint);
+  if (spec.joint && scouts > kMaxJointScouts)
+    imitation.fail("joint", "a joint network has 5^scouts outputs, at most " + std::to_string(kMaxJointScouts) +
+                                " scouts (this world has " + std::to_string(scouts) + ")");
   imitation.finish();
 }
 
-TrainSpec read_train(MapReader train) {
+TrainSpec read_train(MapReader train, int scouts) {
   TrainSpec spec;
   DqnParams& dqn = spec.dqn;
   spec.method = read_method(train);
-  read_imitation(train.section("imitation"), spec.imitation);
+  read_imitation(train.section("imitation"), spec.imitation, scouts);
   train.get("episodes", spec.episodes, 1, 1000000000L);
   train.get("max_steps", spec.max_steps, 1, 1000000);
   train.get("threads", spec.threads, 1, 64);
@@ -372,7 +379,7 @@ Config parse_config(const std::string& yaml_text, const std::string& source_name
   config.link = read_link(top.section("link"));
   config.channel = read_channel(top.section("channel"));
   config.seeds = read_seeds(top.section("seeds"));
-  config.train = read_train(top.section("train"));
+  config.train = read_train(top.section("train"), config.world.scouts);
   config.model_dir = read_model_dir(top, source_name);
   top.finish();
   return config;

@@ -109,6 +109,7 @@ void write_train(std::ostream& out, const TrainSpec& train) {
       << "    lr: " << number(imitation.lr) << "\n"
       << "    expert_mix: " << number(imitation.expert_mix) << "\n"
       << "    expert: " << imitation_expert_name(imitation.expert) << "\n"
+      << "    joint: " << (imitation.joint ? "true" : "false") << "  # one network for the team's joint action\n"
       << "  episodes: " << train.episodes << "\n"
       << "  max_steps: " << train.max_steps << "\n"
       << "  threads: " << train.threads << "\n"

@@ -44,14 +44,19 @@ class ImitationLearner {
   ImitationLearner(ImitationLearner&&) noexcept;
   ImitationLearner& operator=(ImitationLearner&&) noexcept;
 
+  // The labels of a joint network: every scout's action in one index (scout 1's the
+  // lowest base-5 digit, as JointRole reads it).
+  static constexpr int kJoint = -1;
+
   // params.epochs passes over `states` in a seeded random order, in minibatches of
   // params.batch (or every row, when fewer), on the labels of scout `scout`
-  // (0-based). Adam's moments carry over from one fit to the next.
+  // (0-based, or kJoint). Adam's moments carry over from one fit to the next.
   void fit(const LabelledStates& states, int scout);
   // The share of rows where the argmax is the label.
   double accuracy(const LabelledStates& states, int scout) const;
 
-  Action act(const Fields& observation) const;  // the argmax
+  int best_output(const Fields& observation) const;  // the argmax
+  Action act(const Fields& observation) const { return action_from_index(best_output(observation)); }
   QNetwork network() const;                      // as deployed: raw coordinates in, logits out
 
  private:

@@ -5,7 +5,7 @@
 // same file loads into torch.nn.Sequential(Linear, ReLU, ..., Linear).
 #include <memory>
 #include <string>
-#include <unordered_set>
+#include <unordered_map>
 #include <vector>
 
 #include "gs/agent/tensor_file.h"
@@ -38,14 +38,31 @@ void mlp_forward(const LayerView* layers, int count, const float* x, float* q);
 // The index of the largest of q[0..n), the first on ties.
 int argmax(const float* q, int n);
 
+// A team's joint network as one scout deploys it: its outputs are the logits of every
+// joint action (kActionCount^scouts of them, scout 1's action the lowest base-5 digit);
+// greedy() takes their argmax and returns this scout's digit. Every scout runs the same
+// network on the same observation, so the team acts on one decision: separate networks
+// each err on their own, and two scouts making for one goal, each sure the other goes
+// elsewhere, is how a greedy team falls into loops. scouts == 0: the scout's own network.
+struct JointRole {
+  int scouts = 0;
+  int scout_index = 0;  // 0-based
+};
+
+// kActionCount^scouts, the outputs of a joint network; 0 past what a layer may hold.
+int joint_action_count(int scouts);
+
 class QNetwork {
  public:
-  explicit QNetwork(std::vector<DenseLayer> layers);  // throws if the shapes do not chain
+  // Throws if the shapes do not chain, or a joint role does not fit the last layer.
+  explicit QNetwork(std::vector<DenseLayer> layers, JointRole joint = {});
+  // A joint network's file says so in its metadata: joint_scouts M, joint_scout i (1-based).
   static QNetwork from_tensors(const TensorFile& file, const std::string& where);
   TensorFile to_tensors() const;
 
   int inputs() const { return layers_.front().inputs; }
   int outputs() const { return layers_.back().outputs; }
+  const JointRole& joint() const { return joint_; }
   const std::vector<DenseLayer>& layers() const { return layers_; }
 
   static constexpr int kMaxWidth = 1024;  // widest layer: activations live on the stack
@@ -53,11 +70,14 @@ class QNetwork {
 
   // q[0..outputs) for one input x[0..inputs). Thread-safe.
   void evaluate(const float* x, float* q) const;
-  // The greedy action for an observation (raw coordinates); first on ties.
-  Action greedy(const Fields& observation) const;
+  // The greedy action for an observation (raw coordinates); first on ties (a joint
+  // network's: this scout's part of the first best joint action). rank > 0: the
+  // output ranked there instead (1 the second best), as a joint team escapes a loop.
+  Action greedy(const Fields& observation, int rank = 0) const;
 
  private:
   std::vector<DenseLayer> layers_;
+  JointRole joint_;
 };
 
 // The loop escape of GreedyPolicy, as a teammate needs it to predict a scout: on or
@@ -72,12 +92,19 @@ struct EscapeRule {
   static uint64_t key(const Fields& observation);
   // An escape action: uniform over the actions, one draw of rng.
   static Action draw(Rng& rng) { return action_from_index(static_cast<int>(rng.uniform(kActionCount))); }
+  // A joint team escapes by rank: met again for the k-th time (k = 1, 2, ...), an
+  // observation gets the k-th best joint action instead of the best, a decision every
+  // scout makes alike where independent draws would scatter the team; past
+  // kRankedEscapes repeats, the random draw. A scout's own network always draws.
+  static constexpr int kRankedEscapes = 4;
+  static bool ranked(const QNetwork& net, int repeats) { return net.joint().scouts > 0 && repeats <= kRankedEscapes; }
 };
 
 // Acts greedily with a Q-network: the deployed scout's policy.
 //
 // With loop escape on, a scout that receives an observation it already acted on
-// this episode takes a random action instead. The world and every scout's policy
+// this episode takes a random action instead (a joint network's scout: the rank
+// EscapeRule::ranked gives). The world and every scout's policy
 // are deterministic, so a repeated state means the team would repeat the same
 // steps for ever (until the 5000-step cap); it never fires otherwise. Off, the
 // policy is the report's pure greedy one.
@@ -86,14 +113,14 @@ class GreedyPolicy final : public Policy {
   GreedyPolicy(std::shared_ptr<const QNetwork> net, const EscapeRule& escape, int scout_index);
   void begin_episode(uint64_t episode) override;
   Action act(const Fields& observation) override;
-  long escapes() const { return escapes_; }  // random actions taken so far
+  long escapes() const { return escapes_; }  // escape actions taken so far
 
  private:
   std::shared_ptr<const QNetwork> net_;
   EscapeRule escape_;
   int scout_index_;
   Rng rng_{0};
-  std::unordered_set<uint64_t> seen_;  // hashes of the observations acted on this episode
+  std::unordered_map<uint64_t, int> seen_;  // the observations acted on this episode (hashes), how often
   long escapes_ = 0;
 };
 

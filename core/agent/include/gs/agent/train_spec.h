@@ -50,6 +50,9 @@ struct ImitationParams {
   double lr = 1e-3;          // Adam step size
   double expert_mix = 0.2;   // rounds >= 1: probability a step executes the expert's action
   ImitationExpert expert = ImitationExpert::Exact;
+  // One joint network for the team (softmax over every joint action), deployed to each
+  // scout (QNetwork's JointRole), instead of a network per scout; up to 4 scouts.
+  bool joint = false;
 };
 
 // How a scout's receiver handles what crossed a noisy channel while it trains

@@ -18,7 +18,7 @@
 // team syncs again. Peers that escape a loop are predicted by their escape rule: a
 // looping team escapes all at once, which no one-peer deviation would explain.
 #include <memory>
-#include <unordered_set>
+#include <unordered_map>
 #include <vector>
 
 #include "gs/agent/q_network.h"
@@ -82,7 +82,8 @@ class BeliefReceiver final : public Receiver {
   void weigh(Code& code, const std::vector<int>& soft, int votes);
   void branch(Action own);
   int correlation(Code& code, const WorldRules& w, const std::vector<int>& soft);
-  bool escapes(const Fields& observation) const;  // a peer's policy escapes here
+  int repeats(const Fields& observation) const;  // times the team acted on it: > 0, a peer's policy escapes here
+  Action escape_of(int peer, int times_seen) const;  // that escape, on fields_ (EscapeRule)
 
   WorldSpec spec_;
   int index_;
@@ -105,7 +106,7 @@ class BeliefReceiver final : public Receiver {
   CompactState decoded_;
   Fields fields_;
   std::vector<Action> actions_;
-  std::unordered_set<uint64_t> acted_on_;  // the observations the team acted on this episode (as this scout saw them)
+  std::unordered_map<uint64_t, int> acted_on_;  // the observations the team acted on this episode (as this scout saw them), how often
   std::vector<Rng> peer_escapes_;          // each peer's escape generator, as far as the track has used it
 };
 
