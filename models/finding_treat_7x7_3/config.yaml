@@ -1,66 +1,83 @@
-# The shipped FindingTreat 7x7 model (3 scouts, 3 treats): this file trained it (gs-train --config
-# models/finding_treat_7x7_3/config.yaml --out models/finding_treat_7x7_3) and evaluates it.
-scenario: finding_treat  # finding_treat | spread; picks the defaults of grid, scouts and items
-
-grid: 7    # K: the grid is K x K cells
-scouts: 3  # M: scouts steered by the guide's messages
-items: 3   # T: treats on the grid
-
+# Trained by: gs-train --config models/finding_treat_7x7_3/config.yaml --out models/finding_treat_7x7_3
+# The world: its scenario, size and reward constants.
+scenario: finding_treat
+grid: 7
+scouts: 3
+items: 3
 rewards:
-  step: -1         # every step
-  treat: 10        # per treat eaten this step
-  remaining: -2    # per treat still on the grid
-  collision: -2    # Spread only: per blocked scout move this step
-  distance: -10.0  # Spread only: times the summed distance to the nearest goal, truncated
-  done: 100        # Spread only: when every goal is held
+  step: -1
+  treat: 10
+  remaining: -2
+  collision: -2
+  distance: -10
+  done: 100
 
+# The link: the frame's check, the copies V of each frame, the message recoverer.
 link:
-  check: crc8       # crc8 | checksum | none: the 8-bit check appended to each frame
-  copies: adaptive  # "adaptive" (grow V from adaptive.start) or a fixed V in [1, 63]
+  check: crc8
+  copies: adaptive
   adaptive:
-    start: 5         # V at the start of a run, in [1, 63]
-    step: 2          # V grows by this much when frames fail too often (>= 1)
-    cap: 10          # V never grows past this, in [start, 63]
-    min_frames: 3    # voted frames counted before failures are judged (>= 1)
-    threshold: 0.3   # V grows once failures / frames reaches this, in (0, 1]
+    start: 5
+    step: 2
+    cap: 10
+    min_frames: 3
+    threshold: 0.3
+    lower_at: 0
+    window: 50
+    floor: 1
   recoverer:
-    enabled: true    # repair a message whose check failed before acting on it
-    history: 20      # H: steps remembered for recall (>= 1)
-    valid_weight: 3  # C: anchor weight of a message whose check passed (>= 1)
-  coded:             # mode belief: V blocks of the paper's frame size per step
-    cap: 10          # blocks while any scout syncs: the paper's whole budget, in [1, 10]
-    adapt: true      # while the team tracks, shrink V after calm frames and grow it back
-    floor: 1         # the fewest blocks while tracking, in [1, cap]
-    window: 8        # tracking frames judged together before V shrinks by one (>= 1)
-    interleave: true # spread neighbouring coded bits apart on the channel
-    tracking_frames: true  # once every scout is locked, frames carry the scouts' cells only
-    beam: 32         # hypotheses a scout keeps while tracking (>= 1)
-    deviation: 0.05  # prior probability that a peer leaves its network's action, in (0, 1)
+    enabled: true
+    history: 20
+    valid_weight: 3
+  coded:  # mode belief: V blocks of the paper's frame size
+    cap: 10
+    adapt: true
+    floor: 1
+    window: 8
+    interleave: true
+    tracking_frames: true
+    beam: 32
+    deviation: 0.05
 
+# The channel the link runs over (bsc, gilbert_elliott or fading; p: the mean flip rate).
 channel:
-  model: bsc  # bsc (every bit flips independently), gilbert_elliott (burst: mean bad spell in bits),
-              # fading (depth, period: p drifts by +-depth over period steps), erasure (bits lost, marked)
-  p: 0.1      # the mean bit-flip probability (erasure: the erasure probability), in [0, 0.5]
+  model: bsc
+  p: 0.1
 
+# Seeds of the training episodes, the evaluation episodes and the channel's noise.
 seeds:
-  train: 1  # training episodes' worlds (unsigned 64-bit)
-  eval: 1   # evaluation episodes' worlds, a stream apart from training's
-  noise: 1  # the channel's bit flips
-  learners: invertible  # as these weights were trained (before one_way existed); not for training over DDS
+  train: 1
+  eval: 1
+  noise: 1
+  learners: one_way  # one_way: each DQN learner's seed, one way from train (a scout process may be given it)
 
+# Training: the method (dqn | imitation); the DQN learner's episodes, network, optimiser and
+# epsilon-greedy schedule; imitation's DAgger rounds and expert (exact | plan: big teams; it uses
+# hidden, input_scale and max_steps too).
 train:
-  episodes: 120645   # the run stopped here: Norm 6.55 over 1,000 episodes; at 200,000 it was 6.97 (DQN drifts)
-  max_steps: 300     # a training episode ends here even unsolved
-  threads: 1         # see docs/TRAINING.md: Debian's OpenBLAS is not re-entrant
-  hidden: [128, 128] # the report's network, wider input: 14 -> 128 -> 128 -> 5
-  lr: 0.001          # Adam step size (the report's best: 1e-3)
-  batch: 32          # the report's best
+  method: imitation
+  imitation:
+    rounds: 10
+    episodes_per_round: 3000
+    epochs: 12
+    batch: 128
+    lr: 0.001
+    expert_mix: 0.2
+    expert: exact
+    joint: true  # one network for the team's joint action
+  episodes: 100000
+  max_steps: 60
+  threads: 1
+  hidden: [512, 512]
+  lr: 0.001
+  batch: 32
   gamma: 0.99
-  tau: 0.005         # the report's best
-  replay: 100000
+  tau: 0.005
+  replay: 50000
   grad_clip: 100
-  input_scale: 0.1667  # coordinates / (K - 1) while training; folded into the saved weights
+  input_scale: 0.1667
+  reward_scale: 1
   epsilon:
     start: 0.9
-    end: 0.02
-    decay: 30000     # the report's lambda, scaled with the longer run
+    end: 0.05
+    decay: 16000

@@ -49,22 +49,26 @@ seeds:
   train: 1
   eval: 1
   noise: 1
+  learners: one_way  # one_way: each DQN learner's seed, one way from train (a scout process may be given it)
 
 # Training: the method (dqn | imitation); the DQN learner's episodes, network, optimiser and
-# epsilon-greedy schedule; imitation's DAgger rounds (it uses hidden, input_scale and max_steps too).
+# epsilon-greedy schedule; imitation's DAgger rounds and expert (exact | plan: big teams; it uses
+# hidden, input_scale and max_steps too).
 train:
   method: imitation
   imitation:
-    rounds: 8
+    rounds: 14
     episodes_per_round: 3000
-    epochs: 20
+    epochs: 16
     batch: 128
     lr: 0.001
     expert_mix: 0.2
+    expert: exact
+    joint: true  # one network for the team's joint action
   episodes: 150000
   max_steps: 60
   threads: 1
-  hidden: [256, 256]
+  hidden: [512, 512]
   lr: 0.001
   batch: 32
   gamma: 0.95
