@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <memory>
 
 #include "gs/learn/imitation_trainer.h"
 #include "gs/learn/noise_free_link.h"
@@ -85,45 +86,43 @@ TEST(ImitationLearner, AJointNetworkFitsTheTeamsActionAndEachScoutTakesItsDigit)
   }
 }
 
-// A test-sized DAgger run on FindingTreat 5x5/2/2: the greedy networks end most
-// episodes, and better after the networks' own states are labelled.
-TEST(ImitationTrainer, LearnsFindingTreat5x5) {
+// A test-sized DAgger run on FindingTreat 5x5/2/2, run to its end.
+std::unique_ptr<ImitationTrainer> trained_5x5(bool joint) {
   TrainSpec spec;
   spec.method = TrainMethod::Imitation;
   spec.max_steps = 40;
   spec.dqn.hidden = {128, 128};
   spec.dqn.input_scale = 0.25;
   spec.imitation = {3, 400, 30, 64, 1e-3, 0.2};
-  ImitationTrainer trainer(WorldSpec::finding_treat(), spec, 1);
+  spec.imitation.joint = joint;
+  auto trainer = std::make_unique<ImitationTrainer>(WorldSpec::finding_treat(), spec, 1);
   const std::atomic<bool> stop{false};
-  trainer.run(stop, [](const ImitationProgress&) {});
-  const auto& rounds = trainer.rounds();
+  trainer->run(stop, [](const ImitationProgress&) {});
+  return trainer;
+}
+
+// The greedy networks end most episodes, and better after the networks' own states
+// are labelled.
+TEST(ImitationTrainer, LearnsFindingTreat5x5) {
+  const auto trainer = trained_5x5(false);
+  const auto& rounds = trainer->rounds();
   ASSERT_EQ(rounds.size(), 3u);
   EXPECT_GT(rounds.back().states, rounds.front().states);
   for (double accuracy : rounds.back().accuracy) EXPECT_GT(accuracy, 0.9);
   EXPECT_LT(rounds.back().greedy_mean_steps, rounds.front().greedy_mean_steps);
-  EXPECT_EQ(trainer.episodes_done(), 1200);
+  EXPECT_EQ(trainer->episodes_done(), 1200);
 }
 
 // train.imitation.joint: one network fitted, deployed to every scout with its role;
 // the team it makes ends most episodes, and better than after round 0.
 TEST(ImitationTrainer, AJointRunDeploysOneNetworkToEveryScout) {
-  TrainSpec spec;
-  spec.method = TrainMethod::Imitation;
-  spec.max_steps = 40;
-  spec.dqn.hidden = {128, 128};
-  spec.dqn.input_scale = 0.25;
-  spec.imitation = {3, 400, 30, 64, 1e-3, 0.2};
-  spec.imitation.joint = true;
-  ImitationTrainer trainer(WorldSpec::finding_treat(), spec, 1);
-  const std::atomic<bool> stop{false};
-  trainer.run(stop, [](const ImitationProgress&) {});
-  const auto& rounds = trainer.rounds();
+  const auto trainer = trained_5x5(true);
+  const auto& rounds = trainer->rounds();
   ASSERT_EQ(rounds.size(), 3u);
   ASSERT_EQ(rounds.back().accuracy.size(), 1u);  // the joint network's
   EXPECT_GT(rounds.back().accuracy[0], 0.8);
   EXPECT_LT(rounds.back().greedy_mean_steps, rounds.front().greedy_mean_steps);
-  const std::vector<QNetwork> nets = trainer.networks();
+  const std::vector<QNetwork> nets = trainer->networks();
   ASSERT_EQ(nets.size(), 2u);
   for (int i = 0; i < 2; ++i) {
     EXPECT_EQ(nets[i].outputs(), 25);

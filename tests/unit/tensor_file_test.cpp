@@ -174,18 +174,23 @@ TEST(QNetwork, LoadsSequentialLayersAndActsOnTheLargestQ) {
   EXPECT_EQ(argmax(tie, 3), 0);  // first on ties
 }
 
+// What loading `f` as a network throws ("" when it loads).
+std::string load_error(const TensorFile& f, const std::string& where) {
+  try {
+    QNetwork::from_tensors(f, where);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(QNetwork, RejectsLayersThatDoNotChain) {
   TensorFile f;
   f.tensors["0.weight"] = {{2, 2}, {1, 0, 0, 1}};
   f.tensors["0.bias"] = {{2}, {0, 0}};
   f.tensors["2.weight"] = {{3, 4}, std::vector<float>(12, 0)};
   f.tensors["2.bias"] = {{3}, {0, 0, 0}};
-  try {
-    QNetwork::from_tensors(f, "model.safetensors");
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "model.safetensors: QNetwork: layer 1 takes 4 inputs but layer 0 gives 2");
-  }
+  EXPECT_EQ(load_error(f, "model.safetensors"), "model.safetensors: QNetwork: layer 1 takes 4 inputs but layer 0 gives 2");
   f.tensors.erase("2.bias");
   EXPECT_THROW(QNetwork::from_tensors(f, "m"), std::runtime_error);
 }
@@ -242,23 +247,13 @@ TEST(QNetwork, AJointTeamEscapesALoopByItsNextBestJointAction) {
 
 TEST(QNetwork, AJointRoleThatDoesNotFitIsRefused) {
   TensorFile f = joint_file(3);
-  try {
-    QNetwork::from_tensors(f, "m.safetensors");
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "m.safetensors: QNetwork: a joint network of 25 outputs for scout 3 of 2 (it needs "
-                           "5^scouts outputs and a scout among them)");
-  }
+  EXPECT_EQ(load_error(f, "m.safetensors"), "m.safetensors: QNetwork: a joint network of 25 outputs for scout 3 of 2 "
+                                            "(it needs 5^scouts outputs and a scout among them)");
   f.metadata["joint_scouts"] = "3";
   f.metadata["joint_scout"] = "1";
   EXPECT_THROW(QNetwork::from_tensors(f, "m"), std::runtime_error);  // 25 outputs, not 125
   f.metadata["joint_scouts"] = "two";
-  try {
-    QNetwork::from_tensors(f, "m.safetensors");
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "m.safetensors: metadata joint_scouts 'two' is not a number");
-  }
+  EXPECT_EQ(load_error(f, "m.safetensors"), "m.safetensors: metadata joint_scouts 'two' is not a number");
   f.metadata.erase("joint_scouts");
   EXPECT_THROW(QNetwork::from_tensors(f, "m"), std::runtime_error);  // one without the other
 }
