@@ -57,9 +57,9 @@ seeds:
 train:
   method: imitation
   imitation:
-    rounds: 10
+    rounds: 16
     episodes_per_round: 3000
-    epochs: 12
+    epochs: 16
     batch: 128
     lr: 0.001
     expert_mix: 0.2

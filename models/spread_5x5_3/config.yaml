@@ -57,9 +57,9 @@ seeds:
 train:
   method: imitation
   imitation:
-    rounds: 14
+    rounds: 20
     episodes_per_round: 3000
-    epochs: 16
+    epochs: 14
     batch: 128
     lr: 0.001
     expert_mix: 0.2

@@ -80,7 +80,8 @@ TEST(ShippedModel, SpreadMeetsItsNormBound) {
 
 // Issue 10's bigger worlds: the shipped joint networks' Norm (1,000 episodes, p = 0)
 // against the floor gs-floor computed for that world, with no episode at the cap.
-// The issue's bar is 1.15x; these bounds hold what was trained (docs/TRAINING.md).
+// The issue's bar is 1.15x: Spread 5x5/3 meets it (3.937 against 3.428); FindingTreat
+// 7x7/3 does not yet (5.75 against 4.435), and its bound holds what was trained.
 void expect_norm_within_floor(const std::string& name, double times_floor) {
   const Shipped m(name);
   std::ifstream in(kModels + name + "/floor.json");
@@ -91,8 +92,8 @@ void expect_norm_within_floor(const std::string& name, double times_floor) {
   EXPECT_EQ(rows[0].capped, 0);
 }
 
-TEST(ShippedModel, FindingTreat7x7With3ScoutsWithin135xTheFloor) { expect_norm_within_floor("finding_treat_7x7_3", 1.35); }
-TEST(ShippedModel, Spread5x5With3ScoutsWithin130xTheFloor) { expect_norm_within_floor("spread_5x5_3", 1.30); }
+TEST(ShippedModel, FindingTreat7x7With3ScoutsWithin132xTheFloor) { expect_norm_within_floor("finding_treat_7x7_3", 1.32); }
+TEST(ShippedModel, Spread5x5With3ScoutsWithinIssue10sBar) { expect_norm_within_floor("spread_5x5_3", 1.15); }
 
 // Issue 6's bar, at the paper's budget (10 copies of its 96-bit frame) or less: within
 // 5% of Norm up to p = 0.2, 1.25x Norm at p = 0.3, 2x at p = 0.4.
