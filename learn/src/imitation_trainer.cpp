@@ -45,11 +45,8 @@ struct ImitationTrainer::Impl {
       for (size_t i = 0; i < learners.size(); ++i) actions[i] = learners[i].act(observation.fields);
       return;
     }
-    int joint = learners.front().best_output(observation.fields);
-    for (Action& a : actions) {
-      a = action_from_index(joint % kActionCount);
-      joint /= kActionCount;
-    }
+    const int joint = learners.front().best_output(observation.fields);
+    for (size_t i = 0; i < actions.size(); ++i) actions[i] = joint_part(joint, static_cast<int>(i));
   }
   int label_column(size_t learner) const {
     return spec.imitation.joint ? ImitationLearner::kJoint : static_cast<int>(learner);

@@ -212,6 +212,9 @@ TEST(QNetwork, AJointNetworkGivesEachScoutItsDigitOfTheBestJointAction) {
   EXPECT_EQ(joint_action_count(2), 25);
   EXPECT_EQ(joint_action_count(4), 625);
   EXPECT_EQ(joint_action_count(5), 0);  // 3,125 outputs: wider than a layer may be
+  EXPECT_EQ(max_joint_scouts(), 4);
+  EXPECT_EQ(joint_part(13, 0), Action::Down);  // 13 = 3 + 5 x 2
+  EXPECT_EQ(joint_part(13, 1), Action::Right);
   const QNetwork scout1 = QNetwork::from_tensors(joint_file(1), "s1"), scout2 = QNetwork::from_tensors(joint_file(2), "s2");
   EXPECT_EQ(scout1.greedy({0}), Action::Down);
   EXPECT_EQ(scout2.greedy({0}), Action::Right);

@@ -22,6 +22,17 @@ int joint_action_count(int scouts) {
   return n;
 }
 
+int max_joint_scouts() {
+  int scouts = 0;
+  while (joint_action_count(scouts + 1) > 0) ++scouts;
+  return scouts;
+}
+
+Action joint_part(int joint_action, int scout_index) {
+  for (int i = 0; i < scout_index; ++i) joint_action /= kActionCount;
+  return action_from_index(joint_action % kActionCount);
+}
+
 QNetwork::QNetwork(std::vector<DenseLayer> layers, JointRole joint) : layers_(std::move(layers)), joint_(joint) {
   if (layers_.empty() || layers_.size() > static_cast<size_t>(kMaxLayers))
     throw std::invalid_argument("QNetwork: " + std::to_string(layers_.size()) + " layers; 1 to " +
@@ -170,8 +181,7 @@ Action QNetwork::greedy(const Fields& observation, int rank) const {
     q[best] = -std::numeric_limits<float>::infinity();
     best = argmax(q, outputs());
   }
-  for (int i = 0; i < joint_.scout_index; ++i) best /= kActionCount;
-  return action_from_index(best % kActionCount);
+  return joint_part(best, joint_.scout_index);  // a scout's own network: its only digit
 }
 
 Rng EscapeRule::episode_rng(int scout_index, uint64_t episode) const {

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <utility>
 
+#include "gs/agent/q_network.h"
 #include "gs/base/rng.h"
 #include <vector>
 
@@ -244,9 +245,6 @@ ImitationExpert read_imitation_expert(MapReader& imitation) {
   imitation.fail("expert", "unknown expert '" + name + "' (expected one of: exact, plan)");
 }
 
-// A joint network's outputs, 5^scouts, must fit a layer (QNetwork::kMaxWidth, 1,024).
-constexpr int kMaxJointScouts = 4;
-
 void read_imitation(MapReader imitation, ImitationParams& spec, int scouts) {
   imitation.get("rounds", spec.rounds, 1, 1000);
   imitation.get("episodes_per_round", spec.episodes_per_round, 1, 100000000L);
@@ -257,8 +255,8 @@ void read_imitation(MapReader imitation, ImitationParams& spec, int scouts) {
   imitation.get("expert_mix", spec.expert_mix, 0.0, 1.0);
   spec.expert = read_imitation_expert(imitation);
   imitation.get("joint", spec.joint);
-  if (spec.joint && scouts > kMaxJointScouts)
-    imitation.fail("joint", "a joint network has 5^scouts outputs, at most " + std::to_string(kMaxJointScouts) +
+  if (spec.joint && scouts > max_joint_scouts())
+    imitation.fail("joint", "a joint network has 5^scouts outputs, at most " + std::to_string(max_joint_scouts()) +
                                 " scouts (this world has " + std::to_string(scouts) + ")");
   imitation.finish();
 }

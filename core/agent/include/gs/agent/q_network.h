@@ -51,6 +51,10 @@ struct JointRole {
 
 // kActionCount^scouts, the outputs of a joint network; 0 past what a layer may hold.
 int joint_action_count(int scouts);
+// The most scouts one joint network can serve (its outputs fit a layer).
+int max_joint_scouts();
+// Scout scout_index's action in a joint action index (its base-5 digit).
+Action joint_part(int joint_action, int scout_index);
 
 class QNetwork {
  public:
