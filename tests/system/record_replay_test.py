@@ -124,7 +124,10 @@ def replay_into_fresh_scouts(bin_dir, domain, work, recording, recorded):
         replay = subprocess.run([os.path.join(bin_dir, "gs-replay"), recording, "--topics",
                                  "gs/link/rx/1,gs/link/rx/2,gs/episode/control",
                                  # each scout and gs-record read the frames; both scouts and gs-record the control
-                                 "--readers", "gs/link/rx/1=2,gs/link/rx/2=2,gs/episode/control=3", "--domain", str(domain),
+                                 "--readers", "gs/link/rx/1=2,gs/link/rx/2=2,gs/episode/control=3",
+                                 # paced by the scouts' actions: open loop, a scout descheduled
+                                 # on a loaded machine would lose frames to its reader's queue
+                                 "--lockstep", "--fast", "--domain", str(domain),
                                  "--dds", "cyclonedds"], stdout=logs["replay"], stderr=subprocess.STDOUT, env=env,
                                 timeout=60)
         check(replay.returncode == 0, f"gs-replay exited {replay.returncode}")
