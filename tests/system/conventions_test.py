@@ -58,8 +58,9 @@ for k, vendor in enumerate(("fastdds", "cyclonedds")):
     watch = subprocess.run([os.path.join(bin_dir, "gsctl"), "stats", "--domain", str(domain), "--dds", vendor, "--watch",
                             "--count", "3", "--every-ms", "500"], capture_output=True, text=True, env=clean_env,
                            timeout=60)
-    ls = subprocess.run([os.path.join(bin_dir, "gsctl"), "ls", "--domain", str(domain), "--dds", vendor],
-                        capture_output=True, text=True, env=clean_env, timeout=60)
+    # the domain from $GS_DOMAIN, as launch/run takes it
+    ls = subprocess.run([os.path.join(bin_dir, "gsctl"), "ls", "--dds", vendor],
+                        capture_output=True, text=True, env=dict(clean_env, GS_DOMAIN=str(domain)), timeout=60)
     run.terminate()
     run.wait(30)
     assert ls.returncode == 0, f"gsctl ls on {vendor}: exit {ls.returncode}: {ls.stderr}"

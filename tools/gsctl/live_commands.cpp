@@ -30,7 +30,7 @@ const char* const kNoiseUsage =
     "  --period STEPS   fading: steps per fade cycle (default 64)\n"
     "  --seed N         the noise seed from now on (default 1)\n"
     "  --timeout-ms MS  how long to wait for the proxy, and for its confirmation (default 5000)\n"
-    "  --domain D       the run's DDS domain (default 0)\n"
+    "  --domain D       the run's DDS domain (default $GS_DOMAIN, else 0)\n"
     "  --dds V          fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
 
 const char* const kStatsUsage =
@@ -45,7 +45,7 @@ const char* const kStatsUsage =
     "  --every-ms MS    --watch: how often (default 1000)\n"
     "  --count N        --watch: stop after N tables (default 0: until Ctrl-C)\n"
     "  --listen-ms MS   how long to listen after it (default 1500)\n"
-    "  --domain D       the run's DDS domain (default 0)\n"
+    "  --domain D       the run's DDS domain (default $GS_DOMAIN, else 0)\n"
     "  --dds V          fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
 
 const char* const kLsUsage =
@@ -54,8 +54,10 @@ const char* const kLsUsage =
     "  (GUID prefix and name: guidescout's processes name theirs \"PROGRAM pid N\"), then each\n"
     "  topic with its type names and the participants that write and read it.\n"
     "  Exit status: 0; 1 when no participant is found; 2 on bad input.\n"
-    "  --listen-ms MS   how long discovery runs before the listing (default 3000; Fast DDS needs a few s)\n"
-    "  --domain D       the DDS domain (default 0)\n"
+    "  --listen-ms MS   how long discovery runs at least (default 3000; Fast DDS needs a few s)\n"
+    "  --settle-ms MS   then until it has found nothing new for this long (default 1000), at\n"
+    "                   most 10 x --listen-ms: a loaded machine discovers endpoints late\n"
+    "  --domain D       the DDS domain (default $GS_DOMAIN, else 0)\n"
     "  --dds V          fastdds or cyclonedds (default $GS_DDS, else cyclonedds)\n";
 
 void use_launch_profiles() {
@@ -80,7 +82,12 @@ Target target_from(const cli::Args& args) {
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(e.what());
   }
-  t.domain = static_cast<int>(args.integer("domain", 0, 0, 232));
+  // As launch/run: the flag, else $GS_DOMAIN, so a shell that exported it for the run
+  // reaches the same domain.
+  if (args.value("domain") || !std::getenv("GS_DOMAIN"))
+    t.domain = static_cast<int>(args.integer("domain", 0, 0, 232));
+  else
+    t.domain = static_cast<int>(cli::parse_integer(std::getenv("GS_DOMAIN"), "$GS_DOMAIN", 0, 232));
   return t;
 }
 
@@ -92,6 +99,24 @@ bool poll(Pred done, std::chrono::milliseconds timeout) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return true;
+}
+
+// Discovery after at least `listen`, once nothing new has come for `settle` (at most
+// 10 x listen): a fixed window lists whatever a busy machine had found by then.
+transport::Discovery settled_discovery(transport::Participant& dds, std::chrono::milliseconds listen,
+                                       std::chrono::milliseconds settle) {
+  const auto start = Clock::now();
+  auto size_of = [](const transport::Discovery& d) { return d.participants.size() + d.endpoints.size(); };
+  transport::Discovery found = dds.discovered();
+  auto last_change = start;
+  while (Clock::now() < start + 10 * listen) {
+    if (Clock::now() >= start + listen && Clock::now() >= last_change + settle) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    transport::Discovery now = dds.discovered();
+    if (size_of(now) != size_of(found)) last_change = Clock::now();
+    found = std::move(now);
+  }
+  return found;
 }
 
 }  // namespace
@@ -271,20 +296,19 @@ int stats_command(int argc, char** argv, int first) {
 }
 
 int ls_command(int argc, char** argv, int first) {
-  const cli::Args args(argc, argv, first, {"domain", "dds", "listen-ms"}, {});
+  const cli::Args args(argc, argv, first, {"domain", "dds", "listen-ms", "settle-ms"}, {});
   const Target target = target_from(args);
   const auto listen = std::chrono::milliseconds(args.integer("listen-ms", 3000, 1, 600000));
+  const auto settle = std::chrono::milliseconds(args.integer("settle-ms", 1000, 0, 600000));
   auto dds = transport::open_participant(target.vendor, target.domain);
-  std::this_thread::sleep_for(listen);
-  const transport::Discovery found = dds->discovered();
+  const transport::Discovery found = settled_discovery(*dds, listen, settle);
   if (found.participants.empty()) {
     std::fprintf(stderr, "gsctl ls: no participant found on domain %d (%s) in %lld ms\n", target.domain,
                  target.vendor.c_str(), static_cast<long long>(listen.count()));
     return 1;
   }
   std::map<std::string, std::string> names;  // GUID prefix -> name
-  std::printf("participants on domain %d (%s, seen by gsctl in %lld ms):\n", target.domain, target.vendor.c_str(),
-              static_cast<long long>(listen.count()));
+  std::printf("participants on domain %d (%s, seen by gsctl):\n", target.domain, target.vendor.c_str());
   for (const auto& p : found.participants) {
     names[p.guid] = p.name.empty() ? p.guid : p.name;
     std::printf("  %s  %s\n", p.guid.c_str(), p.name.empty() ? "(no name)" : p.name.c_str());
