@@ -3,6 +3,7 @@
 #include <ATen/ATen.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -11,13 +12,29 @@
 
 namespace gs {
 
-void LabelledStates::add(const Fields& observation, const std::vector<Action>& joint) {
+LabelledStates::LabelledStates(int inputs, int scouts, bool optimal_sets)
+    : inputs_(inputs), scouts_(scouts),
+      set_words_(optimal_sets ? (static_cast<size_t>(joint_action_count(scouts)) + 63) / 64 : 0) {}
+
+void LabelledStates::add(const Fields& observation, const std::vector<Action>& joint, const std::vector<int>* optimal_set) {
   if (static_cast<int>(observation.size()) != inputs_ || static_cast<int>(joint.size()) != scouts_)
     throw std::invalid_argument("labelled states: " + std::to_string(observation.size()) + " fields and " +
                                 std::to_string(joint.size()) + " actions for rows of " + std::to_string(inputs_) +
                                 " and " + std::to_string(scouts_));
+  if ((optimal_set != nullptr) != has_optimal_sets())
+    throw std::invalid_argument(has_optimal_sets() ? "labelled states: a row without its optimal set"
+                                                   : "labelled states: an optimal set for rows that keep none");
+  std::vector<uint64_t> set(set_words_, 0);
+  if (optimal_set)
+    for (int j : *optimal_set) {
+      if (j < 0 || j >= joint_action_count(scouts_))
+        throw std::invalid_argument("labelled states: joint action " + std::to_string(j) + " of " + std::to_string(scouts_) +
+                                    " scouts (0 to " + std::to_string(joint_action_count(scouts_) - 1) + ")");
+      set[static_cast<size_t>(j) / 64] |= uint64_t{1} << (j % 64);
+    }
   for (double f : observation) fields_.push_back(static_cast<float>(f));
   for (Action a : joint) labels_.push_back(action_index(a));
+  optimal_.insert(optimal_.end(), set.begin(), set.end());
 }
 
 struct ImitationLearner::Impl {
@@ -44,11 +61,21 @@ struct ImitationLearner::Impl {
     for (int i = states.scouts(); i-- > 0;) joint.mul_(kActionCount).add_(all.select(1, i));
     return joint;
   }
+  // Row rows[i]'s optimal set as row i of `mask` (true: in the set).
+  static void sets_of(const LabelledStates& states, const int64_t* rows, at::Tensor& mask) {
+    bool* out = mask.data_ptr<bool>();
+    const int64_t n = mask.size(0), actions = mask.size(1);
+    for (int64_t i = 0; i < n; ++i)
+      for (int64_t j = 0; j < actions; ++j) out[i * actions + j] = states.in_optimal_set(rows[i], static_cast<int>(j));
+  }
+  bool set_valued(const LabelledStates& states, int scout) const { return scout == kJoint && states.has_optimal_sets(); }
   void shuffle(std::vector<int64_t>& order) {
     for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.uniform(static_cast<uint32_t>(i))]);
   }
   void step(const at::Tensor& x, const at::Tensor& y, std::vector<at::Tensor>& out, mlp::BackwardScratch& scratch,
             at::Tensor& d_logits, const at::Tensor& minus_one);
+  void set_step(const at::Tensor& x, const at::Tensor& in_set, std::vector<at::Tensor>& out, mlp::BackwardScratch& scratch,
+                at::Tensor& d_logits);
 
   ImitationParams params;
   double input_scale;
@@ -65,6 +92,19 @@ void ImitationLearner::Impl::step(const at::Tensor& x, const at::Tensor& y, std:
   mlp::forward(net, x, out);
   at::softmax_out(d_logits, out.back(), 1);
   d_logits.scatter_add_(1, y.unsqueeze(1), minus_one);
+  d_logits.div_(static_cast<double>(x.size(0)));
+  mlp::backward(net, x, out, d_logits, grad, scratch);
+  adam.step(net.flat, grad.flat, params.lr);
+}
+
+// One Adam step on the mean of -log P(set) over a minibatch: d / d logits is
+// softmax - softmax restricted to the set (renormalised), computed as the softmax of
+// the logits with every action outside the set at -inf, so it never divides by 0.
+void ImitationLearner::Impl::set_step(const at::Tensor& x, const at::Tensor& in_set, std::vector<at::Tensor>& out,
+                                      mlp::BackwardScratch& scratch, at::Tensor& d_logits) {
+  mlp::forward(net, x, out);
+  at::softmax_out(d_logits, out.back(), 1);
+  d_logits.sub_(at::softmax(out.back().masked_fill(in_set.logical_not(), -INFINITY), 1));
   d_logits.div_(static_cast<double>(x.size(0)));
   mlp::backward(net, x, out, d_logits, grad, scratch);
   adam.step(net.flat, grad.flat, params.lr);
@@ -88,6 +128,8 @@ void ImitationLearner::fit(const LabelledStates& states, int scout) {
   for (int64_t i = 0; i < rows; ++i) order[static_cast<size_t>(i)] = i;
   at::Tensor index = mlp::zeros({batch}, at::kLong), bx = mlp::zeros({batch, states.inputs()}),
              by = mlp::zeros({batch}, at::kLong), d_logits = mlp::zeros({batch, m.widths.back()});
+  const bool set_valued = m.set_valued(states, scout);
+  at::Tensor in_set = set_valued ? mlp::zeros({batch, m.widths.back()}, at::kBool) : at::Tensor();
   const at::Tensor minus_one = at::full({batch, 1}, -1.0f);
   std::vector<at::Tensor> out = mlp::layer_outputs(m.widths, batch);
   mlp::BackwardScratch scratch(m.widths, batch);
@@ -97,6 +139,11 @@ void ImitationLearner::fit(const LabelledStates& states, int scout) {
     for (int64_t first = 0; first + batch <= rows; first += batch) {
       std::copy(order.begin() + first, order.begin() + first + batch, index.data_ptr<int64_t>());
       at::index_select_out(bx, x, 0, index);
+      if (set_valued) {
+        Impl::sets_of(states, index.data_ptr<int64_t>(), in_set);
+        m.set_step(bx, in_set, out, scratch, d_logits);
+        continue;
+      }
       at::index_select_out(by, y, 0, index);
       m.step(bx, by, out, scratch, d_logits, minus_one);
     }
@@ -115,7 +162,13 @@ double ImitationLearner::accuracy(const LabelledStates& states, int scout) const
     const int64_t n = std::min(kChunk, rows - first);
     std::vector<at::Tensor> out = mlp::layer_outputs(m.widths, n);
     mlp::forward(m.net, x.narrow(0, first, n), out);
-    right += out.back().argmax(1).eq(y.narrow(0, first, n)).sum().item<int64_t>();
+    const at::Tensor best = out.back().argmax(1);
+    if (!m.set_valued(states, scout)) {
+      right += best.eq(y.narrow(0, first, n)).sum().item<int64_t>();
+      continue;
+    }
+    const int64_t* b = best.data_ptr<int64_t>();
+    for (int64_t i = 0; i < n; ++i) right += states.in_optimal_set(first + i, static_cast<int>(b[i]));
   }
   return static_cast<double>(right) / static_cast<double>(rows);
 }

@@ -27,7 +27,7 @@ constexpr uint64_t kMixStream = 0x6D6978;  // "mix"
 
 struct ImitationTrainer::Impl {
   Impl(const WorldSpec& w, const TrainSpec& s, uint64_t sd)
-      : spec(s), seed(sd), world(w), link(w), expert(w), states(w.field_count(), w.scouts),
+      : spec(s), seed(sd), world(w), link(w), expert(w), states(w.field_count(), w.scouts, s.imitation.optimal_sets),
         mix(hash_combine(sd, kMixStream)) {
     at::set_num_threads(1);  // one core, and OpenBLAS's results stay the same (docs/TRAINING.md)
     // A joint run's one network takes the first scout's seed.
@@ -37,7 +37,13 @@ struct ImitationTrainer::Impl {
                             s.dqn.input_scale, s.imitation, hash_combine(seed, static_cast<uint64_t>(i + 1)));
   }
 
-  const std::vector<Action>& expert_label();
+  // The expert's label of the world's state, and (optimal_sets) every optimal joint action.
+  struct Label {
+    std::vector<Action> joint;
+    std::vector<int> optimal_set;  // joint indices; empty without optimal_sets
+  };
+  const Label& expert_label();
+  Label label_of(const Placement& now);
   int rollout(long episode, int round);
   double greedy_mean_steps();
   void greedy_actions(const Message& observation, std::vector<Action>& actions) const {
@@ -62,11 +68,22 @@ struct ImitationTrainer::Impl {
   std::vector<ImitationLearner> learners;
   // DAgger revisits states often (every round starts from the same kinds of
   // placements): each is solved once.
-  std::unordered_map<std::string, std::vector<Action>> labels;
+  std::unordered_map<std::string, Label> labels;
   std::vector<ImitationRound> rounds;
 };
 
-const std::vector<Action>& ImitationTrainer::Impl::expert_label() {
+ImitationTrainer::Impl::Label ImitationTrainer::Impl::label_of(const Placement& now) {
+  if (spec.imitation.optimal_sets) {
+    const auto set = expert.optimal_joint_actions(now);
+    Label label{set.front(), {}};  // joint_action's label: the expert's walk (round 0, the mix) stays the same
+    for (const auto& joint : set) label.optimal_set.push_back(joint_index(joint));
+    return label;
+  }
+  const bool planned = spec.imitation.expert == ImitationExpert::Plan;
+  return {planned ? expert.planned_action(now) : expert.joint_action(now), {}};
+}
+
+const ImitationTrainer::Impl::Label& ImitationTrainer::Impl::expert_label() {
   const Placement now{world.guide(), world.scouts(), world.items()};
   std::string key;
   for (const auto* cells : {&now.scouts, &now.items})
@@ -74,8 +91,7 @@ const std::vector<Action>& ImitationTrainer::Impl::expert_label() {
   key += {static_cast<char>(now.guide.row), static_cast<char>(now.guide.col), static_cast<char>(now.items.size())};
   const auto found = labels.find(key);
   if (found != labels.end()) return found->second;
-  const bool planned = spec.imitation.expert == ImitationExpert::Plan;
-  return labels.emplace(std::move(key), planned ? expert.planned_action(now) : expert.joint_action(now)).first->second;
+  return labels.emplace(std::move(key), label_of(now)).first->second;
 }
 
 int ImitationTrainer::Impl::rollout(long episode, int round) {
@@ -85,9 +101,9 @@ int ImitationTrainer::Impl::rollout(long episode, int round) {
   int reward = 0;
   for (int t = 0; t < spec.max_steps; ++t) {
     link.receive(world, reward, observation);
-    const std::vector<Action>& joint = expert_label();
-    states.add(observation.fields, joint);
-    if (round == 0 || mix.uniform01() < spec.imitation.expert_mix) actions = joint;
+    const Label& label = expert_label();
+    states.add(observation.fields, label.joint, spec.imitation.optimal_sets ? &label.optimal_set : nullptr);
+    if (round == 0 || mix.uniform01() < spec.imitation.expert_mix) actions = label.joint;
     else greedy_actions(observation, actions);
     const StepOutcome out = world.step(actions);
     if (out.done) return t + 1;

@@ -86,8 +86,57 @@ TEST(ImitationLearner, AJointNetworkFitsTheTeamsActionAndEachScoutTakesItsDigit)
   }
 }
 
+// The expert's optimal sets on the first state of `episodes` FindingTreat 5x5 episodes.
+LabelledStates expert_sets(int episodes) {
+  const WorldSpec spec = WorldSpec::finding_treat();
+  World world(spec);
+  NoiseFreeLink link(spec);
+  Expert expert(spec);
+  LabelledStates states(spec.field_count(), spec.scouts, true);
+  Message observation;
+  for (int e = 0; e < episodes; ++e) {
+    world.reset(episode_seed(SeedStream::Train, 3, static_cast<uint64_t>(e)));
+    link.receive(world, 0, observation);
+    const auto set = expert.optimal_joint_actions({world.guide(), world.scouts(), world.items()});
+    std::vector<int> indices;
+    for (const auto& joint : set) indices.push_back(joint_index(joint));
+    states.add(observation.fields, set.front(), &indices);
+  }
+  return states;
+}
+
+TEST(LabelledStates, KeepsEachRowsOptimalSetAsBits) {
+  LabelledStates states(2, 3, true);  // 125 joint actions: two 64-bit words a row
+  const std::vector<int> first{0, 63, 64, 124}, second{7};
+  states.add({1, 2}, {Action::Up, Action::Up, Action::Up}, &first);
+  states.add({3, 4}, {Action::Down, Action::Up, Action::Up}, &second);
+  ASSERT_TRUE(states.has_optimal_sets());
+  for (int j = 0; j < 125; ++j) {
+    EXPECT_EQ(states.in_optimal_set(0, j), j == 0 || j == 63 || j == 64 || j == 124) << j;
+    EXPECT_EQ(states.in_optimal_set(1, j), j == 7) << j;
+  }
+  const std::vector<int> out_of_range{125};
+  EXPECT_THROW(states.add({1, 2}, {Action::Up, Action::Up, Action::Up}, &out_of_range), std::invalid_argument);
+  EXPECT_THROW(states.add({1, 2}, {Action::Up, Action::Up, Action::Up}), std::invalid_argument);
+  LabelledStates plain(2, 3);
+  EXPECT_FALSE(plain.has_optimal_sets());
+  EXPECT_THROW(plain.add({1, 2}, {Action::Up, Action::Up, Action::Up}, &first), std::invalid_argument);
+  EXPECT_EQ(states.rows(), 2);
+}
+
+// Fitted to the sets, the argmax lands in every row's set; the set loss's gradient
+// is what moves it (the same network unfitted does not).
+TEST(ImitationLearner, AJointNetworkFitsTheOptimalSets) {
+  const LabelledStates states = expert_sets(64);
+  ImitationLearner learner(states.inputs(), joint_action_count(2), {64, 64}, 0.25, small_fit(300, 16), 5);
+  const double before = learner.accuracy(states, ImitationLearner::kJoint);
+  learner.fit(states, ImitationLearner::kJoint);
+  EXPECT_LT(before, 0.6);
+  EXPECT_EQ(learner.accuracy(states, ImitationLearner::kJoint), 1.0);
+}
+
 // A test-sized DAgger run on FindingTreat 5x5/2/2, run to its end.
-std::unique_ptr<ImitationTrainer> trained_5x5(bool joint) {
+std::unique_ptr<ImitationTrainer> trained_5x5(bool joint, bool optimal_sets = false) {
   TrainSpec spec;
   spec.method = TrainMethod::Imitation;
   spec.max_steps = 40;
@@ -95,6 +144,7 @@ std::unique_ptr<ImitationTrainer> trained_5x5(bool joint) {
   spec.dqn.input_scale = 0.25;
   spec.imitation = {3, 400, 30, 64, 1e-3, 0.2};
   spec.imitation.joint = joint;
+  spec.imitation.optimal_sets = optimal_sets;
   auto trainer = std::make_unique<ImitationTrainer>(WorldSpec::finding_treat(), spec, 1);
   const std::atomic<bool> stop{false};
   trainer->run(stop, [](const ImitationProgress&) {});
@@ -113,10 +163,16 @@ TEST(ImitationTrainer, LearnsFindingTreat5x5) {
   EXPECT_EQ(trainer->episodes_done(), 1200);
 }
 
+// The joint run two tests look at, trained once.
+const ImitationTrainer* joint_5x5() {
+  static const auto trainer = trained_5x5(true);
+  return trainer.get();
+}
+
 // train.imitation.joint: one network fitted, deployed to every scout with its role;
 // the team it makes ends most episodes, and better than after round 0.
 TEST(ImitationTrainer, AJointRunDeploysOneNetworkToEveryScout) {
-  const auto trainer = trained_5x5(true);
+  const ImitationTrainer* trainer = joint_5x5();
   const auto& rounds = trainer->rounds();
   ASSERT_EQ(rounds.size(), 3u);
   ASSERT_EQ(rounds.back().accuracy.size(), 1u);  // the joint network's
@@ -130,6 +186,16 @@ TEST(ImitationTrainer, AJointRunDeploysOneNetworkToEveryScout) {
     EXPECT_EQ(nets[i].joint().scout_index, i);
   }
   EXPECT_EQ(nets[0].to_tensors().tensors.at("0.weight").data, nets[1].to_tensors().tensors.at("0.weight").data);
+}
+
+// train.imitation.optimal_sets: round 0 walks the expert as before (the same states),
+// and the set-fitted team ends its episodes sooner than the one-label team does.
+TEST(ImitationTrainer, OptimalSetsWalkTheSameExpertAndFitBetter) {
+  const ImitationTrainer* one_label = joint_5x5();
+  const auto sets = trained_5x5(true, true);
+  EXPECT_EQ(sets->rounds().front().states, one_label->rounds().front().states);
+  EXPECT_GT(sets->rounds().back().accuracy[0], one_label->rounds().back().accuracy[0]);
+  EXPECT_LE(sets->rounds().back().greedy_mean_steps, one_label->rounds().back().greedy_mean_steps);
 }
 
 }  // namespace

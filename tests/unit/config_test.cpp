@@ -494,6 +494,9 @@ TEST(ConfigTrainMethod, DefaultsToDqnAndReadsImitation) {
   EXPECT_EQ(c.train.imitation.expert, gs::ImitationExpert::Plan);
   EXPECT_FALSE(c.train.imitation.joint);
   EXPECT_TRUE(gs::parse_config("scenario: spread\ntrain:\n  imitation:\n    joint: true\n", "cfg.yaml").train.imitation.joint);
+  EXPECT_FALSE(c.train.imitation.optimal_sets);
+  EXPECT_TRUE(gs::parse_config("scenario: spread\ntrain:\n  imitation:\n    joint: true\n    optimal_sets: true\n", "cfg.yaml")
+                  .train.imitation.optimal_sets);
 }
 
 TEST(ConfigTrainMethod, ErrorsNameTheKeyAndItsLine) {
@@ -506,6 +509,10 @@ TEST(ConfigTrainMethod, ErrorsNameTheKeyAndItsLine) {
   EXPECT_EQ(error_of("scenario: spread\nscouts: 5\nitems: 5\ngrid: 5\ntrain:\n  imitation:\n    joint: true\n"),
             "cfg.yaml:7:12: train.imitation.joint: a joint network has 5^scouts outputs, at most 4 scouts (this world "
             "has 5)");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    optimal_sets: true\n"),
+            "cfg.yaml:4:19: train.imitation.optimal_sets: sets of optimal joint actions are for a joint network (joint: true)");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    joint: true\n    expert: plan\n    optimal_sets: true\n"),
+            "cfg.yaml:6:19: train.imitation.optimal_sets: the sets are the exact expert's (expert: exact), not the plan expert's");
   EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    lr: 0\n"),
             "cfg.yaml:4:9: train.imitation.lr: must be positive, got 0");
   EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    rounds: 0\n"),

@@ -59,6 +59,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(t.imitation.expert_mix, u.imitation.expert_mix);
   EXPECT_EQ(t.imitation.expert, u.imitation.expert);
   EXPECT_EQ(t.imitation.joint, u.imitation.joint);
+  EXPECT_EQ(t.imitation.optimal_sets, u.imitation.optimal_sets);
   EXPECT_EQ(t.episodes, u.episodes);
   EXPECT_EQ(t.max_steps, u.max_steps);
   EXPECT_EQ(t.threads, u.threads);
@@ -167,6 +168,10 @@ TEST(ConfigYaml, TrainingThroughTheChannelRoundTrips) {
 TEST(ConfigYaml, EveryFieldChangedRoundTrips) {
   const Config c = everything_changed();
   expect_same(c, round_trip(c));
+  Config sets = c;  // optimal sets go with the exact expert alone
+  sets.train.imitation.expert = gs::ImitationExpert::Exact;
+  sets.train.imitation.optimal_sets = true;
+  expect_same(sets, round_trip(sets));
 }
 
 // Each channel model's own keys round trip too (expect_same compares p and the model;
@@ -205,7 +210,8 @@ TEST(ConfigYaml, SaysTheSameSeesEveryFieldItIsGiven) {
                                                                                            : gs::ImitationExpert::Plan;
       },
       [](Config& x) { x.train.epsilon_decay += 1; },     [](Config& x) { x.link.fixed_copies += 1; },
-      [](Config& x) { x.train.imitation.joint = !x.train.imitation.joint; }};
+      [](Config& x) { x.train.imitation.joint = !x.train.imitation.joint; },
+      [](Config& x) { x.train.imitation.optimal_sets = !x.train.imitation.optimal_sets; }};
   for (size_t i = 0; i < changes.size(); ++i) {
     Config d = c;
     changes[i](d);

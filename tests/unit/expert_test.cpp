@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -76,6 +77,34 @@ void expect_labels_optimal(const WorldSpec& spec, int count) {
 TEST(Expert, LabelsAreOptimalFindingTreat5x5) { expect_labels_optimal(WorldSpec::finding_treat(), 300); }
 TEST(Expert, LabelsAreOptimalSpread3x3) { expect_labels_optimal(WorldSpec::spread(), 300); }
 
+// The optimal set is exactly the joint actions whose successor needs one step fewer
+// (exact A* over every joint action), in the tie-break's order: joint_action first.
+void expect_optimal_sets_exact(const WorldSpec& spec, int count) {
+  Expert expert(spec);
+  World world(spec);
+  for (const Placement& now : random_states(spec, count, 5)) {
+    const int optimum = optimal_length(spec, now);
+    const auto set = expert.optimal_joint_actions(now);
+    ASSERT_FALSE(set.empty());
+    EXPECT_EQ(set.front(), expert.joint_action(now));
+    size_t optimal = 0;
+    for (const auto& joint : joint_actions(spec.scouts)) {
+      world.place(now.guide, now.scouts, now.items);
+      const StepOutcome out = world.step(joint);
+      const bool starts_optimal = out.done ? optimum == 1
+                                           : optimal_length(spec, {world.guide(), world.scouts(), world.items()}) == optimum - 1;
+      EXPECT_EQ(std::count(set.begin(), set.end(), joint), starts_optimal ? 1 : 0);
+      optimal += starts_optimal;
+    }
+    EXPECT_EQ(set.size(), optimal);
+  }
+}
+
+TEST(Expert, OptimalSetIsEveryJointActionThatStartsAnOptimalPlan) {
+  expect_optimal_sets_exact(WorldSpec::finding_treat(), 100);
+  expect_optimal_sets_exact(WorldSpec::spread(), 100);
+}
+
 WorldSpec bigger(WorldSpec spec, int grid, int scouts, int items) {
   spec.grid = grid;
   spec.scouts = scouts;
@@ -130,6 +159,15 @@ TEST(Expert, LabelsPerSecond) {
                 static_cast<double>(s.successors) / static_cast<double>(s.labels),
                 static_cast<double>(s.plans) / static_cast<double>(s.labels),
                 static_cast<double>(s.searches) / static_cast<double>(s.labels));
+    Expert sets(spec);
+    size_t members = 0;
+    const auto sets_start = std::chrono::steady_clock::now();
+    for (const Placement& now : states) members += sets.optimal_joint_actions(now).size();
+    const double sets_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sets_start).count();
+    std::printf("  optimal sets: %.0f/s, %.1f joint actions each; per set %.1f plans, %.3f A* searches\n",
+                static_cast<double>(states.size()) / sets_seconds, static_cast<double>(members) / static_cast<double>(states.size()),
+                static_cast<double>(sets.stats().plans) / static_cast<double>(states.size()),
+                static_cast<double>(sets.stats().searches) / static_cast<double>(states.size()));
   }
   const auto states = random_states(kFindingTreat10x10x8, 500, 11);
   Expert expert(kFindingTreat10x10x8);

@@ -33,6 +33,12 @@ Action joint_part(int joint_action, int scout_index) {
   return action_from_index(joint_action % kActionCount);
 }
 
+int joint_index(const std::vector<Action>& joint) {
+  int index = 0;
+  for (size_t i = joint.size(); i-- > 0;) index = index * kActionCount + action_index(joint[i]);
+  return index;
+}
+
 QNetwork::QNetwork(std::vector<DenseLayer> layers, JointRole joint) : layers_(std::move(layers)), joint_(joint) {
   if (layers_.empty() || layers_.size() > static_cast<size_t>(kMaxLayers))
     throw std::invalid_argument("QNetwork: " + std::to_string(layers_.size()) + " layers; 1 to " +

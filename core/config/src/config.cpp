@@ -258,6 +258,11 @@ void read_imitation(MapReader imitation, ImitationParams& spec, int scouts) {
   if (spec.joint && scouts > max_joint_scouts())
     imitation.fail("joint", "a joint network has 5^scouts outputs, at most " + std::to_string(max_joint_scouts()) +
                                 " scouts (this world has " + std::to_string(scouts) + ")");
+  imitation.get("optimal_sets", spec.optimal_sets);
+  if (spec.optimal_sets && !spec.joint)
+    imitation.fail("optimal_sets", "sets of optimal joint actions are for a joint network (joint: true)");
+  if (spec.optimal_sets && spec.expert == ImitationExpert::Plan)
+    imitation.fail("optimal_sets", "the sets are the exact expert's (expert: exact), not the plan expert's");
   imitation.finish();
 }
 

@@ -110,6 +110,8 @@ void write_train(std::ostream& out, const TrainSpec& train) {
       << "    expert_mix: " << number(imitation.expert_mix) << "\n"
       << "    expert: " << imitation_expert_name(imitation.expert) << "\n"
       << "    joint: " << (imitation.joint ? "true" : "false") << "  # one network for the team's joint action\n"
+      << "    optimal_sets: " << (imitation.optimal_sets ? "true" : "false")
+      << "  # joint: fitted to every optimal joint action, not one\n"
       << "  episodes: " << train.episodes << "\n"
       << "  max_steps: " << train.max_steps << "\n"
       << "  threads: " << train.threads << "\n"

@@ -49,7 +49,7 @@ struct Candidate {
 bool Expert::ends_within(const Placement& state, int lower_bound, int steps) {
   if (lower_bound > steps) return false;
   ++stats_.plans;
-  const auto plan = constructed_plan(spec_, state);
+  const auto plan = constructed_plan(spec_, state, static_cast<size_t>(steps));
   const int known = plan ? static_cast<int>(plan->steps.size()) : 0;
   if (plan && known <= steps) return true;
   ++stats_.searches;
@@ -76,12 +76,12 @@ std::vector<Action> Expert::planned_action(const Placement& now) {
   return plan->steps.front();
 }
 
-std::vector<Action> Expert::joint_action(const Placement& now) {
+std::vector<const std::vector<Action>*> Expert::optimal_in_order(const Placement& now, bool all) {
   const int remaining = remaining_length(now);
   const Relaxation relaxation(spec_, now);
   Stepper stepper(spec_, now);
   const PlanState here{now.scouts, all_alive(now)};
-  const auto joints = joint_actions(spec_.scouts);
+  const auto& joints = joints_of(spec_.scouts);
   std::vector<Candidate> candidates(joints.size());
   for (size_t j = 0; j < joints.size(); ++j) {
     Candidate& c = candidates[j];
@@ -96,27 +96,42 @@ std::vector<Action> Expert::joint_action(const Placement& now) {
   std::sort(candidates.begin(), candidates.end());
   // Successors already judged: blocked moves make many joint actions lead to one state.
   std::vector<std::pair<PlanState, bool>> judged;
+  std::vector<const std::vector<Action>*> optimal;
   for (const Candidate& c : candidates) {
     ++stats_.successors;
-    bool optimal = false;
+    bool starts_optimal = false;
     if (c.done) {
-      optimal = remaining == 1;
+      starts_optimal = remaining == 1;
     } else if (remaining > 1) {
       const auto seen = std::find_if(judged.begin(), judged.end(), [&](const auto& j) { return same_state(j.first, c.next); });
       if (seen != judged.end()) {
-        optimal = seen->second;
+        starts_optimal = seen->second;
       } else {
-        optimal = ends_within(placement_of(now, c.next), relaxation.bound(c.next.scouts, c.next.alive), remaining - 1);
-        judged.emplace_back(c.next, optimal);
+        starts_optimal = ends_within(placement_of(now, c.next), relaxation.bound(c.next.scouts, c.next.alive), remaining - 1);
+        judged.emplace_back(c.next, starts_optimal);
       }
     }
-    if (optimal) {
-      ++stats_.labels;
-      return *c.joint;
-    }
+    if (!starts_optimal) continue;
+    optimal.push_back(c.joint);
+    if (!all) break;
   }
-  // Unreachable: an optimal plan's first step is one of the joint actions.
-  throw std::logic_error("expert: no joint action starts an optimal plan");
+  // Never empty: an optimal plan's first step is one of the joint actions.
+  if (optimal.empty()) throw std::logic_error("expert: no joint action starts an optimal plan");
+  ++stats_.labels;
+  return optimal;
+}
+
+std::vector<Action> Expert::joint_action(const Placement& now) { return *optimal_in_order(now, false).front(); }
+
+std::vector<std::vector<Action>> Expert::optimal_joint_actions(const Placement& now) {
+  std::vector<std::vector<Action>> out;
+  for (const auto* joint : optimal_in_order(now, true)) out.push_back(*joint);
+  return out;
+}
+
+const std::vector<std::vector<Action>>& Expert::joints_of(int scouts) {
+  if (joints_.empty()) joints_ = joint_actions(scouts);
+  return joints_;
 }
 
 }  // namespace gs

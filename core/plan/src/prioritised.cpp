@@ -202,7 +202,7 @@ std::vector<std::vector<int>> priority_orders(const Placement& start, const Rela
 
 }  // namespace
 
-std::optional<ConstructedPlan> constructed_plan(const WorldSpec& spec, const Placement& start) {
+std::optional<ConstructedPlan> constructed_plan(const WorldSpec& spec, const Placement& start, size_t good_enough) {
   const Relaxation relaxation(spec, start);
   const std::vector<std::vector<int>> heading = relaxation.assignment(start.scouts, all_alive(start));
   std::vector<std::vector<int>> waypoints(heading.size());
@@ -215,6 +215,7 @@ std::optional<ConstructedPlan> constructed_plan(const WorldSpec& spec, const Pla
       if (!paths) continue;
       auto plan = run_through_world(spec, start, *paths);
       if (plan && (!best || plan->steps.size() < best->steps.size())) best = std::move(plan);
+      if (best && best->steps.size() <= good_enough) return best;
     }
   return best;
 }

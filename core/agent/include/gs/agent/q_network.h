@@ -55,6 +55,8 @@ int joint_action_count(int scouts);
 int max_joint_scouts();
 // Scout scout_index's action in a joint action index (its base-5 digit).
 Action joint_part(int joint_action, int scout_index);
+// The joint action index of every scout's action (scout 1's the lowest digit).
+int joint_index(const std::vector<Action>& joint);
 
 class QNetwork {
  public:

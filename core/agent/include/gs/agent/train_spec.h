@@ -53,6 +53,9 @@ struct ImitationParams {
   // One joint network for the team (softmax over every joint action), deployed to each
   // scout (QNetwork's JointRole), instead of a network per scout; up to 4 scouts.
   bool joint = false;
+  // A joint network fitted to every joint action that starts an optimal plan (the
+  // probability of the whole set), not to the expert's one tie-broken label.
+  bool optimal_sets = false;
 };
 
 // How a scout's receiver handles what crossed a noisy channel while it trains

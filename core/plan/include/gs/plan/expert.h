@@ -34,6 +34,10 @@ class Expert {
   // `now`: the guide, the scouts and the items still in play (an episode not yet
   // over). Throws std::invalid_argument when `now` does not fit the spec.
   std::vector<Action> joint_action(const Placement& now);
+  // Every joint action that starts an optimal plan, in the tie-break's order (the
+  // first is joint_action's): the targets of a set-valued imitation loss, where a
+  // network need not learn the tie-break. Dearer: each successor is judged.
+  std::vector<std::vector<Action>> optimal_joint_actions(const Placement& now);
   // The cheaper label for big teams (train.imitation.expert: plan): the first joint
   // action of constructed_plan(spec, now), one plan per state instead of 5^M
   // successors judged. Optimal wherever that plan meets the relaxation's bound; where
@@ -47,9 +51,13 @@ class Expert {
  private:
   // Whether the episode can end from `state` within `steps` steps (0 < steps).
   bool ends_within(const Placement& state, int lower_bound, int steps);
+  // The optimal joint actions in tie-break order: the first alone, or all.
+  std::vector<const std::vector<Action>*> optimal_in_order(const Placement& now, bool all);
+  const std::vector<std::vector<Action>>& joints_of(int scouts);
 
   WorldSpec spec_;
   ExpertStats stats_;
+  std::vector<std::vector<Action>> joints_;  // joint_actions(spec_.scouts), made once
 };
 
 }  // namespace gs

@@ -20,7 +20,9 @@ struct ConstructedPlan {
   int collisions = 0;                      // scout moves World blocked while running it (the planner expects 0)
 };
 
-// Nothing when no priority order yields a plan that ends the episode.
-std::optional<ConstructedPlan> constructed_plan(const WorldSpec& spec, const Placement& start);
+// Nothing when no priority order yields a plan that ends the episode. The shortest
+// over every order, or, given `good_enough`, the first of at most that many steps
+// (a caller that only asks whether a plan that short exists stops there).
+std::optional<ConstructedPlan> constructed_plan(const WorldSpec& spec, const Placement& start, size_t good_enough = 0);
 
 }  // namespace gs
