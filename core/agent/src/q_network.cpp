@@ -174,7 +174,7 @@ void QNetwork::evaluate(const float* x, float* q) const {
   mlp_forward(views, static_cast<int>(layers_.size()), x, q);
 }
 
-Action QNetwork::greedy(const Fields& observation, int rank) const {
+int QNetwork::greedy_output(const Fields& observation, int rank) const {
   if (static_cast<int>(observation.size()) != inputs())
     throw std::invalid_argument("QNetwork: observation has " + std::to_string(observation.size()) +
                                 " fields, the network takes " + std::to_string(inputs()));
@@ -187,7 +187,16 @@ Action QNetwork::greedy(const Fields& observation, int rank) const {
     q[best] = -std::numeric_limits<float>::infinity();
     best = argmax(q, outputs());
   }
-  return joint_part(best, joint_.scout_index);  // a scout's own network: its only digit
+  return best;
+}
+
+bool QNetwork::same_weights(const QNetwork& other) const {
+  if (layers_.size() != other.layers_.size()) return false;
+  for (size_t k = 0; k < layers_.size(); ++k) {
+    const DenseLayer &a = layers_[k], &b = other.layers_[k];
+    if (a.inputs != b.inputs || a.outputs != b.outputs || a.weight != b.weight || a.bias != b.bias) return false;
+  }
+  return true;
 }
 
 Rng EscapeRule::episode_rng(int scout_index, uint64_t episode) const {

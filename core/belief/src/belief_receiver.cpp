@@ -68,6 +68,11 @@ BeliefReceiver::BeliefReceiver(const WorldSpec& world, int index, const CodedLin
   if (static_cast<int>(nets_.size()) != world.scouts)
     throw std::invalid_argument("belief receiver: " + std::to_string(nets_.size()) + " networks for " +
                                 std::to_string(world.scouts) + " scouts (a peer's action is predicted by its own)");
+  // A joint team: every peer's file holds the one network (its role aside), so each
+  // hypothesis evaluates it once for all peers, not once a peer.
+  one_team_network_ = std::all_of(nets_.begin(), nets_.end(), [&](const auto& net) {
+    return net->joint().scouts == world.scouts && net->same_weights(*nets_.front());
+  });
   if (params.beam < 1) throw std::invalid_argument("belief receiver: beam must be at least 1");
   if (!(params.deviation > 0 && params.deviation < 1))
     throw std::invalid_argument("belief receiver: deviation must be in (0, 1)");
@@ -228,11 +233,23 @@ int BeliefReceiver::repeats(const Fields& observation) const {
   return it == acted_on_.end() ? 0 : it->second;
 }
 
-Action BeliefReceiver::escape_of(int peer, int times_seen) const {
-  const QNetwork& net = *nets_[static_cast<size_t>(peer)];
-  if (EscapeRule::ranked(net, times_seen)) return net.greedy(fields_, times_seen);
-  Rng draw = peer_escapes_[static_cast<size_t>(peer)];
-  return EscapeRule::draw(draw);
+void BeliefReceiver::predict(Action own, int times_seen, std::vector<Action>& predicted) const {
+  int team_output = -1;
+  for (int j = 0; j < spec_.scouts; ++j) {
+    Action& out = predicted[static_cast<size_t>(j)];
+    const QNetwork& net = *nets_[static_cast<size_t>(j)];
+    if (j == index_) {
+      out = own;
+    } else if (times_seen > 0 && !EscapeRule::ranked(net, times_seen)) {
+      Rng draw = peer_escapes_[static_cast<size_t>(j)];  // the peer's next draw; the track acted on moves it on
+      out = EscapeRule::draw(draw);
+    } else if (!one_team_network_) {
+      out = net.greedy(fields_, times_seen);
+    } else {
+      if (team_output < 0) team_output = net.greedy_output(fields_, times_seen);
+      out = net.action_of_output(team_output);
+    }
+  }
 }
 
 void BeliefReceiver::branch(Action own) {
@@ -270,10 +287,7 @@ void BeliefReceiver::branch(Action own) {
     if (h.log_weight + keep * (spec_.scouts - 1) < top_child - kBeyondReach) break;
     h.world.observe(fields_);
     const int times_seen = repeats(fields_);
-    for (int j = 0; j < spec_.scouts; ++j)
-      predicted[static_cast<size_t>(j)] = j == index_         ? own
-                                          : times_seen > 0 ? escape_of(j, times_seen)
-                                                           : nets_[static_cast<size_t>(j)]->greedy(fields_);
+    predict(own, times_seen, predicted);
     add(h, predicted, keep * (spec_.scouts - 1));
     // One peer off its predicted action (two at once are rarer than the beam keeps).
     for (int j = 0; j < spec_.scouts; ++j) {

@@ -79,7 +79,15 @@ class QNetwork {
   // The greedy action for an observation (raw coordinates); first on ties (a joint
   // network's: this scout's part of the first best joint action). rank > 0: the
   // output ranked there instead (1 the second best), as a joint team escapes a loop.
-  Action greedy(const Fields& observation, int rank = 0) const;
+  Action greedy(const Fields& observation, int rank = 0) const { return action_of_output(greedy_output(observation, rank)); }
+  // The output greedy() acts on (a joint network's: the whole joint action index).
+  int greedy_output(const Fields& observation, int rank = 0) const;
+  // This scout's action in an output: the output itself, or its digit of a joint one.
+  Action action_of_output(int output) const {
+    return joint_.scouts > 0 ? joint_part(output, joint_.scout_index) : action_from_index(output);
+  }
+  // The same layers, weight for weight (the roles may differ).
+  bool same_weights(const QNetwork& other) const;
 
  private:
   std::vector<DenseLayer> layers_;

@@ -83,13 +83,16 @@ class BeliefReceiver final : public Receiver {
   void branch(Action own);
   int correlation(Code& code, const WorldRules& w, const std::vector<int>& soft);
   int repeats(const Fields& observation) const;  // times the team acted on it: > 0, a peer's policy escapes here
-  Action escape_of(int peer, int times_seen) const;  // that escape, on fields_ (EscapeRule)
+  // Each scout's predicted action on fields_ (`own` for this one): greedy, or on a
+  // repeat its escape (EscapeRule).
+  void predict(Action own, int times_seen, std::vector<Action>& predicted) const;
 
   WorldSpec spec_;
   int index_;
   Code full_;
   std::unique_ptr<Code> tracking_code_;
   std::vector<std::shared_ptr<const QNetwork>> nets_;
+  bool one_team_network_ = false;  // every net the team's one joint network
   BeliefParams params_;
 
   bool tracking_ = false;
