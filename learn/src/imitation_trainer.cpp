@@ -8,6 +8,7 @@
 
 #include "gs/base/rng.h"
 #include "gs/learn/imitation.h"
+#include "gs/base/grid_symmetry.h"
 #include "gs/learn/noise_free_link.h"
 #include "gs/plan/expert.h"
 #include "gs/world/world.h"
@@ -32,6 +33,16 @@ struct ImitationTrainer::Impl {
     at::set_num_threads(1);  // one core, and OpenBLAS's results stay the same (docs/TRAINING.md)
     // A joint run's one network takes the first scout's seed.
     const int networks = s.imitation.joint ? 1 : w.scouts;
+    if (s.imitation.symmetries)
+      for (const GridSymmetry& g : kGridSymmetries) {
+        std::vector<int> image(static_cast<size_t>(joint_action_count(w.scouts)));
+        std::vector<Action> joint(static_cast<size_t>(w.scouts));
+        for (size_t j = 0; j < image.size(); ++j) {
+          for (int i = 0; i < w.scouts; ++i) joint[static_cast<size_t>(i)] = g.map(joint_part(static_cast<int>(j), i));
+          image[j] = joint_index(joint);
+        }
+        joint_images.push_back(std::move(image));
+      }
     for (int i = 0; i < networks; ++i)
       learners.emplace_back(w.field_count(), s.imitation.joint ? joint_action_count(w.scouts) : kActionCount, s.dqn.hidden,
                             s.dqn.input_scale, s.imitation, hash_combine(seed, static_cast<uint64_t>(i + 1)));
@@ -44,6 +55,7 @@ struct ImitationTrainer::Impl {
   };
   const Label& expert_label();
   Label label_of(const Placement& now);
+  void add_images(const Label& label);
   int rollout(long episode, int round);
   double greedy_mean_steps();
   void greedy_actions(const Message& observation, std::vector<Action>& actions) const {
@@ -69,6 +81,8 @@ struct ImitationTrainer::Impl {
   // DAgger revisits states often (every round starts from the same kinds of
   // placements): each is solved once.
   std::unordered_map<std::string, Label> labels;
+  // symmetries: each joint action index's image under each grid symmetry.
+  std::vector<std::vector<int>> joint_images;
   std::vector<ImitationRound> rounds;
 };
 
@@ -81,6 +95,34 @@ ImitationTrainer::Impl::Label ImitationTrainer::Impl::label_of(const Placement& 
   }
   const bool planned = spec.imitation.expert == ImitationExpert::Plan;
   return {planned ? expert.planned_action(now) : expert.joint_action(now), {}};
+}
+
+// The world's state seen in each other symmetry of the grid (as a scout would observe
+// it: guide, scouts, the items in play, a zero tail), labelled with the image of its
+// optimal set.
+void ImitationTrainer::Impl::add_images(const Label& label) {
+  const int grid = world.spec().grid;
+  Fields fields;
+  std::vector<int> set;
+  for (size_t g = 1; g < kGridSymmetries.size(); ++g) {
+    const GridSymmetry& symmetry = kGridSymmetries[g];
+    fields.assign(static_cast<size_t>(states.inputs()), 0);
+    size_t k = 0;
+    auto put = [&](Cell c) {
+      const Cell image = symmetry.map(c, grid);
+      fields[k++] = image.row;
+      fields[k++] = image.col;
+    };
+    put(world.guide());
+    for (Cell c : world.scouts()) put(c);
+    for (Cell c : world.items()) put(c);
+    set.clear();
+    for (int j : label.optimal_set) set.push_back(joint_images[g][static_cast<size_t>(j)]);
+    const int first = joint_images[g][static_cast<size_t>(joint_index(label.joint))];
+    std::vector<Action> joint(label.joint.size());
+    for (size_t i = 0; i < joint.size(); ++i) joint[i] = joint_part(first, static_cast<int>(i));
+    states.add(fields, joint, &set);
+  }
 }
 
 const ImitationTrainer::Impl::Label& ImitationTrainer::Impl::expert_label() {
@@ -103,6 +145,7 @@ int ImitationTrainer::Impl::rollout(long episode, int round) {
     link.receive(world, reward, observation);
     const Label& label = expert_label();
     states.add(observation.fields, label.joint, spec.imitation.optimal_sets ? &label.optimal_set : nullptr);
+    if (spec.imitation.symmetries) add_images(label);
     if (round == 0 || mix.uniform01() < spec.imitation.expert_mix) actions = label.joint;
     else greedy_actions(observation, actions);
     const StepOutcome out = world.step(actions);

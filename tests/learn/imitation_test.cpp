@@ -136,7 +136,7 @@ TEST(ImitationLearner, AJointNetworkFitsTheOptimalSets) {
 }
 
 // A test-sized DAgger run on FindingTreat 5x5/2/2, run to its end.
-std::unique_ptr<ImitationTrainer> trained_5x5(bool joint, bool optimal_sets = false) {
+std::unique_ptr<ImitationTrainer> trained_5x5(bool joint, bool optimal_sets = false, bool symmetries = false) {
   TrainSpec spec;
   spec.method = TrainMethod::Imitation;
   spec.max_steps = 40;
@@ -145,6 +145,7 @@ std::unique_ptr<ImitationTrainer> trained_5x5(bool joint, bool optimal_sets = fa
   spec.imitation = {3, 400, 30, 64, 1e-3, 0.2};
   spec.imitation.joint = joint;
   spec.imitation.optimal_sets = optimal_sets;
+  spec.imitation.symmetries = symmetries;
   auto trainer = std::make_unique<ImitationTrainer>(WorldSpec::finding_treat(), spec, 1);
   const std::atomic<bool> stop{false};
   trainer->run(stop, [](const ImitationProgress&) {});
@@ -196,6 +197,16 @@ TEST(ImitationTrainer, OptimalSetsWalkTheSameExpertAndFitBetter) {
   EXPECT_EQ(sets->rounds().front().states, one_label->rounds().front().states);
   EXPECT_GT(sets->rounds().back().accuracy[0], one_label->rounds().back().accuracy[0]);
   EXPECT_LE(sets->rounds().back().greedy_mean_steps, one_label->rounds().back().greedy_mean_steps);
+}
+
+// train.imitation.symmetries: round 0 walks the same expert, and every state it
+// labels comes with its seven images.
+TEST(ImitationTrainer, SymmetriesLabelEightStatesForEachVisited) {
+  const ImitationTrainer* one_label = joint_5x5();
+  const auto images = trained_5x5(true, true, true);
+  EXPECT_EQ(images->rounds().front().states, 8 * one_label->rounds().front().states);
+  EXPECT_GT(images->rounds().back().accuracy[0], 0.8);
+  EXPECT_LT(images->rounds().back().greedy_mean_steps, images->rounds().front().greedy_mean_steps);
 }
 
 }  // namespace

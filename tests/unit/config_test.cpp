@@ -495,6 +495,7 @@ TEST(ConfigTrainMethod, DefaultsToDqnAndReadsImitation) {
   EXPECT_FALSE(c.train.imitation.joint);
   EXPECT_TRUE(gs::parse_config("scenario: spread\ntrain:\n  imitation:\n    joint: true\n", "cfg.yaml").train.imitation.joint);
   EXPECT_FALSE(c.train.imitation.optimal_sets);
+  EXPECT_FALSE(c.train.imitation.symmetries);
   EXPECT_TRUE(gs::parse_config("scenario: spread\ntrain:\n  imitation:\n    joint: true\n    optimal_sets: true\n", "cfg.yaml")
                   .train.imitation.optimal_sets);
 }
@@ -509,6 +510,9 @@ TEST(ConfigTrainMethod, ErrorsNameTheKeyAndItsLine) {
   EXPECT_EQ(error_of("scenario: spread\nscouts: 5\nitems: 5\ngrid: 5\ntrain:\n  imitation:\n    joint: true\n"),
             "cfg.yaml:7:12: train.imitation.joint: a joint network has 5^scouts outputs, at most 4 scouts (this world "
             "has 5)");
+  EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    joint: true\n    symmetries: true\n"),
+            "cfg.yaml:5:17: train.imitation.symmetries: a state's images are labelled by its optimal set's images "
+            "(optimal_sets: true)");
   EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    optimal_sets: true\n"),
             "cfg.yaml:4:19: train.imitation.optimal_sets: sets of optimal joint actions are for a joint network (joint: true)");
   EXPECT_EQ(error_of("scenario: spread\ntrain:\n  imitation:\n    joint: true\n    expert: plan\n    optimal_sets: true\n"),

@@ -60,6 +60,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(t.imitation.expert, u.imitation.expert);
   EXPECT_EQ(t.imitation.joint, u.imitation.joint);
   EXPECT_EQ(t.imitation.optimal_sets, u.imitation.optimal_sets);
+  EXPECT_EQ(t.imitation.symmetries, u.imitation.symmetries);
   EXPECT_EQ(t.episodes, u.episodes);
   EXPECT_EQ(t.max_steps, u.max_steps);
   EXPECT_EQ(t.threads, u.threads);
@@ -171,6 +172,7 @@ TEST(ConfigYaml, EveryFieldChangedRoundTrips) {
   Config sets = c;  // optimal sets go with the exact expert alone
   sets.train.imitation.expert = gs::ImitationExpert::Exact;
   sets.train.imitation.optimal_sets = true;
+  sets.train.imitation.symmetries = true;
   expect_same(sets, round_trip(sets));
 }
 
@@ -211,7 +213,8 @@ TEST(ConfigYaml, SaysTheSameSeesEveryFieldItIsGiven) {
       },
       [](Config& x) { x.train.epsilon_decay += 1; },     [](Config& x) { x.link.fixed_copies += 1; },
       [](Config& x) { x.train.imitation.joint = !x.train.imitation.joint; },
-      [](Config& x) { x.train.imitation.optimal_sets = !x.train.imitation.optimal_sets; }};
+      [](Config& x) { x.train.imitation.optimal_sets = !x.train.imitation.optimal_sets; },
+      [](Config& x) { x.train.imitation.symmetries = !x.train.imitation.symmetries; }};
   for (size_t i = 0; i < changes.size(); ++i) {
     Config d = c;
     changes[i](d);

@@ -263,6 +263,9 @@ void read_imitation(MapReader imitation, ImitationParams& spec, int scouts) {
     imitation.fail("optimal_sets", "sets of optimal joint actions are for a joint network (joint: true)");
   if (spec.optimal_sets && spec.expert == ImitationExpert::Plan)
     imitation.fail("optimal_sets", "the sets are the exact expert's (expert: exact), not the plan expert's");
+  imitation.get("symmetries", spec.symmetries);
+  if (spec.symmetries && !spec.optimal_sets)
+    imitation.fail("symmetries", "a state's images are labelled by its optimal set's images (optimal_sets: true)");
   imitation.finish();
 }
 

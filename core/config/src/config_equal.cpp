@@ -24,7 +24,8 @@ auto fields(const DqnParams& d) {
   return std::tie(d.hidden, d.lr, d.batch, d.gamma, d.tau, d.replay, d.grad_clip, d.input_scale, d.reward_scale);
 }
 auto fields(const ImitationParams& i) {
-  return std::tie(i.rounds, i.episodes_per_round, i.epochs, i.batch, i.lr, i.expert_mix, i.expert, i.joint, i.optimal_sets);
+  return std::tie(i.rounds, i.episodes_per_round, i.epochs, i.batch, i.lr, i.expert_mix, i.expert, i.joint, i.optimal_sets,
+                  i.symmetries);
 }
 
 bool same(const WorldSpec& a, const WorldSpec& b) {

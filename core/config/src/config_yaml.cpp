@@ -112,6 +112,8 @@ void write_train(std::ostream& out, const TrainSpec& train) {
       << "    joint: " << (imitation.joint ? "true" : "false") << "  # one network for the team's joint action\n"
       << "    optimal_sets: " << (imitation.optimal_sets ? "true" : "false")
       << "  # joint: fitted to every optimal joint action, not one\n"
+      << "    symmetries: " << (imitation.symmetries ? "true" : "false")
+      << "  # optimal_sets: also each state's 7 rotated and mirrored images\n"
       << "  episodes: " << train.episodes << "\n"
       << "  max_steps: " << train.max_steps << "\n"
       << "  threads: " << train.threads << "\n"

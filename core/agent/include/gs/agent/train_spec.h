@@ -56,6 +56,10 @@ struct ImitationParams {
   // A joint network fitted to every joint action that starts an optimal plan (the
   // probability of the whole set), not to the expert's one tie-broken label.
   bool optimal_sets = false;
+  // With optimal sets: every labelled state also in its seven rotated and mirrored
+  // images (the grid's symmetries; the rules are the same in each), so the network
+  // learns 8 states for each the expert judges.
+  bool symmetries = false;
 };
 
 // How a scout's receiver handles what crossed a noisy channel while it trains
