@@ -59,12 +59,14 @@ train:
   imitation:
     rounds: 16
     episodes_per_round: 3000
-    epochs: 16
+    epochs: 2
     batch: 128
     lr: 0.001
     expert_mix: 0.2
     expert: exact
     joint: true  # one network for the team's joint action
+    optimal_sets: true  # joint: fitted to every optimal joint action, not one
+    symmetries: true  # optimal_sets: also each state's 7 rotated and mirrored images
   episodes: 100000
   max_steps: 60
   threads: 1

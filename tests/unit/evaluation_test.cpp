@@ -92,7 +92,7 @@ void expect_norm_within_floor(const std::string& name, double times_floor) {
   EXPECT_EQ(rows[0].capped, 0);
 }
 
-TEST(ShippedModel, FindingTreat7x7With3ScoutsWithin132xTheFloor) { expect_norm_within_floor("finding_treat_7x7_3", 1.32); }
+TEST(ShippedModel, FindingTreat7x7With3ScoutsWithinIssue10sBar) { expect_norm_within_floor("finding_treat_7x7_3", 1.15); }
 TEST(ShippedModel, Spread5x5With3ScoutsWithinIssue10sBar) { expect_norm_within_floor("spread_5x5_3", 1.15); }
 
 // Issue 6's bar, at the paper's budget (10 copies of its 96-bit frame) or less: within
