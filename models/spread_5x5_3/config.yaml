@@ -57,14 +57,16 @@ seeds:
 train:
   method: imitation
   imitation:
-    rounds: 20
+    rounds: 16
     episodes_per_round: 3000
-    epochs: 14
+    epochs: 2
     batch: 128
     lr: 0.001
     expert_mix: 0.2
     expert: exact
     joint: true  # one network for the team's joint action
+    optimal_sets: true  # joint: fitted to every optimal joint action, not one
+    symmetries: true  # optimal_sets: also each state's 7 rotated and mirrored images
   episodes: 150000
   max_steps: 60
   threads: 1
