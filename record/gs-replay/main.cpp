@@ -200,7 +200,7 @@ class LiveActions {
       if (stopped || Clock::now() >= until) return false;
       arrived_.wait_until(lock, std::min(until, Clock::now() + std::chrono::milliseconds(100)));
     }
-    seen_.erase(key(a));
+    seen_.erase(seen_.find(key(a)));  // one of them: a scout may act twice on a step (docs/RELIABILITY.md)
     return true;
   }
 
@@ -209,7 +209,7 @@ class LiveActions {
   static Key key(const wire::ScoutAction& a) { return {a.episode, a.step, a.scout}; }
   std::mutex mutex_;
   std::condition_variable arrived_;
-  std::set<Key> seen_;
+  std::multiset<Key> seen_;
   std::unique_ptr<transport::Subscription> sub_;  // last: its callback uses the members above
 };
 
