@@ -6,9 +6,9 @@
 #include <string>
 #include <unordered_map>
 
+#include "gs/base/grid_symmetry.h"
 #include "gs/base/rng.h"
 #include "gs/learn/imitation.h"
-#include "gs/base/grid_symmetry.h"
 #include "gs/learn/noise_free_link.h"
 #include "gs/plan/expert.h"
 #include "gs/world/world.h"
@@ -28,20 +28,20 @@ constexpr uint64_t kMixStream = 0x6D6978;  // "mix"
 
 struct ImitationTrainer::Impl {
   Impl(const WorldSpec& w, const TrainSpec& s, uint64_t sd)
-      : spec(s), seed(sd), world(w), link(w), expert(w), states(w.field_count(), w.scouts, s.imitation.optimal_sets),
+      : spec(s), seed(sd), world(w), image(w), link(w), expert(w), states(w.field_count(), w.scouts, s.imitation.optimal_sets),
         mix(hash_combine(sd, kMixStream)) {
     at::set_num_threads(1);  // one core, and OpenBLAS's results stay the same (docs/TRAINING.md)
     // A joint run's one network takes the first scout's seed.
     const int networks = s.imitation.joint ? 1 : w.scouts;
     if (s.imitation.symmetries)
       for (const GridSymmetry& g : kGridSymmetries) {
-        std::vector<int> image(static_cast<size_t>(joint_action_count(w.scouts)));
+        std::vector<int> to(static_cast<size_t>(joint_action_count(w.scouts)));
         std::vector<Action> joint(static_cast<size_t>(w.scouts));
-        for (size_t j = 0; j < image.size(); ++j) {
+        for (size_t j = 0; j < to.size(); ++j) {
           for (int i = 0; i < w.scouts; ++i) joint[static_cast<size_t>(i)] = g.map(joint_part(static_cast<int>(j), i));
-          image[j] = joint_index(joint);
+          to[j] = joint_index(joint);
         }
-        joint_images.push_back(std::move(image));
+        joint_images.push_back(std::move(to));
       }
     for (int i = 0; i < networks; ++i)
       learners.emplace_back(w.field_count(), s.imitation.joint ? joint_action_count(w.scouts) : kActionCount, s.dqn.hidden,
@@ -73,6 +73,7 @@ struct ImitationTrainer::Impl {
   TrainSpec spec;
   uint64_t seed;
   World world;
+  World image;  // symmetries: the world's state in another symmetry of the grid, to observe it
   NoiseFreeLink link;
   Expert expert;
   LabelledStates states;
@@ -97,30 +98,24 @@ ImitationTrainer::Impl::Label ImitationTrainer::Impl::label_of(const Placement& 
   return {planned ? expert.planned_action(now) : expert.joint_action(now), {}};
 }
 
-// The world's state seen in each other symmetry of the grid (as a scout would observe
-// it: guide, scouts, the items in play, a zero tail), labelled with the image of its
-// optimal set.
+// The world's state seen in each other symmetry of the grid, observed as a scout
+// would observe it, labelled with the image of its optimal set.
 void ImitationTrainer::Impl::add_images(const Label& label) {
   const int grid = world.spec().grid;
+  auto mapped = [grid](const GridSymmetry& g, std::vector<Cell> cells) {
+    for (Cell& c : cells) c = g.map(c, grid);
+    return cells;
+  };
   Fields fields;
   std::vector<int> set;
+  std::vector<Action> joint(label.joint.size());
   for (size_t g = 1; g < kGridSymmetries.size(); ++g) {
     const GridSymmetry& symmetry = kGridSymmetries[g];
-    fields.assign(static_cast<size_t>(states.inputs()), 0);
-    size_t k = 0;
-    auto put = [&](Cell c) {
-      const Cell image = symmetry.map(c, grid);
-      fields[k++] = image.row;
-      fields[k++] = image.col;
-    };
-    put(world.guide());
-    for (Cell c : world.scouts()) put(c);
-    for (Cell c : world.items()) put(c);
+    image.place(symmetry.map(world.guide(), grid), mapped(symmetry, world.scouts()), mapped(symmetry, world.items()));
+    image.observe(fields);
     set.clear();
     for (int j : label.optimal_set) set.push_back(joint_images[g][static_cast<size_t>(j)]);
-    const int first = joint_images[g][static_cast<size_t>(joint_index(label.joint))];
-    std::vector<Action> joint(label.joint.size());
-    for (size_t i = 0; i < joint.size(); ++i) joint[i] = joint_part(first, static_cast<int>(i));
+    for (size_t i = 0; i < joint.size(); ++i) joint[i] = symmetry.map(label.joint[i]);
     states.add(fields, joint, &set);
   }
 }
