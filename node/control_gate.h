@@ -1,8 +1,8 @@
 #pragma once
-// Whose episode control a process obeys. START, END and SHUTDOWN are the env
+// Whose episode control a process obeys. START, END, NEXT and SHUTDOWN are the env
 // server's alone, but without --secure any participant can write them: an outside one
 // writing SHUTDOWN once stopped every process but the env server. The gate binds to
-// the writer of the first such sample and refuses END and SHUTDOWN from any other; a
+// the writer of the first such sample and refuses END, NEXT and SHUTDOWN from any other; a
 // START from another writer binds to that one instead (a restarted env server goes on
 // with a new writer, and its START comes first). READY and unknown kinds pass, for the
 // process's own checks. This stops an outsider that only stops runs; one that forges a

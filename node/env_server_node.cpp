@@ -98,12 +98,15 @@ void EnvServerNode::begin_run(Context& cx) {
   start_episode(cx);
 }
 
-void EnvServerNode::start_episode(Context& cx) {
-  wire::EpisodeControl begin = control(wire::ControlKind::Start);
-  begin.episode = episode_;
+// The state goes first: the guide encodes it while the scouts hear the episode begin
+// (a scout holds a frame that overtakes its START). Between episodes one NEXT (the
+// last one's END and this one's START) goes to every process, not two samples.
+void EnvServerNode::start_episode(Context& cx, const wire::EpisodeControl* ended) {
+  wire::EpisodeControl begin = ended ? *ended : control(wire::ControlKind::Start);
+  if (ended) begin.kind = static_cast<uint8_t>(wire::ControlKind::Next);
+  else begin.episode = episode_;
   begin.seed = policy_seed_;
   if (s_.train) begin.epsilon = epsilon_for(static_cast<long>(episode_), *s_.train);
-  cx.write(kControlOut, begin);
   world_.reset(episode_seed(s_.train ? SeedStream::Train : SeedStream::Eval, s_.seed, episode_));
   rec_ = EpisodeRecord{};
   rec_.episode = episode_;
@@ -111,6 +114,7 @@ void EnvServerNode::start_episode(Context& cx) {
   reward_ = 0;
   ending_sent_ = false;
   publish_state(cx);
+  cx.write(kControlOut, begin);
 }
 
 void EnvServerNode::publish_state(Context& cx, wire::Ending ending) {
@@ -198,15 +202,15 @@ void EnvServerNode::end_episode(Context& cx) {
   end.missed_actions = static_cast<uint32_t>(rec_.missed);
   store_.append(rec_);  // kept before anyone hears it ended
   runs_.push_back(rec_);
-  cx.write(kControlOut, end);
   log_progress(cx);
   if (complete()) {
+    cx.write(kControlOut, end);
     phase_ = Phase::Done;
     run_end_ = cx.now();
     return cx.finish(0);
   }
   ++episode_;
-  start_episode(cx);
+  start_episode(cx, &end);
 }
 
 void EnvServerNode::log_progress(Context& cx) {

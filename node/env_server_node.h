@@ -66,7 +66,7 @@ class EnvServerNode : public Node {
   void on_ready(const wire::EpisodeControl& c, Context& cx);
   std::string missing_ready() const;
   void begin_run(Context& cx);
-  void start_episode(Context& cx);
+  void start_episode(Context& cx, const wire::EpisodeControl* ended = nullptr);  // ended: NEXT, else START
   void publish_state(Context& cx, wire::Ending ending = wire::Ending::Running);
   void on_action(const wire::ScoutAction& a, Context& cx);
   bool present_all_in() const;

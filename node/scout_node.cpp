@@ -224,13 +224,19 @@ void ScoutNode::on_peer(const wire::CopyAdjust& a, Context& cx) {
 
 void ScoutNode::on_control(const wire::EpisodeControl& c, const transport::SampleOrigin& from, Context& cx) {
   if (std::string why = gate_.admit(c, from); !why.empty()) return drops_.drop(cx, topics::kEpisodeControl, why);
-  if (c.kind > static_cast<uint8_t>(wire::ControlKind::Shutdown))
-    return drops_.drop(cx, topics::kEpisodeControl, "kind: " + std::to_string(c.kind) + ", not 0 to 3");
+  if (c.kind > static_cast<uint8_t>(wire::ControlKind::Next))
+    return drops_.drop(cx, topics::kEpisodeControl, "kind: " + std::to_string(c.kind) + ", not 0 to 4");
   const auto kind = static_cast<wire::ControlKind>(c.kind);
   if (kind == wire::ControlKind::Start) return begin_episode(c, cx);
-  if (kind == wire::ControlKind::End) {
+  if (kind == wire::ControlKind::End || kind == wire::ControlKind::Next) {
     episode_.reset();
     next_step_.reset();
+  }
+  if (kind == wire::ControlKind::Next) {
+    wire::EpisodeControl start = c;
+    start.kind = static_cast<uint8_t>(wire::ControlKind::Start);
+    start.episode = c.episode + 1;
+    begin_episode(start, cx);
   } else if (kind == wire::ControlKind::Shutdown) {
     cx.finish(0);
   }

@@ -1,4 +1,4 @@
-// The control gate: whose START, END and SHUTDOWN a process obeys.
+// The control gate: whose START, END, NEXT and SHUTDOWN a process obeys.
 #include <gtest/gtest.h>
 
 #include "control_gate.h"
@@ -24,7 +24,10 @@ TEST(ControlGate, ObeysTheWriterOfTheFirstStartAndRefusesAnotherShutdown) {
             "writer: a SHUTDOWN not from the env server's writer (that of the last START)");
   EXPECT_EQ(gate.admit(control(ControlKind::End), kOutsider),
             "writer: an END not from the env server's writer (that of the last START)");
+  EXPECT_EQ(gate.admit(control(ControlKind::Next), kOutsider),
+            "writer: a NEXT not from the env server's writer (that of the last START)");
   EXPECT_EQ(gate.admit(control(ControlKind::End), kEnvServer), "");
+  EXPECT_EQ(gate.admit(control(ControlKind::Next), kEnvServer), "");
   EXPECT_EQ(gate.admit(control(ControlKind::Shutdown), kEnvServer), "");
 }
 

@@ -79,7 +79,9 @@ TEST(EnvServerNode, StartsOnlyOnceGuideProxyAndEveryScoutAreReady) {
   EXPECT_EQ(start[0].episode, 0u);
   EXPECT_EQ(start[0].seed, policy_seed(kSeed));
   EXPECT_NE(start[0].seed, kSeed);
-  EXPECT_EQ(env.cx.writes[0].port, EnvServerNode::kControlOut);  // START before the state
+  // The state before START: the guide encodes it while the scouts hear the episode begin.
+  EXPECT_EQ(env.cx.writes[0].port, EnvServerNode::kState);
+  EXPECT_EQ(env.cx.writes[1].port, EnvServerNode::kControlOut);
   ASSERT_EQ(env.states().size(), 1u);
   expect_state(env.states()[0], reference_world(0), 0, 0, 0);
   EXPECT_EQ(env.cx.stopped, std::set<int>{EnvServerNode::kControlIn});
@@ -167,12 +169,12 @@ TEST(EnvServerNode, WithAbortOnMissingTheEpisodeEndsAborted) {
   EXPECT_FALSE(store.records()[0].capped);
   EXPECT_EQ(store.records()[0].steps, 0);
   EXPECT_EQ(store.records()[0].missed, 1);
-  const auto c = env.controls();  // END of episode 0, START of episode 1
-  ASSERT_EQ(c.size(), 2u);
-  EXPECT_EQ(c[0].kind, static_cast<uint8_t>(ControlKind::End));
+  const auto c = env.controls();  // one NEXT: END of episode 0, START of episode 1
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, static_cast<uint8_t>(ControlKind::Next));
+  EXPECT_EQ(c[0].episode, 0u);
   EXPECT_EQ(c[0].missed_actions, 1u);
-  EXPECT_EQ(c[1].kind, static_cast<uint8_t>(ControlKind::Start));
-  EXPECT_EQ(c[1].episode, 1u);
+  EXPECT_EQ(c[0].seed, policy_seed(kSeed));
   ASSERT_EQ(env.states().size(), 1u);
   expect_state(env.states()[0], reference_world(1), 1, 0, 0);  // the world was never stepped with STAY
 }
@@ -300,13 +302,13 @@ TEST(EnvServerNode, ATrainingRunSendsEachEpisodesLastStateAndWaitsForItsAnswers)
   EXPECT_TRUE(env.controls().empty());
   env.give(EnvServerNode::kActions, action(1, 2, Action::Stay));
   c = env.controls();
-  ASSERT_EQ(c.size(), 2u);
-  EXPECT_EQ(c[0].kind, static_cast<uint8_t>(ControlKind::End));
+  ASSERT_EQ(c.size(), 1u);  // NEXT: episode 0's END, episode 1's START with its ε
+  EXPECT_EQ(c[0].kind, static_cast<uint8_t>(ControlKind::Next));
+  EXPECT_EQ(c[0].episode, 0u);
   EXPECT_EQ(c[0].steps, 1u);
   EXPECT_EQ(c[0].capped, !out.done);
-  EXPECT_EQ(c[1].kind, static_cast<uint8_t>(ControlKind::Start));
-  EXPECT_EQ(c[1].episode, 1u);
-  EXPECT_DOUBLE_EQ(c[1].epsilon, epsilon_for(1, 0.8, 0.1, 2));
+  EXPECT_EQ(c[0].seed, learners_seed(kSeed));
+  EXPECT_DOUBLE_EQ(c[0].epsilon, epsilon_for(1, 0.8, 0.1, 2));
   ASSERT_EQ(store.records().size(), 1u);
   EXPECT_EQ(store.records()[0].missed, 0);
 }

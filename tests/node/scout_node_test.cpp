@@ -141,6 +141,28 @@ TEST(ScoutNode, AFrameBeforeStartIsHeldUntilStart) {
   s.expect_acted(0, 0);
 }
 
+// Between episodes the env server sends one NEXT (END of one, START of the next); the
+// next episode's first frame may overtake it and is held until it comes.
+TEST(ScoutNode, ANextEndsTheEpisodeAndStartsTheNextFramesOvertakingItHeld) {
+  TestScout s;
+  s.start_episode(0);
+  s.expect_acts_on(s.frame(0, 0));
+  s.world.reset(episode_seed(SeedStream::Eval, 7, 1));
+  const wire::LinkFrame early = s.frame(1, 0);
+  s.cx.clear();
+  s.give(ScoutNode::kFrames, early);
+  EXPECT_TRUE(s.cx.writes.empty()) << "acted on episode 1 before its START";
+  s.give(ScoutNode::kControl, control(ControlKind::Next, node::kRoleEnvServer, 0, s.seed), kEnv);
+  s.ref->begin_episode(1);
+  s.ref.receive(early);
+  s.expect_acted(1, 0);
+  s.expect_acts_on(s.frame(1, 1));
+  s.cx.clear();
+  s.give(ScoutNode::kFrames, s.frame(0, 1));  // episode 0 ended with the NEXT
+  EXPECT_TRUE(s.cx.writes.empty());
+  EXPECT_TRUE(s.cx.logged("episode: 0 is not running nor next"));
+}
+
 TEST(ScoutNode, EachFrameIsASignalThenAnActionAndAStaleOneIsDropped) {
   TestScout s;
   s.start_episode(0);
@@ -360,11 +382,15 @@ TEST(ScoutNode, ATrainingScoutLearnsEveryTransitionAndAnswersTheLastFrame) {
   s.cx.clear();
   EXPECT_TRUE(s.fire());
   EXPECT_TRUE(s.cx.on<wire::ScoutAction>(ScoutNode::kAction).empty());
-  s.give(ScoutNode::kControl, control(ControlKind::End, node::kRoleEnvServer, 0, learners), kEnv);
+  // A NEXT: episode 0's END and episode 1's START, with episode 1's ε.
+  wire::EpisodeControl next = control(ControlKind::Next, node::kRoleEnvServer, 0, learners);
+  next.epsilon = 0.25;
+  s.give(ScoutNode::kControl, next, kEnv);
   // A capped episode's last transition is not terminal; checkpoints every 2 episodes.
   w.reset(episode_seed(SeedStream::Train, 5, 1));
-  start(1, 0.25);
   frame(1, 0, 0, wire::Ending::Running);
+  ASSERT_EQ(calls.back().what, "act");
+  EXPECT_DOUBLE_EQ(calls.back().epsilon, 0.25);
   w.step({Action::Right, Action::Stay});
   frame(1, 1, -1, wire::Ending::Capped);
   s.give(ScoutNode::kControl, control(ControlKind::End, node::kRoleEnvServer, 1, learners), kEnv);

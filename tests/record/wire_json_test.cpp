@@ -108,7 +108,7 @@ TEST(RunAudit, FindsEpisodesShortOfStatesOrActions) {
     audit.action({0, t, 1, 0});
     audit.action({0, t, 2, 0});
   }
-  audit.control({static_cast<uint8_t>(wire::ControlKind::End), 901, 0, 1, 3, false, 0, 0});
+  audit.control({static_cast<uint8_t>(wire::ControlKind::Next), 901, 0, 1, 3, false, 0, 0});  // ends episode 0
   EXPECT_EQ(audit.gaps(), "");
   audit.state({1, 1, 0, 0, {}});  // episode 1's first state and a missed action lost
   audit.action({1, 1, 1, 0});

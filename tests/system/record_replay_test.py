@@ -6,7 +6,7 @@
    and its stream reader): one channel per topic, each with its gs.wire.* JSON Schema
    and JSON messages; message counts equal to what the run published (results.json:
    a state and a frame per step, a noisy frame per scout and step, an action and a
-   copy-adjust per scout and step; READY, START/END and SHUTDOWN); log times increasing.
+   copy-adjust per scout and step; READY, START/NEXT/END and SHUTDOWN); log times increasing.
 3. On DOMAIN + 1, fresh gs-scout processes of the same config and mode take the
    recording's noisy frames and episode control from gs-replay, and their actions
    (recorded by gs-record) are the recorded ones, sample for sample.
@@ -59,8 +59,9 @@ def expected_counts(results, scouts):
     steps, episodes = results["steps"], results["episodes"]
     counts = {"gs/world/state": steps, "gs/link/tx": steps, "gs/scout/action": steps * scouts,
               "gs/link/copy_adjust": steps * scouts, "gs/channel/control": 0,
-              # READY from the guide, the proxy and each scout; START and END per episode; SHUTDOWN
-              "gs/episode/control": scouts + 2 + 2 * episodes + 1}
+              # READY from the guide, the proxy and each scout; START, a NEXT between two
+              # episodes, END; SHUTDOWN
+              "gs/episode/control": scouts + 2 + 1 + (episodes - 1) + 1 + 1}
     for i in range(1, scouts + 1):
         counts[f"gs/link/rx/{i}"] = steps
         counts[f"gs/link/feedback/{i}"] = 0  # crc scouts do not exchange feedback

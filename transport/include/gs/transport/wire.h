@@ -113,7 +113,10 @@ struct CopyAdjust {
   }
 };
 
-enum class ControlKind : uint8_t { Ready = 0, Start = 1, End = 2, Shutdown = 3 };
+// NEXT is an END of `episode` and the START of `episode + 1` in one sample (its epsilon
+// is the new episode's): between two episodes the env server sends one sample to every
+// process, not two.
+enum class ControlKind : uint8_t { Ready = 0, Start = 1, End = 2, Shutdown = 3, Next = 4 };
 
 // How a training episode's last state (its terminal frame) came: a learner stores the
 // transition into it as terminal (Done) or not (Capped: the episode was cut). Every
@@ -129,7 +132,7 @@ struct EpisodeControl {
   bool capped = false;
   int64_t team_return = 0;
   uint32_t missed_actions = 0;
-  double epsilon = 0;  // START of a training run: the episode's ε
+  double epsilon = 0;  // START (NEXT) of a training run: the (next) episode's ε
 
   static constexpr auto table() {
     return std::make_tuple(GS_WIRE_FIELD(EpisodeControl, kind), GS_WIRE_FIELD(EpisodeControl, sender),
