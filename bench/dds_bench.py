@@ -8,6 +8,11 @@ the loop is all DDS). A lockstep step is four one-way hops, two round trips, so 
 allows 1 / (2 x RTT) steps per second; the ratio is achieved / allowed.
 Writes bench/results/dds.json (atomically) and prints a table.
 
+The machine's figures drift between runs (shared cores: the round trip alone swings
+from 45 to 70 us within minutes), so each round measures the round trip just before
+and just after its loop and takes their mean as that loop's allowance; a row's ratio
+is the median of its rounds' ratios, each a loop beside the round trips around it.
+
 usage: bench/dds_bench.py [BIN_DIR] [EPISODES] [ROUNDS]
 """
 import json
@@ -45,23 +50,36 @@ def system_rate(dds, domain):
         return json.load(f)
 
 
-# The machine's figures swing between runs (shared cores): each vendor is measured
-# ROUNDS times, round trip and loop interleaved, and the medians are the row.
-ROUNDS = int(sys.argv[3]) if len(sys.argv) > 3 else 3
+ROUNDS = int(sys.argv[3]) if len(sys.argv) > 3 else 5
+
+
+def measure_round(dds, ping, pong, k):
+    before = round_trip(ping, pong, 81 + k)
+    result = system_rate(dds, 85 + k)
+    after = round_trip(ping, pong, 81 + k)
+    rtt = (before["median_us"] + after["median_us"]) / 2
+    p99 = (before["p99_us"] + after["p99_us"]) / 2
+    rate = result["steps_per_second"]
+    return {"rtt_median_us": rtt, "rtt_p99_us": p99, "steps_per_second": rate, "ratio": rate * 2 * rtt / 1e6,
+            "result": result}
+
+
 rows = []
 for k, (dds, ping, pong) in enumerate([("cyclonedds", "cyclonedds", "cyclonedds"), ("fastdds", "fastdds", "fastdds"),
                                        ("mixed", "cyclonedds", "fastdds")]):
-    rounds = [(round_trip(ping, pong, 81 + k), system_rate(dds, 85 + k)) for _ in range(ROUNDS)]
-    rtts = [rtt["median_us"] for rtt, _ in rounds]
-    rates = [r["steps_per_second"] for _, r in rounds]
-    rtt, rate = statistics.median(rtts), statistics.median(rates)
-    allowed = 1e6 / (2 * rtt)
-    r = rounds[0][1]
-    rows.append({"dds": dds, "rtt_median_us": rtt, "rtt_p99_us": statistics.median(x["p99_us"] for x, _ in rounds),
-                 "allowed_steps_per_second": allowed, "steps_per_second": rate, "ratio": rate / allowed,
-                 "rounds": ROUNDS, "rtt_median_us_each": rtts, "steps_per_second_each": rates,
-                 "episodes": r["episodes"], "steps": r["steps"], "missed_actions": sum(x["missed_actions"] for _, x in rounds)})
-    print(f"{dds:11s} RTT {rtt:6.1f} us (each {', '.join(f'{x:.1f}' for x in rtts)})  allowed {allowed:7.0f} steps/s  "
-          f"achieved {rate:7.0f} (each {', '.join(f'{x:.0f}' for x in rates)})  ratio {rate / allowed:.2f}")
+    rounds = [measure_round(dds, ping, pong, k) for _ in range(ROUNDS)]
+    rtt = statistics.median(r["rtt_median_us"] for r in rounds)
+    rate = statistics.median(r["steps_per_second"] for r in rounds)
+    ratio = statistics.median(r["ratio"] for r in rounds)
+    r = rounds[0]["result"]
+    rows.append({"dds": dds, "rtt_median_us": rtt, "rtt_p99_us": statistics.median(x["rtt_p99_us"] for x in rounds),
+                 "allowed_steps_per_second": 1e6 / (2 * rtt), "steps_per_second": rate, "ratio": ratio,
+                 "rounds": ROUNDS, "rtt_median_us_each": [x["rtt_median_us"] for x in rounds],
+                 "steps_per_second_each": [x["steps_per_second"] for x in rounds],
+                 "ratio_each": [round(x["ratio"], 3) for x in rounds], "episodes": r["episodes"], "steps": r["steps"],
+                 "missed_actions": sum(x["result"]["missed_actions"] for x in rounds)})
+    each = lambda key, fmt: ", ".join(fmt.format(x[key]) for x in rounds)
+    print(f"{dds:11s} RTT {rtt:6.1f} us (each {each('rtt_median_us', '{:.1f}')})  achieved {rate:7.0f} steps/s "
+          f"(each {each('steps_per_second', '{:.0f}')})  ratio {ratio:.2f} (each {each('ratio', '{:.2f}')})")
 
 write_results("dds", "distributed loop over DDS (FindingTreat, 2 scouts, norm mode, loopback)", rows)
