@@ -301,10 +301,12 @@ int ls_command(int argc, char** argv, int first) {
   const auto listen = std::chrono::milliseconds(args.integer("listen-ms", 3000, 1, 600000));
   const auto settle = std::chrono::milliseconds(args.integer("settle-ms", 1000, 0, 600000));
   auto dds = transport::open_participant(target.vendor, target.domain);
+  const auto start = Clock::now();
   const transport::Discovery found = settled_discovery(*dds, listen, settle);
-  if (found.participants.empty()) {
+  if (found.participants.empty()) {  // the time it listened, settling included
+    const auto waited = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start);
     std::fprintf(stderr, "gsctl ls: no participant found on domain %d (%s) in %lld ms\n", target.domain,
-                 target.vendor.c_str(), static_cast<long long>(listen.count()));
+                 target.vendor.c_str(), static_cast<long long>(waited.count()));
     return 1;
   }
   std::map<std::string, std::string> names;  // GUID prefix -> name
