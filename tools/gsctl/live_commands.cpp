@@ -40,8 +40,9 @@ const char* const kStatsUsage =
     "  reported (discovery takes a few seconds on Fast DDS), then listens a while longer.\n"
     "  Exit status: 0; 1 when nothing is heard; 2 on bad input.\n"
     "  --timeout-ms MS  how long to wait for every report (default 10000; then it shows what came)\n"
-    "  --watch          print the table again every --every-ms (in place on a terminal), with each\n"
-    "                   scout's bit error rate and frames per second since the last, until Ctrl-C\n"
+    "  --watch          print the table again every --every-ms (in place on a terminal) until Ctrl-C,\n"
+    "                   with each scout's bit error rate and frames per second since the last table\n"
+    "                   (between the proxy's reports, every 500 ms; with none new, the last again)\n"
     "  --every-ms MS    --watch: how often (default 1000)\n"
     "  --count N        --watch: stop after N tables (default 0: until Ctrl-C)\n"
     "  --listen-ms MS   how long to listen after it (default 1500)\n"
@@ -185,12 +186,19 @@ namespace {
 using ChannelRows = std::map<int, wire::ChannelStats>;
 using ScoutRows = std::map<int, wire::ScoutStats>;
 
-// The table, a row per scout; with `before` (--watch), also the bit error rate and
-// the frames per second since that snapshot.
-void print_stats(const ChannelRows& channel, const ScoutRows& scouts, const ChannelRows* before, double seconds) {
+// One scout's link over the last interval between two of the proxy's reports.
+struct Interval {
+  double ber = 0;
+  double frames_per_second = 0;
+};
+using Intervals = std::map<int, Interval>;
+
+// The table, a row per scout; with `recent` (--watch), also each scout's bit error
+// rate and frames per second over its last interval.
+void print_stats(const ChannelRows& channel, const ScoutRows& scouts, const Intervals* recent) {
   std::printf("%-6s %-16s %10s %12s %12s %10s %10s %10s %8s %4s", "scout", "channel", "frames", "bits", "flipped",
               "BER", "voted", "failed", "failed%", "V");
-  std::printf(before ? " %10s %9s\n" : "\n", "BER now", "frames/s");
+  std::printf(recent ? " %10s %9s\n" : "\n", "BER now", "frames/s");
   std::map<int, bool> ids;
   for (const auto& [id, s] : channel) ids[id] = true;
   for (const auto& [id, s] : scouts) ids[id] = true;
@@ -204,17 +212,28 @@ void print_stats(const ChannelRows& channel, const ScoutRows& scouts, const Chan
                 static_cast<unsigned long long>(c.flipped), ber,
                 static_cast<unsigned long long>(s.frames), static_cast<unsigned long long>(s.check_failures),
                 100 * fail, s.copies);
-    if (!before) {
+    if (!recent) {
       std::printf("\n");
       continue;
     }
-    const auto p = before->count(id) ? before->at(id) : wire::ChannelStats{};
-    const bool same_run = c.frames >= p.frames;  // a restarted proxy counts from zero again
-    const double bits = same_run ? static_cast<double>(c.bits - p.bits) : static_cast<double>(c.bits);
-    const double flipped = same_run ? static_cast<double>(c.flipped - p.flipped) : static_cast<double>(c.flipped);
-    const double frames = same_run ? static_cast<double>(c.frames - p.frames) : static_cast<double>(c.frames);
-    std::printf(" %10.6f %9.0f\n", bits > 0 ? flipped / bits : 0, seconds > 0 ? frames / seconds : 0);
+    const Interval r = recent->count(id) ? recent->at(id) : Interval{};
+    std::printf(" %10.6f %9.0f\n", r.ber, r.frames_per_second);
   }
+}
+
+// A proxy report and when it came.
+struct Report {
+  wire::ChannelStats stats;
+  Clock::time_point at;
+};
+
+// The interval from report `p` to the newer `c` of the same scout.
+Interval between(const Report& p, const Report& c) {
+  const bool same_run = c.stats.frames >= p.stats.frames;  // a restarted proxy counts from zero again
+  const auto since = [&](uint64_t now, uint64_t then) { return static_cast<double>(same_run ? now - then : now); };
+  const double bits = since(c.stats.bits, p.stats.bits), flipped = since(c.stats.flipped, p.stats.flipped);
+  const double seconds = std::chrono::duration<double>(c.at - p.at).count();
+  return {bits > 0 ? flipped / bits : 0, seconds > 0 ? since(c.stats.frames, p.stats.frames) / seconds : 0};
 }
 
 std::atomic<bool> g_watching{true};
@@ -233,9 +252,12 @@ int stats_command(int argc, char** argv, int first) {
   std::mutex mutex;
   ChannelRows channel;
   ScoutRows scouts;
+  std::map<int, Report> latest, prior;  // each scout's newest report and the one before, with when they came
   auto a = dds->subscribe<wire::ChannelStats>(topics::kChannelStats, topics::stats_qos(), [&](const wire::ChannelStats& s) {
     std::lock_guard<std::mutex> lock(mutex);
     channel[s.scout] = s;
+    if (latest.count(s.scout)) prior[s.scout] = latest[s.scout];
+    latest[s.scout] = {s, Clock::now()};
   });
   auto b = dds->subscribe<wire::ScoutStats>(topics::kScoutStats, topics::stats_qos(), [&](const wire::ScoutStats& s) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -264,33 +286,45 @@ int stats_command(int argc, char** argv, int first) {
   if (!args.flag("watch")) {
     std::this_thread::sleep_for(listen);
     std::lock_guard<std::mutex> lock(mutex);
-    print_stats(channel, scouts, nullptr, 0);
+    print_stats(channel, scouts, nullptr);
     return 0;
   }
   // --watch: the table again every --every-ms, in place on a terminal, until Ctrl-C or --count tables.
   std::signal(SIGINT, stop_watching);
   std::signal(SIGTERM, stop_watching);
   const bool terminal = isatty(STDOUT_FILENO);
-  ChannelRows before;
-  auto last = Clock::now();
+  // Each scout's rates run from the report the last table used to the newest one, by
+  // the times they came: a table with no new report shows the last interval again,
+  // not a zero (the proxy reports every 500 ms, as often as a table may be asked for).
+  poll(  // two reports of each scout, so the first table has an interval too
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return prior.size() == latest.size();
+      },
+      std::chrono::milliseconds(2000));
+  std::map<int, Report> measured;
+  Intervals recent;
   {
     std::lock_guard<std::mutex> lock(mutex);
-    before = channel;
+    measured = latest;
   }
   for (long shown = 0; g_watching.load() && (count == 0 || shown < count); ++shown) {
     for (auto waited = std::chrono::milliseconds(0); waited < every && g_watching.load();
          waited += std::chrono::milliseconds(50))
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    const auto now = Clock::now();
     std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& [id, report] : latest) {
+      const auto from = measured.find(id);
+      if (from != measured.end() && from->second.at != report.at) recent[id] = between(from->second, report);
+      else if (!recent.count(id) && prior.count(id)) recent[id] = between(prior.at(id), report);  // the first table
+      measured[id] = report;
+    }
     if (terminal) std::printf("\033[H\033[2J");
     std::printf("gsctl stats --watch: domain %d (%s), every %lld ms (Ctrl-C to stop)\n", target.domain,
                 target.vendor.c_str(), static_cast<long long>(every.count()));
-    print_stats(channel, scouts, &before, std::chrono::duration<double>(now - last).count());
+    print_stats(channel, scouts, &recent);
     std::printf("\n");
     std::fflush(stdout);
-    before = channel;
-    last = now;
   }
   return 0;
 }
