@@ -6,10 +6,22 @@
 
 namespace gs::node {
 
-GuideNode::GuideNode(const GuideSettings& settings)
+namespace {
+
+// The mode's copy policy, at the V the memory kept (a restarted guide), else its start.
+std::unique_ptr<CopyPolicy> kept_copies(const ModeLink& link, CopiesMemory* memory) {
+  std::unique_ptr<CopyPolicy> copies = link.copies->clone();
+  if (const std::optional<int> kept = memory ? memory->read() : std::nullopt) copies->on_adjust(*kept);
+  return copies;
+}
+
+}  // namespace
+
+GuideNode::GuideNode(const GuideSettings& settings, CopiesMemory* memory)
     : s_(settings),
+      memory_(memory),
       link_(link_for_mode(s_.mode, s_.world, s_.link, s_.p)),
-      guide_(make_encoder(link_), link_.copies->clone()),
+      guide_(make_encoder(link_), kept_copies(link_, memory)),
       // Whose signals a frame waits for: none where the scouts send none (mode_feedback).
       roll_(mode_feedback(s_.mode) ? Roll::of_scouts(s_.world.scouts) : Roll({})) {
   ports_.in = {{topics::kWorldState, transport::WireType::WorldState, topics::data_qos(), 1, "env server"},
@@ -72,6 +84,7 @@ void GuideNode::on_sample(int port, SampleView sample, const transport::SampleOr
     const auto& a = sample.as<wire::CopyAdjust>();
     if (const std::string bad = check_adjust(a); !bad.empty()) return drops_.drop(cx, topics::kCopyAdjust, bad);
     guide_.on_feedback(a.scout - 1, {a.copies, a.locked});
+    if (a.copies != 0 && memory_) memory_->keep(a.copies);
     adjusted_.insert(a.scout);
     roll_.heard(a.scout);
   } else if (port == kControl) {

@@ -16,6 +16,17 @@
 
 namespace gs::node {
 
+// The team's last V adjust (a CopyAdjust's copies > 0), kept so that a restarted guide
+// goes on with the run's V: the seed's V never shrinks, and a guide started again at 5
+// could leave a crc run at 7 for good (its check failures stay under the 30 % that
+// grow V). A file in the process (--copies-state), memory in the simulator.
+class CopiesMemory {
+ public:
+  virtual ~CopiesMemory() = default;
+  virtual std::optional<int> read() = 0;  // none when nothing was kept
+  virtual void keep(int copies) = 0;
+};
+
 struct GuideSettings {
   WorldSpec world;
   LinkSpec link;
@@ -26,7 +37,7 @@ struct GuideSettings {
 
 class GuideNode : public Node {
  public:
-  explicit GuideNode(const GuideSettings& settings);
+  explicit GuideNode(const GuideSettings& settings, CopiesMemory* memory = nullptr);
   enum InPort { kStates, kAdjusts, kControl };
   enum OutPort { kTx, kControlOut };
 
@@ -49,6 +60,7 @@ class GuideNode : public Node {
   void send(const wire::WorldState& s, Context& cx);
 
   GuideSettings s_;
+  CopiesMemory* memory_;
   Ports ports_;
   ModeLink link_;
   Guide guide_;

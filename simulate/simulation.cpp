@@ -25,6 +25,16 @@ class MemoryChannel : public node::ChannelMemory {
   std::optional<wire::ChannelControl> kept_;
 };
 
+// The guide's kept V, in memory: it outlives a crashed guide.
+class MemoryCopies : public node::CopiesMemory {
+ public:
+  std::optional<int> read() override { return kept_; }
+  void keep(int copies) override { kept_ = copies; }
+
+ private:
+  std::optional<int> kept_;
+};
+
 }  // namespace
 
 bool Simulation::Later::operator()(const Event* a, const Event* b) const {
@@ -73,6 +83,7 @@ void Simulation::build_members() {
     members_.push_back(std::move(m));
   }
   channel_memory_ = std::make_unique<MemoryChannel>();
+  copies_memory_ = std::make_unique<MemoryCopies>();
   for (size_t i = 0; i < members_.size(); ++i) {
     members_[i]->node = make_node(static_cast<int>(i));
     members_[i]->reading.assign(members_[i]->node->ports().in.size(), true);
@@ -102,7 +113,9 @@ std::unique_ptr<node::Node> Simulation::make_node(int member) {
     s.abort_on_missing = run_.abort_on_missing;
     return std::make_unique<node::EnvServerNode>(s, store_);
   }
-  if (member == 1) return std::make_unique<node::GuideNode>(node::GuideSettings{c.world, c.link, run_.mode, run_.p});
+  if (member == 1)
+    return std::make_unique<node::GuideNode>(node::GuideSettings{c.world, c.link, run_.mode, run_.p},
+                                             copies_memory_.get());
   if (member == 2) {
     node::ProxySettings s{c.world, c.link, c.channel, c.seeds.noise, run_.mode};
     s.channel.p = run_.p;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "episode_store.h"
+#include "guide_node.h"
 #include "invariants.h"
 #include "machine.h"
 #include "proxy_node.h"
@@ -79,6 +80,7 @@ class Simulation {
   Rng rng_;
   SimulatedJournal store_;  // the env server's journal: it outlives a crash
   std::unique_ptr<node::ChannelMemory> channel_memory_;  // the proxy's --channel-state
+  std::unique_ptr<node::CopiesMemory> copies_memory_;    // the guide's --copies-state
   Invariants invariants_;
   std::vector<std::unique_ptr<Member>> members_;
   std::priority_queue<Event*, std::vector<Event*>, Later> queue_;

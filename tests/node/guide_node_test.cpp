@@ -1,7 +1,13 @@
 // The guide's node driven directly: one frame per state, the wait for every scout's
-// copy-adjust signal, a silent scout, states out of order, whose SHUTDOWN it obeys.
+// copy-adjust signal, a silent scout, states out of order, whose SHUTDOWN it obeys,
+// the team's V kept for a restarted guide (and its file).
 #include "guide_node.h"
 
+#include <unistd.h>
+
+#include <fstream>
+
+#include "copies_state_file.h"
 #include "fake_context.h"
 #include "roles.h"
 
@@ -148,6 +154,61 @@ TEST(GuideNode, ObeysShutdownOnlyFromTheWriterOfStart) {
   EXPECT_TRUE(g.cx.logged("dropped a sample on gs/episode/control: writer: a SHUTDOWN not from the env server's writer"));
   g.give(GuideNode::kControl, control(ControlKind::Shutdown, node::kRoleEnvServer), env);
   EXPECT_EQ(g.cx.exit_code(), 0);
+}
+
+}  // namespace
+
+namespace {
+
+// The guide's --copies-state, in memory.
+struct KeptCopies : node::CopiesMemory {
+  std::optional<int> read() override { return kept; }
+  void keep(int copies) override { kept = copies; }
+  std::optional<int> kept;
+};
+
+TEST(GuideNode, KeepsTheTeamsVAndARestartedGuideGoesOnWithIt) {
+  KeptCopies memory;
+  {
+    Driven<GuideNode> g(settings(), &memory);
+    World w(shipped_config().world);
+    w.reset(5);
+    g.node.start(g.cx);
+    g.give(GuideNode::kStates, state_of(w, 0, 0, -1));
+    EXPECT_FALSE(memory.kept) << "no adjust yet";
+    g.give(GuideNode::kAdjusts, wire::CopyAdjust{0, 0, 1, false, 7, true});  // scout 1 grew V to 7
+    g.give(GuideNode::kAdjusts, wire::CopyAdjust{0, 0, 2, true, 0, true});
+    EXPECT_EQ(memory.kept, 7);
+  }
+  // Killed and started again: its first frame carries the team's V, not the start's 5.
+  Driven<GuideNode> again(settings(), &memory);
+  World w(shipped_config().world);
+  w.reset(5);
+  again.node.start(again.cx);
+  again.cx.clear();
+  again.give(GuideNode::kStates, state_of(w, 3, 0, -1));
+  EXPECT_EQ(again.cx.only<wire::LinkFrame>(GuideNode::kTx).copies, 7);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CopiesStateFile, KeepsOneLineAndReadsItBackButNotAStrangeOne) {
+  const std::string path = testing::TempDir() + "copies_state" + std::to_string(::getpid());
+  std::remove(path.c_str());
+  EXPECT_FALSE(node::CopiesStateFile(path).read()) << "absent: nothing kept";
+  node::CopiesStateFile(path).keep(9);
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "9");
+  EXPECT_EQ(node::CopiesStateFile(path).read(), 9);
+  for (const char* strange : {"64\n", "0\n", "V=9\n"}) {
+    std::ofstream(path) << strange;
+    EXPECT_FALSE(node::CopiesStateFile(path).read()) << strange;
+  }
+  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -87,9 +87,11 @@ results = json.load(open(os.path.join(run_dir, "results.json")))
 assert results["episodes"] == episodes
 assert results["missed_actions"] > 0, "the outages cost no action?"
 # Against the same episodes in one process: the outages may change the episodes they
-# touch, not the run. Belief holds no state across episodes, so every episode away
-# from the three outages is gs-eval's own; the paper's V persists across episodes and
-# restarts at 5 in a restarted process, so there the mean is bounded instead.
+# touch, not the run. Belief holds no state across episodes, and the paper's V, which
+# does, is kept by the guide (--copies-state): a restarted guide goes on with the
+# team's V (started again at 5 it could leave the run at 7 for good, 12,410 episodes
+# played otherwise and the mean 6 % up), so every episode away from the three outages
+# is gs-eval's own.
 reference = os.path.join(run_dir, "gs-eval.json")
 subprocess.run([os.path.join(bin_dir, "gs-eval"), "--config", os.path.join(ROOT, "models", "finding_treat", "config.yaml"),
                 "--mode", mode, "--p", "0.1", "--episodes", str(episodes), "--seed", str(results["seed"]),
@@ -98,14 +100,13 @@ expected = json.load(open(reference))["rows"][0]
 changed = sum(a != b for a, b in zip(expected["episode_digests"], results["episode_digests"]))
 print(f"mean {results['mean_steps']:.3f} over DDS, {expected['mean_steps']:.3f} in one process (± {expected['ci95']:.3f}); "
       f"{changed} of {episodes} episodes played otherwise")
-if mode == "belief":
-    assert changed <= 30, f"{changed} episodes changed by three outages"
-    # The steps the outages added are their own (a step with a scout missing counts at
-    # least one missed action), and a changed episode resyncs within a few steps.
-    extra = sum(results["episode_steps"]) - sum(expected["episode_steps"])
-    assert extra <= results["missed_actions"] + 10 * changed, \
-        f"{extra} steps more than in one process, for {results['missed_actions']} missed actions"
-else:
-    # Measured: 3.71 against 3.65, the outages' steps on erasures (675 missed actions) included.
-    assert results["mean_steps"] <= 1.05 * expected["mean_steps"], "the outages moved the mean"
+# Measured with the V kept, on the 2-core machine: belief 2-3 episodes, crc 14-34 in
+# seven runs, against 4,350 or 12,410 in crc with a guide that restarted at V = 5.
+limit = 30 if mode == "belief" else 100
+assert changed <= limit, f"{changed} episodes changed by three outages"
+# The steps the outages added are their own (a step with a scout missing counts at
+# least one missed action), and a changed episode resyncs within a few steps.
+extra = sum(results["episode_steps"]) - sum(expected["episode_steps"])
+assert extra <= results["missed_actions"] + 10 * changed, \
+    f"{extra} steps more than in one process, for {results['missed_actions']} missed actions"
 print("restarts: OK,", results["missed_actions"], "actions became STAY during the outages")
