@@ -100,8 +100,8 @@ expected = json.load(open(reference))["rows"][0]
 changed = sum(a != b for a, b in zip(expected["episode_digests"], results["episode_digests"]))
 print(f"mean {results['mean_steps']:.3f} over DDS, {expected['mean_steps']:.3f} in one process (± {expected['ci95']:.3f}); "
       f"{changed} of {episodes} episodes played otherwise")
-# Measured with the V kept, on the 2-core machine: belief 2-3 episodes, crc 14-34 in
-# seven runs, against 4,350 or 12,410 in crc with a guide that restarted at V = 5.
+# Measured with the V kept, on the 2-core machine: belief 2-3 episodes, crc 14-47 in
+# eight runs (47 in a fresh-clone CI), against 4,350 or 12,410 in crc with a guide that restarted at V = 5.
 limit = 30 if mode == "belief" else 100
 assert changed <= limit, f"{changed} episodes changed by three outages"
 # The steps the outages added are their own (a step with a scout missing counts at
