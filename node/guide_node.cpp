@@ -9,9 +9,9 @@ namespace gs::node {
 namespace {
 
 // The mode's copy policy, at the V the memory kept (a restarted guide), else its start.
-std::unique_ptr<CopyPolicy> kept_copies(const ModeLink& link, CopiesMemory* memory) {
+std::unique_ptr<CopyPolicy> kept_copies(const ModeLink& link, std::optional<int> kept) {
   std::unique_ptr<CopyPolicy> copies = link.copies->clone();
-  if (const std::optional<int> kept = memory ? memory->read() : std::nullopt) copies->on_adjust(*kept);
+  if (kept) copies->on_adjust(*kept);
   return copies;
 }
 
@@ -20,8 +20,9 @@ std::unique_ptr<CopyPolicy> kept_copies(const ModeLink& link, CopiesMemory* memo
 GuideNode::GuideNode(const GuideSettings& settings, CopiesMemory* memory)
     : s_(settings),
       memory_(memory),
+      taken_back_(memory ? memory->read() : std::nullopt),
       link_(link_for_mode(s_.mode, s_.world, s_.link, s_.p)),
-      guide_(make_encoder(link_), kept_copies(link_, memory)),
+      guide_(make_encoder(link_), kept_copies(link_, taken_back_)),
       // Whose signals a frame waits for: none where the scouts send none (mode_feedback).
       roll_(mode_feedback(s_.mode) ? Roll::of_scouts(s_.world.scouts) : Roll({})) {
   ports_.in = {{topics::kWorldState, transport::WireType::WorldState, topics::data_qos(), 1, "env server"},
@@ -33,6 +34,7 @@ GuideNode::GuideNode(const GuideSettings& settings, CopiesMemory* memory)
 
 void GuideNode::start(Context& cx) {
   cx.write(kControlOut, ready(kRoleGuide));
+  if (taken_back_) cx.log("the team's V taken back from the kept state: %d", *taken_back_);
   cx.log("ready");
 }
 

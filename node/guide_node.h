@@ -61,6 +61,7 @@ class GuideNode : public Node {
 
   GuideSettings s_;
   CopiesMemory* memory_;
+  std::optional<int> taken_back_;  // the V a restarted guide read back from memory_
   Ports ports_;
   ModeLink link_;
   Guide guide_;

@@ -228,15 +228,12 @@ void ScoutNode::on_control(const wire::EpisodeControl& c, const transport::Sampl
     return drops_.drop(cx, topics::kEpisodeControl, "kind: " + std::to_string(c.kind) + ", not 0 to 4");
   const auto kind = static_cast<wire::ControlKind>(c.kind);
   if (kind == wire::ControlKind::Start) return begin_episode(c, cx);
-  if (kind == wire::ControlKind::End || kind == wire::ControlKind::Next) {
+  if (wire::ends_episode(c)) {
     episode_.reset();
     next_step_.reset();
   }
   if (kind == wire::ControlKind::Next) {
-    wire::EpisodeControl start = c;
-    start.kind = static_cast<uint8_t>(wire::ControlKind::Start);
-    start.episode = c.episode + 1;
-    begin_episode(start, cx);
+    begin_episode(wire::start_in(c), cx);
   } else if (kind == wire::ControlKind::Shutdown) {
     cx.finish(0);
   }

@@ -11,8 +11,7 @@ bool is_progress(int member, const wire::Sample& s) {
   if (member != 0) return false;
   if (std::holds_alternative<wire::WorldState>(s)) return true;
   const auto* c = std::get_if<wire::EpisodeControl>(&s);
-  return c && (c->kind == static_cast<uint8_t>(wire::ControlKind::End) ||
-               c->kind == static_cast<uint8_t>(wire::ControlKind::Next));
+  return c && wire::ends_episode(*c);
 }
 
 }  // namespace

@@ -15,8 +15,7 @@ void RunAudit::action(const wire::ScoutAction& a) {
 }
 
 void RunAudit::control(const wire::EpisodeControl& c) {
-  if (c.kind != static_cast<uint8_t>(wire::ControlKind::End) && c.kind != static_cast<uint8_t>(wire::ControlKind::Next))
-    return;
+  if (!wire::ends_episode(c)) return;
   std::lock_guard<std::mutex> lock(mutex_);
   Episode& e = episodes_[c.episode];
   e.ended = true;

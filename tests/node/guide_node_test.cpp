@@ -185,6 +185,7 @@ TEST(GuideNode, KeepsTheTeamsVAndARestartedGuideGoesOnWithIt) {
   World w(shipped_config().world);
   w.reset(5);
   again.node.start(again.cx);
+  EXPECT_TRUE(again.cx.logged("the team's V taken back from the kept state: 7"));
   again.cx.clear();
   again.give(GuideNode::kStates, state_of(w, 3, 0, -1));
   EXPECT_EQ(again.cx.only<wire::LinkFrame>(GuideNode::kTx).copies, 7);

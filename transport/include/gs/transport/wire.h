@@ -143,6 +143,20 @@ struct EpisodeControl {
   }
 };
 
+// END or NEXT: the sample ends `episode` (steps, capped, team_return and
+// missed_actions are that episode's).
+inline bool ends_episode(const EpisodeControl& c) {
+  return c.kind == static_cast<uint8_t>(ControlKind::End) || c.kind == static_cast<uint8_t>(ControlKind::Next);
+}
+
+// The START a NEXT carries: of `episode + 1`, with its epsilon and the seed.
+inline EpisodeControl start_in(const EpisodeControl& next) {
+  EpisodeControl start = next;
+  start.kind = static_cast<uint8_t>(ControlKind::Start);
+  start.episode = next.episode + 1;
+  return start;
+}
+
 struct ChannelControl {
   uint32_t sequence = 0;  // the IDL's `_sequence` (`sequence` is an IDL keyword)
   std::string model;  // at most 16 characters
