@@ -46,3 +46,10 @@ add_library(gs_transport STATIC src/factory.cpp)
 target_include_directories(gs_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gs_transport PRIVATE gs_transport_fastdds gs_transport_cyclonedds gs_warnings)
+
+# Fast DDS's WriterProxy::get_thread_id, cached (see the file): its object goes into
+# every executable that links the transport, not into an archive, where nothing of
+# ours would reference it and the linker would leave it out.
+add_library(gs_fastdds_thread_id OBJECT fastdds/writer_proxy_thread_id.cpp)
+target_link_libraries(gs_fastdds_thread_id PRIVATE gs_warnings)
+target_link_libraries(gs_transport INTERFACE $<TARGET_OBJECTS:gs_fastdds_thread_id>)
