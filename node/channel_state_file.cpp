@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "gs/base/atomic_file.h"
 
@@ -9,9 +10,16 @@ namespace gs::node {
 
 std::optional<wire::ChannelControl> ChannelStateFile::read() {
   std::ifstream in(path_);
+  if (!in) return std::nullopt;
+  std::string line;
+  std::getline(in, line);
+  std::istringstream fields(line);
   wire::ChannelControl c;
-  if (in >> c.sequence >> c.model >> c.p >> c.burst >> c.depth >> c.period >> c.seed) return c;
-  return std::nullopt;
+  std::string rest;
+  if (fields >> c.sequence >> c.model >> c.p >> c.burst >> c.depth >> c.period >> c.seed && !(fields >> rest))
+    return c;
+  throw std::runtime_error(path_ + ":1: '" + line +
+                           "' is not a channel command (sequence model p burst depth period seed)");
 }
 
 void ChannelStateFile::keep(const wire::ChannelControl& c) {

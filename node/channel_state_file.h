@@ -10,7 +10,8 @@ namespace gs::node {
 class ChannelStateFile : public ChannelMemory {
  public:
   explicit ChannelStateFile(std::string path) : path_(std::move(path)) {}
-  std::optional<wire::ChannelControl> read() override;  // none when absent or not whole
+  // None when absent; throws, naming the file, when its line is not a whole command.
+  std::optional<wire::ChannelControl> read() override;
   void keep(const wire::ChannelControl& command) override;
 
  private:

@@ -1,6 +1,7 @@
 #include "copies_state_file.h"
 
 #include <fstream>
+#include <stdexcept>
 
 #include "gs/base/atomic_file.h"
 #include "gs/link/vote.h"
@@ -9,9 +10,19 @@ namespace gs::node {
 
 std::optional<int> CopiesStateFile::read() {
   std::ifstream in(path_);
+  if (!in) return std::nullopt;
+  std::string line;
+  std::getline(in, line);
+  size_t used = 0;
   int copies = 0;
-  if (in >> copies && copies >= 1 && copies <= kMaxCopies) return kept_ = copies;
-  return std::nullopt;
+  try {
+    copies = std::stoi(line, &used);
+  } catch (const std::logic_error&) {
+    used = 0;  // not a number, or out of int's range
+  }
+  if (used == 0 || used != line.size() || copies < 1 || copies > kMaxCopies)
+    throw std::runtime_error(path_ + ":1: '" + line + "' is not a V (1 to " + std::to_string(kMaxCopies) + ")");
+  return kept_ = copies;
 }
 
 void CopiesStateFile::keep(int copies) {

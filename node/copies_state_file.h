@@ -10,7 +10,7 @@ namespace gs::node {
 class CopiesStateFile : public CopiesMemory {
  public:
   explicit CopiesStateFile(std::string path) : path_(std::move(path)) {}
-  std::optional<int> read() override;  // none when absent or not a V (1 to 63)
+  std::optional<int> read() override;  // none when absent; throws, naming the file, when not a V (1 to 63)
   void keep(int copies) override;
 
  private:

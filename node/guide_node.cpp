@@ -15,12 +15,22 @@ std::unique_ptr<CopyPolicy> kept_copies(const ModeLink& link, std::optional<int>
   return copies;
 }
 
+// The kept V, if any; an unreadable one is said (into `why`) and taken as none.
+std::optional<int> read_kept(CopiesMemory* memory, std::string& why) {
+  try {
+    return memory ? memory->read() : std::nullopt;
+  } catch (const std::runtime_error& e) {
+    why = e.what();
+    return std::nullopt;
+  }
+}
+
 }  // namespace
 
 GuideNode::GuideNode(const GuideSettings& settings, CopiesMemory* memory)
     : s_(settings),
       memory_(memory),
-      taken_back_(memory ? memory->read() : std::nullopt),
+      taken_back_(read_kept(memory, unreadable_)),
       link_(link_for_mode(s_.mode, s_.world, s_.link, s_.p)),
       guide_(make_encoder(link_), kept_copies(link_, taken_back_)),
       // Whose signals a frame waits for: none where the scouts send none (mode_feedback).
@@ -35,6 +45,7 @@ GuideNode::GuideNode(const GuideSettings& settings, CopiesMemory* memory)
 void GuideNode::start(Context& cx) {
   cx.write(kControlOut, ready(kRoleGuide));
   if (taken_back_) cx.log("the team's V taken back from the kept state: %d", *taken_back_);
+  if (!unreadable_.empty()) cx.log("the kept state: %s; the team's V starts as the mode's", unreadable_.c_str());
   cx.log("ready");
 }
 

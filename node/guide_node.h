@@ -23,7 +23,9 @@ namespace gs::node {
 class CopiesMemory {
  public:
   virtual ~CopiesMemory() = default;
-  virtual std::optional<int> read() = 0;  // none when nothing was kept
+  // None when nothing was kept; throws std::runtime_error, saying what and where, when
+  // what was kept cannot be read.
+  virtual std::optional<int> read() = 0;
   virtual void keep(int copies) = 0;
 };
 
@@ -61,6 +63,7 @@ class GuideNode : public Node {
 
   GuideSettings s_;
   CopiesMemory* memory_;
+  std::string unreadable_;         // why memory_'s V could not be read, said at start
   std::optional<int> taken_back_;  // the V a restarted guide read back from memory_
   Ports ports_;
   ModeLink link_;

@@ -26,19 +26,31 @@ ProxyNode::ProxyNode(const ProxySettings& settings, ChannelMemory* memory)
 
 void ProxyNode::start(Context& cx) {
   cx.log("channel %s, noise seed %llu", channel_->describe().c_str(), static_cast<unsigned long long>(noise_seed_));
-  if (const auto kept = memory_ ? memory_->read() : std::nullopt) {
-    if (const std::string bad = take(*kept); !bad.empty())
-      cx.log("the kept channel command: %s; the config's channel stays", bad.c_str());
-    else
-      cx.log("channel %s, noise seed %llu, from the last command kept", channel_->describe().c_str(),
-             static_cast<unsigned long long>(noise_seed_));
-  }
+  take_back_kept(cx);
   cx.write(control_port(), ready(kRoleProxy));
   cx.log("ready");
   next_stats_ = cx.now() + s_.stats_every;
 }
 
 // Takes a command; its error names the field ("burst: must be at least 1 bit, ...").
+// A restarted proxy goes on with the last command, kept in memory_; one it cannot
+// read or take is said, and the config's channel stays.
+void ProxyNode::take_back_kept(Context& cx) {
+  std::optional<wire::ChannelControl> kept;
+  std::string bad;
+  try {
+    kept = memory_ ? memory_->read() : std::nullopt;
+  } catch (const std::runtime_error& e) {
+    bad = e.what();
+  }
+  if (kept) bad = take(*kept);
+  if (!bad.empty())
+    cx.log("the kept channel command: %s; the config's channel stays", bad.c_str());
+  else if (kept)
+    cx.log("channel %s, noise seed %llu, from the last command kept", channel_->describe().c_str(),
+           static_cast<unsigned long long>(noise_seed_));
+}
+
 std::string ProxyNode::take(const wire::ChannelControl& cc) {
   ChannelSpec commanded;
   commanded.model = cc.model;

@@ -19,7 +19,9 @@ namespace gs::node {
 class ChannelMemory {
  public:
   virtual ~ChannelMemory() = default;
-  virtual std::optional<wire::ChannelControl> read() = 0;  // the last command kept, if any
+  // The last command kept, if any; throws std::runtime_error, saying what and where,
+  // when what was kept cannot be read.
+  virtual std::optional<wire::ChannelControl> read() = 0;
   virtual void keep(const wire::ChannelControl& command) = 0;
 };
 
@@ -53,6 +55,7 @@ class ProxyNode : public Node {
     uint64_t frames = 0, bits = 0, flipped = 0;
   };
   std::string take(const wire::ChannelControl& command);
+  void take_back_kept(Context& cx);
   void on_command(const wire::ChannelControl& command, Context& cx);
   void forward(const wire::LinkFrame& f, Context& cx);
   void publish_stats(Context& cx);

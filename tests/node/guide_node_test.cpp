@@ -195,8 +195,10 @@ TEST(GuideNode, KeepsTheTeamsVAndARestartedGuideGoesOnWithIt) {
 
 namespace {
 
+std::string copies_state_path() { return testing::TempDir() + "copies_state" + std::to_string(::getpid()); }
+
 TEST(CopiesStateFile, KeepsOneLineAndReadsItBackButNotAStrangeOne) {
-  const std::string path = testing::TempDir() + "copies_state" + std::to_string(::getpid());
+  const std::string path = copies_state_path();
   std::remove(path.c_str());
   EXPECT_FALSE(node::CopiesStateFile(path).read()) << "absent: nothing kept";
   node::CopiesStateFile(path).keep(9);
@@ -205,10 +207,30 @@ TEST(CopiesStateFile, KeepsOneLineAndReadsItBackButNotAStrangeOne) {
   std::getline(in, line);
   EXPECT_EQ(line, "9");
   EXPECT_EQ(node::CopiesStateFile(path).read(), 9);
-  for (const char* strange : {"64\n", "0\n", "V=9\n"}) {
-    std::ofstream(path) << strange;
-    EXPECT_FALSE(node::CopiesStateFile(path).read()) << strange;
+  for (const std::string strange : {"64", "0", "V=9", "9 copies", "", "99999999999"}) {
+    std::ofstream(path) << strange << "\n";
+    try {
+      node::CopiesStateFile(path).read();
+      ADD_FAILURE() << "'" << strange << "' was read";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), path + ":1: '" + strange + "' is not a V (1 to 63)");
+    }
   }
+  std::remove(path.c_str());
+}
+
+TEST(GuideNode, SaysAKeptVItCannotReadAndStartsAtTheModesV) {
+  const std::string path = copies_state_path();
+  std::ofstream(path) << "70\n";
+  node::CopiesStateFile memory(path);
+  Driven<GuideNode> g(settings(), &memory);
+  g.node.start(g.cx);
+  EXPECT_TRUE(g.cx.logged("the kept state: " + path + ":1: '70' is not a V (1 to 63); the team's V starts as the mode's"));
+  g.cx.clear();
+  World w(shipped_config().world);
+  w.reset(5);
+  g.give(GuideNode::kStates, state_of(w, 0, 0, -1));
+  EXPECT_EQ(g.cx.only<wire::LinkFrame>(GuideNode::kTx).copies, 5);
   std::remove(path.c_str());
 }
 

@@ -2,6 +2,11 @@
 // library's counter-based noise, channel commands, their memory, the statistics.
 #include "proxy_node.h"
 
+#include <unistd.h>
+
+#include <fstream>
+
+#include "channel_state_file.h"
 #include "fake_context.h"
 #include "gs/base/rng.h"
 #include "gs/link/vote.h"
@@ -175,6 +180,53 @@ TEST(ProxyNode, TheLastCommandIsKeptAndARestartedProxyStartsWithIt) {
   // The kept command's sequence is known: its repeat is ignored.
   restarted.give(ProxyNode::kChannelControl, command(2, "bsc", 0, 12));
   EXPECT_FALSE(restarted.cx.logged("channel control 2"));
+}
+
+std::string channel_state_path() { return testing::TempDir() + "channel_state" + std::to_string(::getpid()); }
+
+TEST(ChannelStateFile, KeepsEveryFieldAndReadsItBackButNotAStrangeLine) {
+  const std::string path = channel_state_path();
+  std::remove(path.c_str());
+  EXPECT_FALSE(node::ChannelStateFile(path).read()) << "absent: nothing kept";
+  wire::ChannelControl c = command(4, "gilbert_elliott", 0.1 + 0.2, 77);
+  c.burst = 0.05;
+  c.depth = 3.5;
+  c.period = 40;
+  node::ChannelStateFile(path).keep(c);
+  const auto back = node::ChannelStateFile(path).read();
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->sequence, 4u);
+  EXPECT_EQ(back->model, "gilbert_elliott");
+  EXPECT_EQ(back->p, 0.1 + 0.2) << "all 17 digits";
+  EXPECT_EQ(back->burst, 0.05);
+  EXPECT_EQ(back->depth, 3.5);
+  EXPECT_EQ(back->period, 40u);
+  EXPECT_EQ(back->seed, 77u);
+  for (const std::string strange : {"4 bsc 0.3", "4 bsc 0.3 0 0 0 77 extra", "four bsc 0.3 0 0 0 77", ""}) {
+    std::ofstream(path) << strange << "\n";
+    try {
+      node::ChannelStateFile(path).read();
+      ADD_FAILURE() << "'" << strange << "' was read";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()),
+                path + ":1: '" + strange + "' is not a channel command (sequence model p burst depth period seed)");
+    }
+  }
+  std::remove(path.c_str());
+}
+
+TEST(ProxyNode, SaysAKeptCommandItCannotReadAndKeepsTheConfigsChannel) {
+  const std::string path = channel_state_path();
+  std::ofstream(path) << "2 bsc\n";
+  node::ChannelStateFile memory(path);
+  Driven<ProxyNode> proxy(settings(0), &memory);
+  proxy.node.start(proxy.cx);
+  EXPECT_TRUE(proxy.cx.logged("the kept channel command: " + path + ":1: '2 bsc' is not a channel command"));
+  EXPECT_TRUE(proxy.cx.logged("; the config's channel stays"));
+  proxy.cx.clear();
+  proxy.give(ProxyNode::kTx, tx_frame(1, 1));
+  EXPECT_EQ(proxy.cx.only<wire::LinkFrame>(0).bits, expected_rx(bsc(0), 0, 1, 1, 1).bits) << "the config's p = 0";
+  std::remove(path.c_str());
 }
 
 TEST(ProxyNode, WritesEachScoutsStatisticsEveryPeriod) {
