@@ -26,7 +26,8 @@ target_link_libraries(gs-train PRIVATE gs_learn gs_config gs_cli gs_model_folder
 add_executable(gs-eval gs-eval/main.cpp)
 target_link_libraries(gs-eval PRIVATE gs_sim gs_config gs_cli gs_plot gs_warnings)
 
-add_executable(gs-sweep gs-sweep/main.cpp gs-sweep/slurm.cpp)
+add_executable(gs-sweep gs-sweep/main.cpp gs-sweep/grid.cpp gs-sweep/training.cpp gs-sweep/report.cpp
+                        gs-sweep/local_backend.cpp gs-sweep/slurm_backend.cpp gs-sweep/slurm.cpp)
 target_link_libraries(gs-sweep PRIVATE gs_sim gs_config gs_cli gs_plot gs_warnings)
 
 add_executable(gs-floor gs-floor/main.cpp)
