@@ -40,6 +40,18 @@ std::string RunAudit::gaps() const {
   return first;
 }
 
+void RunAudit::sample(const wire::Sample& sample) {
+  if (const auto* s = std::get_if<wire::WorldState>(&sample)) state(*s);
+  if (const auto* a = std::get_if<wire::ScoutAction>(&sample)) action(*a);
+  if (const auto* c = std::get_if<wire::EpisodeControl>(&sample)) control(*c);
+}
+
+std::string RunAudit::verdict() const {
+  const std::string missing = gaps();
+  if (!missing.empty()) return "warning: the recording misses samples: " + missing;
+  return "every state and action of the " + std::to_string(episodes_ended()) + " episodes that ended";
+}
+
 int RunAudit::episodes_ended() const {
   std::lock_guard<std::mutex> lock(mutex_);
   int n = 0;

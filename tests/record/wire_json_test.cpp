@@ -110,11 +110,23 @@ TEST(RunAudit, FindsEpisodesShortOfStatesOrActions) {
   }
   audit.control({static_cast<uint8_t>(wire::ControlKind::Next), 901, 0, 1, 3, false, 0, 0});  // ends episode 0
   EXPECT_EQ(audit.gaps(), "");
+  EXPECT_EQ(audit.verdict(), "every state and action of the 1 episodes that ended");
   audit.state({1, 1, 0, 0, {}});  // episode 1's first state and a missed action lost
   audit.action({1, 1, 1, 0});
   audit.control({static_cast<uint8_t>(wire::ControlKind::End), 901, 1, 1, 2, false, 0, 1});
   EXPECT_EQ(audit.gaps(), "episode 1: 1 of 2 states, 1 of 3 actions");
   EXPECT_EQ(audit.episodes_ended(), 2);
+  EXPECT_EQ(audit.verdict(), "warning: the recording misses samples: episode 1: 1 of 2 states, 1 of 3 actions");
+}
+
+TEST(RunAudit, TakesAnySampleAndCountsOnlyStatesActionsAndControl) {
+  RunAudit audit(1);
+  audit.sample(wire::WorldState{0, 0, 0, 0, {}});
+  audit.sample(wire::ScoutAction{0, 0, 1, 0});
+  audit.sample(wire::LinkFrame{});  // not audited
+  audit.sample(wire::EpisodeControl{static_cast<uint8_t>(wire::ControlKind::End), 901, 0, 1, 2, false, 0, 0});
+  EXPECT_EQ(audit.episodes_ended(), 1);
+  EXPECT_EQ(audit.gaps(), "episode 0: 1 of 2 states, 1 of 2 actions");
 }
 
 TEST(RunAudit, AStreamThatNeverCameIsNotJudged) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "gs/transport/wire.h"
+#include "gs/transport/wire_types.h"
 
 namespace gs::record {
 
@@ -19,10 +20,14 @@ class RunAudit {
   void state(const wire::WorldState& s);
   void action(const wire::ScoutAction& a);
   void control(const wire::EpisodeControl& c);
+  void sample(const wire::Sample& s);  // any of the three above; other types count for nothing
   // "" when every ended episode is whole, else the first gaps:
   // "episode 0: 3 of 4 states, 6 of 8 actions (2 more episodes short)".
   std::string gaps() const;
   int episodes_ended() const;
+  // What a recorder says at the end: "every state and action of the 3 episodes that
+  // ended", else "warning: the recording misses samples: " and the gaps.
+  std::string verdict() const;
 
  private:
   struct Episode {
