@@ -239,6 +239,101 @@ Interval between(const Report& p, const Report& c) {
 std::atomic<bool> g_watching{true};
 extern "C" void stop_watching(int) { g_watching.store(false); }
 
+// The proxy's and the scouts' statistics as they come, on DDS threads.
+class StatsListener {
+ public:
+  explicit StatsListener(transport::Participant& dds)
+      : channel_sub_(dds.subscribe<wire::ChannelStats>(topics::kChannelStats, topics::stats_qos(),
+                                                       [this](const wire::ChannelStats& s) { take(s); })),
+        scout_sub_(dds.subscribe<wire::ScoutStats>(topics::kScoutStats, topics::stats_qos(), [this](const wire::ScoutStats& s) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          scouts_[s.scout] = s;
+        })) {}
+
+  // Discovery reaches each publisher at its own time (seconds apart on Fast DDS): wait
+  // until every scout the proxy reports has reported too, and the other way round.
+  // False when nothing at all came in `timeout`.
+  bool wait_for_everyone(std::chrono::milliseconds timeout) {
+    poll(
+        [&] {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (channel_.size() != scouts_.size() || channel_.empty()) return false;
+          for (const auto& [id, unused] : channel_)
+            if (!scouts_.count(id)) return false;
+          return true;
+        },
+        timeout);
+    std::lock_guard<std::mutex> lock(mutex_);
+    return !channel_.empty() || !scouts_.empty();
+  }
+
+  void print_once() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    print_stats(channel_, scouts_, nullptr);
+  }
+
+  // The table again every `every`, in place on a terminal, until Ctrl-C or `count`
+  // tables (0: no end). Each scout's rates run from the report the last table used to
+  // the newest one, by the times they came: a table with no new report shows the last
+  // interval again, not a zero (the proxy reports every 500 ms, as often as a table
+  // may be asked for).
+  void watch(const Target& target, std::chrono::milliseconds every, long count) {
+    std::signal(SIGINT, stop_watching);
+    std::signal(SIGTERM, stop_watching);
+    const bool terminal = isatty(STDOUT_FILENO);
+    poll(  // two reports of each scout, so the first table has an interval too
+        [&] {
+          std::lock_guard<std::mutex> lock(mutex_);
+          return prior_.size() == latest_.size();
+        },
+        std::chrono::milliseconds(2000));
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      measured_ = latest_;
+    }
+    for (long shown = 0; g_watching.load() && (count == 0 || shown < count); ++shown) {
+      for (auto waited = std::chrono::milliseconds(0); waited < every && g_watching.load();
+           waited += std::chrono::milliseconds(50))
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      std::lock_guard<std::mutex> lock(mutex_);
+      measure();
+      if (terminal) std::printf("\033[H\033[2J");
+      std::printf("gsctl stats --watch: domain %d (%s), every %lld ms (Ctrl-C to stop)\n", target.domain,
+                  target.vendor.c_str(), static_cast<long long>(every.count()));
+      print_stats(channel_, scouts_, &recent_);
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+  }
+
+ private:
+  void take(const wire::ChannelStats& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    channel_[s.scout] = s;
+    if (latest_.count(s.scout)) prior_[s.scout] = latest_[s.scout];
+    latest_[s.scout] = {s, Clock::now()};
+  }
+
+  // Under the lock: each scout's interval since the report the last table used.
+  void measure() {
+    for (const auto& [id, report] : latest_) {
+      const auto from = measured_.find(id);
+      if (from != measured_.end() && from->second.at != report.at) recent_[id] = between(from->second, report);
+      else if (!recent_.count(id) && prior_.count(id)) recent_[id] = between(prior_.at(id), report);  // the first table
+      measured_[id] = report;
+    }
+  }
+
+  std::mutex mutex_;
+  ChannelRows channel_;
+  ScoutRows scouts_;
+  std::map<int, Report> latest_, prior_;  // each scout's newest report and the one before, with when they came
+  std::map<int, Report> measured_;        // the report each scout's last interval ends at
+  Intervals recent_;
+  // Last: no callback runs once they are gone, before the maps are.
+  std::unique_ptr<transport::Subscription> channel_sub_, scout_sub_;
+};
+
 }  // namespace
 
 int stats_command(int argc, char** argv, int first) {
@@ -249,83 +344,18 @@ int stats_command(int argc, char** argv, int first) {
   const auto every = std::chrono::milliseconds(args.integer("every-ms", 1000, 50, 600000));
   const long count = args.integer("count", 0, 0, 1000000000);
   auto dds = transport::open_participant(target.vendor, target.domain);
-  std::mutex mutex;
-  ChannelRows channel;
-  ScoutRows scouts;
-  std::map<int, Report> latest, prior;  // each scout's newest report and the one before, with when they came
-  auto a = dds->subscribe<wire::ChannelStats>(topics::kChannelStats, topics::stats_qos(), [&](const wire::ChannelStats& s) {
-    std::lock_guard<std::mutex> lock(mutex);
-    channel[s.scout] = s;
-    if (latest.count(s.scout)) prior[s.scout] = latest[s.scout];
-    latest[s.scout] = {s, Clock::now()};
-  });
-  auto b = dds->subscribe<wire::ScoutStats>(topics::kScoutStats, topics::stats_qos(), [&](const wire::ScoutStats& s) {
-    std::lock_guard<std::mutex> lock(mutex);
-    scouts[s.scout] = s;
-  });
-  // Discovery reaches each publisher at its own time (seconds apart on Fast DDS): wait
-  // until every scout the proxy reports has reported too, and the other way round.
-  poll(
-      [&] {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (channel.size() != scouts.size() || channel.empty()) return false;
-        for (const auto& [id, unused] : channel)
-          if (!scouts.count(id)) return false;
-        return true;
-      },
-      timeout);
-  const bool heard = [&] {
-    std::lock_guard<std::mutex> lock(mutex);
-    return !channel.empty() || !scouts.empty();
-  }();
-  if (!heard) {
+  StatsListener stats(*dds);
+  if (!stats.wait_for_everyone(timeout)) {
     std::fprintf(stderr, "gsctl stats: nothing heard on domain %d (%s) in %lld ms\n", target.domain,
                  target.vendor.c_str(), static_cast<long long>(timeout.count()));
     return 1;
   }
-  if (!args.flag("watch")) {
-    std::this_thread::sleep_for(listen);
-    std::lock_guard<std::mutex> lock(mutex);
-    print_stats(channel, scouts, nullptr);
+  if (args.flag("watch")) {
+    stats.watch(target, every, count);
     return 0;
   }
-  // --watch: the table again every --every-ms, in place on a terminal, until Ctrl-C or --count tables.
-  std::signal(SIGINT, stop_watching);
-  std::signal(SIGTERM, stop_watching);
-  const bool terminal = isatty(STDOUT_FILENO);
-  // Each scout's rates run from the report the last table used to the newest one, by
-  // the times they came: a table with no new report shows the last interval again,
-  // not a zero (the proxy reports every 500 ms, as often as a table may be asked for).
-  poll(  // two reports of each scout, so the first table has an interval too
-      [&] {
-        std::lock_guard<std::mutex> lock(mutex);
-        return prior.size() == latest.size();
-      },
-      std::chrono::milliseconds(2000));
-  std::map<int, Report> measured;
-  Intervals recent;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    measured = latest;
-  }
-  for (long shown = 0; g_watching.load() && (count == 0 || shown < count); ++shown) {
-    for (auto waited = std::chrono::milliseconds(0); waited < every && g_watching.load();
-         waited += std::chrono::milliseconds(50))
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    std::lock_guard<std::mutex> lock(mutex);
-    for (const auto& [id, report] : latest) {
-      const auto from = measured.find(id);
-      if (from != measured.end() && from->second.at != report.at) recent[id] = between(from->second, report);
-      else if (!recent.count(id) && prior.count(id)) recent[id] = between(prior.at(id), report);  // the first table
-      measured[id] = report;
-    }
-    if (terminal) std::printf("\033[H\033[2J");
-    std::printf("gsctl stats --watch: domain %d (%s), every %lld ms (Ctrl-C to stop)\n", target.domain,
-                target.vendor.c_str(), static_cast<long long>(every.count()));
-    print_stats(channel, scouts, &recent);
-    std::printf("\n");
-    std::fflush(stdout);
-  }
+  std::this_thread::sleep_for(listen);
+  stats.print_once();
   return 0;
 }
 
