@@ -2,7 +2,7 @@
 // gs-sweep's Slurm client: submits an array job with sbatch, reads the state of its
 // tasks from `scontrol -o show job` (no accounting database needed, unlike sacct),
 // and cancels it. It runs the Slurm commands as child processes (no shell) and knows
-// nothing of the grid: gs-sweep --backend slurm drives it (main.cpp).
+// nothing of the grid: gs-sweep --backend slurm drives it (slurm_backend.cpp).
 #include <map>
 #include <optional>
 #include <stdexcept>
