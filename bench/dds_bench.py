@@ -12,6 +12,7 @@ The machine's figures drift between runs (shared cores: the round trip alone swi
 from 45 to 70 us within minutes), so each round measures the round trip just before
 and just after its loop and takes their mean as that loop's allowance; a row's ratio
 is the median of its rounds' ratios, each a loop beside the round trips around it.
+The vendors take turns round by round, so each row spans the same stretch of time.
 
 usage: bench/dds_bench.py [BIN_DIR] [EPISODES] [ROUNDS]
 """
@@ -64,10 +65,17 @@ def measure_round(dds, ping, pong, k):
             "result": result}
 
 
+VENDORS = [("cyclonedds", "cyclonedds", "cyclonedds"), ("fastdds", "fastdds", "fastdds"), ("mixed", "cyclonedds", "fastdds")]
+# Round by round, each vendor in turn: a busy spell of the host falls on all three
+# rows alike, not on whichever row was being measured then.
+rounds_of = {dds: [] for dds, _, _ in VENDORS}
+for _ in range(ROUNDS):
+    for k, (dds, ping, pong) in enumerate(VENDORS):
+        rounds_of[dds].append(measure_round(dds, ping, pong, k))
+
 rows = []
-for k, (dds, ping, pong) in enumerate([("cyclonedds", "cyclonedds", "cyclonedds"), ("fastdds", "fastdds", "fastdds"),
-                                       ("mixed", "cyclonedds", "fastdds")]):
-    rounds = [measure_round(dds, ping, pong, k) for _ in range(ROUNDS)]
+for dds, _, _ in VENDORS:
+    rounds = rounds_of[dds]
     rtt = statistics.median(r["rtt_median_us"] for r in rounds)
     rate = statistics.median(r["steps_per_second"] for r in rounds)
     ratio = statistics.median(r["ratio"] for r in rounds)
