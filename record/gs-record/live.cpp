@@ -181,8 +181,8 @@ int record_live(const cli::Args& args, const Config& config, EvalMode mode, cons
   subs.clear();  // no callback runs past this point
   if (live.recording) live.recording->finish();
   const std::string what = discard ? std::string("received (--discard: nothing written)") : "wrote " + out;
-  node::log("%s: %llu messages on %zu channels; %s", what.c_str(), static_cast<unsigned long long>(live.received.load()),
-            topics.size(), live.audit.verdict().c_str());
+  node::log("%s: %llu messages on %zu channels; %s", what.c_str(),
+            static_cast<unsigned long long>(live.received.load()), topics.size(), live.audit.verdict().c_str());
   return 0;
 }
 

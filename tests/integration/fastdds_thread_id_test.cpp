@@ -58,7 +58,8 @@ TEST(FastDdsThreadId, AReliableStreamFlowsWithTheAssertionsOn) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_EQ(reader->matched(), 1);
   for (uint32_t step = 1; step <= 200; ++step) writer.write({0, step, 0, 0});
-  while (last != 200 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (last != 200 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   EXPECT_EQ(last, 200u);
 }
 

@@ -225,7 +225,8 @@ TEST(GuideNode, SaysAKeptVItCannotReadAndStartsAtTheModesV) {
   node::CopiesStateFile memory(path);
   Driven<GuideNode> g(settings(), &memory);
   g.node.start(g.cx);
-  EXPECT_TRUE(g.cx.logged("the kept state: " + path + ":1: '70' is not a V (1 to 63); the team's V starts as the mode's"));
+  EXPECT_TRUE(
+      g.cx.logged("the kept state: " + path + ":1: '70' is not a V (1 to 63); the team's V starts as the mode's"));
   g.cx.clear();
   World w(shipped_config().world);
   w.reset(5);

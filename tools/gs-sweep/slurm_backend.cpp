@@ -143,7 +143,8 @@ class ArrayWait {
     r.train_seconds = recorded_train_seconds(r.dir);
     if (r.train_seconds <= 0) r.train_seconds = task.run_seconds;
     const std::string where = "Slurm task " + job_.id + "_" + std::to_string(k);
-    if (task.succeeded() && trained_before(r)) return sweep_.finish(r, "trained in " + duration(r.train_seconds) + " (" + where + ")");
+    if (task.succeeded() && trained_before(r))
+      return sweep_.finish(r, "trained in " + duration(r.train_seconds) + " (" + where + ")");
     const bool no_reason = task.reason.empty() || task.reason == "None";
     const std::string why = task.succeeded() ? where + " completed, but gs-train wrote no model"
                                              : where + " " + task.state + ", exit code " + task.exit_code +

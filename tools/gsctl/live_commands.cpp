@@ -245,10 +245,11 @@ class StatsListener {
   explicit StatsListener(transport::Participant& dds)
       : channel_sub_(dds.subscribe<wire::ChannelStats>(topics::kChannelStats, topics::stats_qos(),
                                                        [this](const wire::ChannelStats& s) { take(s); })),
-        scout_sub_(dds.subscribe<wire::ScoutStats>(topics::kScoutStats, topics::stats_qos(), [this](const wire::ScoutStats& s) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          scouts_[s.scout] = s;
-        })) {}
+        scout_sub_(dds.subscribe<wire::ScoutStats>(topics::kScoutStats, topics::stats_qos(),
+                                                   [this](const wire::ScoutStats& s) {
+                                                     std::lock_guard<std::mutex> lock(mutex_);
+                                                     scouts_[s.scout] = s;
+                                                   })) {}
 
   // Discovery reaches each publisher at its own time (seconds apart on Fast DDS): wait
   // until every scout the proxy reports has reported too, and the other way round.
