@@ -8,6 +8,10 @@
 // (the control topic) would deliver into that reader, whose listener may be the one
 // running, or waiting for the lock: the vendor then waits for it, and it for us. So
 // such writes go out from the main thread, outside the lock.
+//
+// The main thread sleeps until the node's next timer and is woken only when it must
+// act sooner: a handler that sets an earlier timer, a looped write, a stopped reader,
+// the end, a signal. No polling: an idle process does not wake.
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -46,6 +50,14 @@ class DdsDriver : public Context {
 
   std::optional<int> run(std::chrono::seconds match_timeout) {
     if (!wait_for_peers(match_timeout)) return signalled() ? std::nullopt : std::optional<int>(3);
+    // Registered and removed outside the lock: the signal thread takes it to wake us.
+    wake_on_signal([this] {
+      std::lock_guard<std::recursive_mutex> lock(mutex_);
+      wake_.notify_all();
+    });
+    struct Unregister {
+      ~Unregister() { wake_on_signal({}); }
+    } unregister;
     {
       std::lock_guard<std::recursive_mutex> lock(mutex_);
       handle([&] { node_.start(*this); });
@@ -129,6 +141,13 @@ class DdsDriver : public Context {
     }
     handle([&] { node_.on_sample(port, SampleView(sample), from, *this); });
     drain();
+    wake_if_due_sooner();
+  }
+
+  // Under the lock, after a handler on a DDS thread: the main thread is woken when the
+  // node's next timer now comes before the one it sleeps until.
+  void wake_if_due_sooner() {
+    if (const auto due = node_.next_timer(); due && *due < waiting_until_) wake_.notify_all();
   }
 
   bool looped(int port) const { return looped_[static_cast<size_t>(port)]; }
@@ -197,16 +216,16 @@ class DdsDriver : public Context {
     return true;
   }
 
-  // The main thread: the node's timers, at most 5 ms late, the readers it stopped
-  // and its looped writes, until it finishes or a signal.
+  // The main thread: the node's timers, the readers it stopped and its looped
+  // writes, until it finishes or a signal. With no timer set it sleeps at most 1 s.
   void tick_until_done() {
     std::unique_lock<std::recursive_mutex> lock(mutex_);
     while (!signalled()) {
       if (deferred_.empty() && !stopped_reader() && !exit_code_) {
         const auto timer = node_.next_timer();
-        const Time wait = std::chrono::milliseconds(5);
-        const Time until = timer ? std::min(*timer, now() + wait) : now() + wait;
-        wake_.wait_for(lock, std::max(until - now(), Time::zero()));
+        waiting_until_ = timer ? *timer : now() + std::chrono::seconds(1);
+        wake_.wait_for(lock, std::max(waiting_until_ - now(), Time::zero()));
+        waiting_until_ = Time::min();  // awake: it reads next_timer() again before it sleeps
       }
       lock.unlock();
       close_stopped_readers();
@@ -260,6 +279,7 @@ class DdsDriver : public Context {
   std::vector<bool> reading_;     // per in-port: samples are still handled
   std::vector<bool> looped_;      // per out-port: an open reader here reads its topic
   bool started_ = false, in_handler_ = false, done_ = false;
+  Time waiting_until_ = Time::min();  // what the main thread sleeps until; min while it is awake
   std::optional<int> exit_code_;
   std::vector<OutEnd> outs_;
   // Last, so the readers go first: no callback runs into a driver half destroyed.

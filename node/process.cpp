@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdio>
 #include <ctime>
+#include <mutex>
 #include <thread>
 
 #include "gs/base/rng.h"
@@ -16,6 +17,8 @@ namespace {
 
 std::string g_name = "gs";
 std::atomic<bool> g_signalled{false};
+std::mutex g_wake_mutex;
+std::function<void()> g_wake_on_signal;  // under g_wake_mutex
 
 }  // namespace
 
@@ -126,7 +129,11 @@ void handle_termination(std::function<void()> on_signal) {
 
 std::unique_ptr<transport::Participant> open_dds(const std::string& program, const Options& o) {
   init_log(program);
-  handle_termination([] { g_signalled = true; });
+  handle_termination([] {
+    g_signalled = true;
+    std::lock_guard<std::mutex> lock(g_wake_mutex);
+    if (g_wake_on_signal) g_wake_on_signal();
+  });
   auto dds = transport::open_participant(o.vendor, o.domain);
   log("vendor %s, domain %d, config %s, mode %s, p %g, model %s", dds->vendor(), o.domain, o.config.source.c_str(),
       mode_name(o.mode), o.p, o.config.model_dir.c_str());
@@ -134,5 +141,10 @@ std::unique_ptr<transport::Participant> open_dds(const std::string& program, con
 }
 
 bool signalled() { return g_signalled; }
+
+void wake_on_signal(std::function<void()> wake) {
+  std::lock_guard<std::mutex> lock(g_wake_mutex);
+  g_wake_on_signal = std::move(wake);
+}
 
 }  // namespace gs::node

@@ -53,6 +53,9 @@ void handle_termination(std::function<void()> on_signal);
 std::unique_ptr<transport::Participant> open_dds(const std::string& program, const Options& o);
 // Whether open_dds's signal thread has seen SIGINT or SIGTERM.
 bool signalled();
+// What open_dds's signal thread calls after it sets signalled(): one at a time (a
+// later call replaces it; an empty function removes it), never after this returns.
+void wake_on_signal(std::function<void()> wake);
 
 // Runs `node` on `dds` until it finishes (its exit code) or a signal comes (nullopt);
 // 3 when its ports found no peers in `match_timeout`. With a tap path, every sample the
