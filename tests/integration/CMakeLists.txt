@@ -21,5 +21,7 @@ foreach(src ${sources})
 endforeach()
 # transport_test plays a foreign Fast DDS writer that sends malformed samples.
 target_link_libraries(transport_test PRIVATE fastrtps fastcdr)
+# dds_driver_test runs a node on the DDS driver.
+target_link_libraries(dds_driver_test PRIVATE gs_process)
 # wire_idl_test reads the IDL (no DDS): idl/guidescout.idl against wire.h's field tables.
 target_compile_definitions(wire_idl_test PRIVATE GS_IDL_FILE="${PROJECT_SOURCE_DIR}/idl/guidescout.idl")
