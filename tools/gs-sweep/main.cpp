@@ -116,7 +116,7 @@ std::vector<Run*> rank_top(std::vector<Run>& runs, int jobs) {
   return ranked;
 }
 
-int report(const Sweep& sweep, const Options& o, std::vector<Run*>& ranked) {
+int report(const Sweep& sweep, const Options& o, const std::vector<Run*>& ranked) {
   write_csv(o.out + "/sweep.csv", sweep.runs);
   write_json(o.out + "/sweep.json", o.base, o.eval_episodes, sweep.runs, ranked);
   if (!ranked.empty()) {
@@ -158,7 +158,7 @@ int run(int argc, char** argv) {
                 "resume.\n", sweep.finished, runs.size());
     return 130;
   }
-  std::vector<Run*> ranked = rank_top(runs, o.jobs);
+  const std::vector<Run*> ranked = rank_top(runs, o.jobs);
   return report(sweep, o, ranked);
 }
 
