@@ -21,6 +21,7 @@ import os
 import statistics
 import subprocess
 import sys
+import time
 
 
 from results_file import write_results
@@ -69,9 +70,15 @@ VENDORS = [("cyclonedds", "cyclonedds", "cyclonedds"), ("fastdds", "fastdds", "f
 # Round by round, each vendor in turn: a busy spell of the host falls on all three
 # rows alike, not on whichever row was being measured then.
 rounds_of = {dds: [] for dds, _, _ in VENDORS}
-for _ in range(ROUNDS):
+started = time.monotonic()
+for n in range(ROUNDS):
     for k, (dds, ping, pong) in enumerate(VENDORS):
-        rounds_of[dds].append(measure_round(dds, ping, pong, k))
+        r = measure_round(dds, ping, pong, k)
+        rounds_of[dds].append(r)
+        done = n * len(VENDORS) + k + 1
+        left = (time.monotonic() - started) / done * (ROUNDS * len(VENDORS) - done)
+        print(f"round {n + 1}/{ROUNDS} {dds}: RTT {r['rtt_median_us']:.1f} us, {r['steps_per_second']:.0f} steps/s, "
+              f"ratio {r['ratio']:.2f} | ETA {left:.0f} s", file=sys.stderr, flush=True)
 
 rows = []
 for dds, _, _ in VENDORS:
