@@ -1,6 +1,6 @@
 # The processes' logic as nodes with no DDS in them (one library per role, each
 # linking only what its role may know), and the DDS driver that runs a node in a process.
-add_library(gs_node_base STATIC machine.cpp drop_log.cpp roll.cpp control_gate.cpp link_wire.cpp)
+add_library(gs_node_base STATIC machine.cpp drop_log.cpp roll.cpp control_gate.cpp link_wire.cpp state_file.cpp)
 # The wire types and topics are plain headers; the vendor backends are not linked.
 target_include_directories(gs_node_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/transport/include)
 target_link_libraries(gs_node_base PUBLIC gs_link PRIVATE gs_warnings)

@@ -1,18 +1,15 @@
 #include "copies_state_file.h"
 
-#include <fstream>
-#include <stdexcept>
-
 #include "gs/base/atomic_file.h"
 #include "gs/link/vote.h"
+#include "state_file.h"
 
 namespace gs::node {
 
 std::optional<int> CopiesStateFile::read() {
-  std::ifstream in(path_);
-  if (!in) return std::nullopt;
-  std::string line;
-  std::getline(in, line);
+  const std::optional<std::string> kept = read_state_line(path_);
+  if (!kept) return std::nullopt;
+  const std::string& line = *kept;
   size_t used = 0;
   int copies = 0;
   try {
@@ -21,7 +18,7 @@ std::optional<int> CopiesStateFile::read() {
     used = 0;  // not a number, or out of int's range
   }
   if (used == 0 || used != line.size() || copies < 1 || copies > kMaxCopies)
-    throw std::runtime_error(path_ + ":1: '" + line + "' is not a V (1 to " + std::to_string(kMaxCopies) + ")");
+    throw unreadable_state(path_, line, "a V (1 to " + std::to_string(kMaxCopies) + ")");
   return kept_ = copies;
 }
 

@@ -1,11 +1,11 @@
 #include "learner_plugin.h"
 
 #include <dlfcn.h>
-#include <unistd.h>
 
-#include <climits>
 #include <stdexcept>
 #include <string>
+
+#include "cli/main_guard.h"
 
 namespace gs::node {
 
@@ -14,10 +14,7 @@ namespace {
 using MakerEntry = void (*)(const Config&, int, const DqnScoutFiles&, LearnerMaker&);
 
 std::string program_folder() {
-  char path[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path - 1);
-  if (n <= 0) return ".";
-  std::string p(path, static_cast<size_t>(n));
+  const std::string p = cli::program_path();
   return p.substr(0, p.rfind('/'));
 }
 

@@ -28,7 +28,7 @@ target_link_libraries(gs-eval PRIVATE gs_sim gs_config gs_cli gs_plot gs_warning
 
 add_executable(gs-sweep gs-sweep/main.cpp gs-sweep/grid.cpp gs-sweep/training.cpp gs-sweep/report.cpp
                         gs-sweep/local_backend.cpp gs-sweep/slurm_backend.cpp gs-sweep/slurm.cpp)
-target_link_libraries(gs-sweep PRIVATE gs_sim gs_config gs_cli gs_plot gs_warnings)
+target_link_libraries(gs-sweep PRIVATE gs_sim gs_config gs_cli gs_plot gs_model_folder gs_warnings)
 
 add_executable(gs-floor gs-floor/main.cpp)
 target_link_libraries(gs-floor PRIVATE gs_plan gs_config gs_cli gs_warnings)

@@ -1,5 +1,9 @@
 #include "main_guard.h"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -47,6 +51,13 @@ int main_guard(const Program& program, int argc, char** argv, int (*run)(int arg
     std::fprintf(stderr, "%s: error: %s\n", program.name, e.what());
     return 1;
   }
+}
+
+std::string program_path() {
+  char path[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path - 1);
+  if (n <= 0) throw std::runtime_error(std::string("cannot read /proc/self/exe: ") + std::strerror(errno));
+  return std::string(path, static_cast<size_t>(n));
 }
 
 }  // namespace gs::cli

@@ -3,6 +3,8 @@
 // and --version, runs the program, and turns what escapes it into a clear message
 // and an exit status: 2 for bad input (the command line, a config file), 1 for
 // anything else. Never a crash or an uncaught exception.
+#include <string>
+
 namespace gs::cli {
 
 struct Program {
@@ -14,5 +16,9 @@ int main_guard(const Program& program, int argc, char** argv, int (*run)(int arg
 
 // "gs-eval (guidescout) 0.1.0", what --version prints.
 const char* version_line(const char* program);
+
+// This executable's path, from /proc/self/exe (its folder holds the programs and
+// plugins installed beside it). Throws std::runtime_error when it cannot be read.
+std::string program_path();
 
 }  // namespace gs::cli

@@ -16,7 +16,9 @@
 #include <optional>
 
 #include "cli/cli.h"
+#include "cli/main_guard.h"
 #include "gs/base/atomic_file.h"
+#include "model_folder/model_folder.h"
 #include "slurm.h"
 #include "sweep.h"
 
@@ -40,7 +42,7 @@ struct ArrayJob {
 ArrayJob submit(const Sweep& sweep, const std::vector<size_t>& pending, const SlurmOptions& options) {
   ArrayJob job;
   job.dir = absolute(sweep.out) + "/slurm";
-  make_folder(job.dir);
+  model_folder::make_folder(job.dir);
   std::string points;
   for (size_t i : pending) {
     write_point(sweep.runs[i]);
@@ -51,7 +53,7 @@ ArrayJob submit(const Sweep& sweep, const std::vector<size_t>& pending, const Sl
   const std::string script = job.dir + "/sweep.sbatch";
   write_file_atomic(script, "#!/bin/sh\n# gs-sweep --backend slurm: array task k trains the grid point whose folder is "
                             "line k (from 0) of points.txt\nexec " +
-                                slurm::shell_quote(self_path()) + " --slurm-task " +
+                                slurm::shell_quote(cli::program_path()) + " --slurm-task " +
                                 slurm::shell_quote(job.points_file) + "\n");
   char cwd[4096];
   if (!::getcwd(cwd, sizeof cwd)) throw std::runtime_error(std::string("getcwd: ") + std::strerror(errno));

@@ -54,9 +54,7 @@ std::vector<Run> make_runs(const Config& base, const Grid& grid, const std::stri
 
 // ---- training.cpp
 
-void make_folder(const std::string& dir);
 bool exists(const std::string& path);
-std::string self_path();         // this executable, from /proc/self/exe
 std::string sibling_gs_train();  // gs-train, beside this executable
 std::string absolute(const std::string& path);
 std::string duration(double seconds);  // 1m05s, 2h03m

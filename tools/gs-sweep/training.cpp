@@ -2,7 +2,6 @@
 // sweep does when one is done (Sweep::finish: evaluated in norm mode, progress said).
 #include <fcntl.h>
 #include <spawn.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,7 +12,9 @@
 #include <fstream>
 
 #include "cli/json_file.h"
+#include "cli/main_guard.h"
 #include "gs/base/atomic_file.h"
+#include "model_folder/model_folder.h"
 #include "sweep.h"
 
 extern char** environ;
@@ -45,22 +46,10 @@ void stop_on_signals() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-void make_folder(const std::string& dir) {
-  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
-    throw std::runtime_error(dir + ": cannot create folder (" + std::strerror(errno) + ")");
-}
-
 bool exists(const std::string& path) { return ::access(path.c_str(), F_OK) == 0; }
 
-std::string self_path() {
-  char self[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) throw std::runtime_error(std::string("cannot read /proc/self/exe: ") + std::strerror(errno));
-  return std::string(self, static_cast<size_t>(n));
-}
-
 std::string sibling_gs_train() {
-  std::string path = self_path();
+  std::string path = cli::program_path();
   path = path.substr(0, path.find_last_of('/')) + "/gs-train";
   if (::access(path.c_str(), X_OK) != 0) throw std::runtime_error(path + ": gs-train not found beside gs-sweep");
   return path;
@@ -75,7 +64,7 @@ std::string absolute(const std::string& path) {
 }
 
 void write_point(const Run& run) {
-  make_folder(run.dir);
+  model_folder::make_folder(run.dir);
   write_file_atomic(run.dir + "/train.yaml", "# gs-sweep grid point " + run.name + ", from " + run.config.source +
                                                  "\n" + to_yaml(run.config));
 }
