@@ -32,7 +32,6 @@ void ProxyNode::start(Context& cx) {
   next_stats_ = cx.now() + s_.stats_every;
 }
 
-// Takes a command; its error names the field ("burst: must be at least 1 bit, ...").
 // A restarted proxy goes on with the last command, kept in memory_; one it cannot
 // read or take is said, and the config's channel stays.
 void ProxyNode::take_back_kept(Context& cx) {
@@ -51,6 +50,7 @@ void ProxyNode::take_back_kept(Context& cx) {
            static_cast<unsigned long long>(noise_seed_));
 }
 
+// Takes a command; its error names the field ("burst: must be at least 1 bit, ...").
 std::string ProxyNode::take(const wire::ChannelControl& cc) {
   ChannelSpec commanded;
   commanded.model = cc.model;

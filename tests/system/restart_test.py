@@ -90,8 +90,8 @@ assert results["missed_actions"] > 0, "the outages cost no action?"
 # touch, not the run. Belief holds no state across episodes, and the paper's V, which
 # does, is kept by the guide (--copies-state): a restarted guide goes on with the
 # team's V (started again at 5 it could leave the run at 7 for good, 12,410 episodes
-# played otherwise and the mean 6 % up), so every episode away from the three outages
-# is gs-eval's own.
+# played otherwise and the mean 6 % up), so only episodes near the three outages may
+# differ from gs-eval's.
 reference = os.path.join(run_dir, "gs-eval.json")
 subprocess.run([os.path.join(bin_dir, "gs-eval"), "--config", os.path.join(ROOT, "models", "finding_treat", "config.yaml"),
                 "--mode", mode, "--p", "0.1", "--episodes", str(episodes), "--seed", str(results["seed"]),
