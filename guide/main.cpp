@@ -12,7 +12,7 @@ using namespace gs;
 const std::string kUsage = std::string(
     "usage: gs-guide --config FILE [options]\n"
     "  Encodes each world state as the mode's frame and sends V copies of it.\n"
-    "  Topics: reads gs/world/state, gs/link/copy_adjust, gs/episode/control; writes gs/link/tx.\n"
+    "  Topics: reads gs/world/state, gs/link/copy_adjust, gs/run/control; writes gs/link/tx.\n"
     "  Exit status: 0 on SHUTDOWN or a signal, 1 on a failure, 2 on bad input.\n"
     "options:\n"
     "  --adjust-timeout-ms MS  how long frame t waits for every scout's CopyAdjust of frame t-1 (default 1000;\n"

@@ -44,8 +44,8 @@ EnvServerNode::EnvServerNode(EnvServerSettings settings, EpisodeStore& store)
   ports_.in = {{topics::kScoutAction, transport::WireType::ScoutAction, topics::data_qos(), scouts, "scouts"},
                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 0, ""}};
   ports_.out = {{topics::kWorldState, transport::WireType::WorldState, topics::data_qos(), 1, "guide"},
-                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), scouts + 2,
-                 "every process"},
+                {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), scouts, "scouts"},
+                {topics::kRunControl, transport::WireType::EpisodeControl, topics::control_qos(), 2, "guide and proxy"},
                 {topics::kViewWorld, transport::WireType::WorldState, topics::stats_qos(), 0, ""},
                 {topics::kRunStats, transport::WireType::RunStats, topics::stats_qos(), 0, ""}};
   expected_ = {kRoleGuide, kRoleProxy};
@@ -115,6 +115,7 @@ void EnvServerNode::start_episode(Context& cx, const wire::EpisodeControl* ended
   ending_sent_ = false;
   publish_state(cx);
   cx.write(kControlOut, begin);
+  if (!ended) cx.write(kRunControlOut, begin);  // the run's start: what the guide's and proxy's gates bind to
 }
 
 void EnvServerNode::publish_state(Context& cx, wire::Ending ending) {
@@ -281,6 +282,7 @@ double EnvServerNode::seconds_running() const {
 void EnvServerNode::stop(Context& cx) {
   if (phase_ == Phase::Running) run_end_ = cx.now();
   cx.write(kControlOut, control(wire::ControlKind::Shutdown));
+  cx.write(kRunControlOut, control(wire::ControlKind::Shutdown));
   if (drops_.total() > 0) cx.log("dropped: %s", drops_.summary().c_str());
 }
 

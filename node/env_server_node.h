@@ -46,7 +46,7 @@ class EnvServerNode : public Node {
   // Opens the store (its errors are thrown here, before the run).
   EnvServerNode(EnvServerSettings settings, EpisodeStore& store);
   enum InPort { kActions, kControlIn };
-  enum OutPort { kState, kControlOut, kViewWorld, kRunStats };
+  enum OutPort { kState, kControlOut, kRunControlOut, kViewWorld, kRunStats };
 
   const Ports& ports() const override { return ports_; }
   void start(Context& cx) override;

@@ -37,7 +37,7 @@ GuideNode::GuideNode(const GuideSettings& settings, CopiesMemory* memory)
       roll_(mode_feedback(s_.mode) ? Roll::of_scouts(s_.world.scouts) : Roll({})) {
   ports_.in = {{topics::kWorldState, transport::WireType::WorldState, topics::data_qos(), 1, "env server"},
                {topics::kCopyAdjust, transport::WireType::CopyAdjust, topics::data_qos(), s_.world.scouts, "scouts"},
-               {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 1, "env server"}};
+               {topics::kRunControl, transport::WireType::EpisodeControl, topics::control_qos(), 1, "env server"}};
   ports_.out = {{topics::kLinkTx, transport::WireType::LinkFrame, topics::data_qos(), 1, "proxy"},
                 {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 0, ""}};
 }
@@ -102,7 +102,7 @@ void GuideNode::on_sample(int port, SampleView sample, const transport::SampleOr
     roll_.heard(a.scout);
   } else if (port == kControl) {
     const auto& c = sample.as<wire::EpisodeControl>();
-    if (std::string why = gate_.admit(c, from); !why.empty()) return drops_.drop(cx, topics::kEpisodeControl, why);
+    if (std::string why = gate_.admit(c, from); !why.empty()) return drops_.drop(cx, topics::kRunControl, why);
     if (c.kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) return cx.finish(0);
   }
   try_send(false, cx);

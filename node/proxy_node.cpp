@@ -15,7 +15,7 @@ ProxyNode::ProxyNode(const ProxySettings& settings, ChannelMemory* memory)
       counts_(static_cast<size_t>(s_.world.scouts)),
       erased_(kMaxCopies) {
   ports_.in = {{topics::kLinkTx, transport::WireType::LinkFrame, topics::data_qos(), 1, "guide"},
-               {topics::kEpisodeControl, transport::WireType::EpisodeControl, topics::control_qos(), 1, "env server"},
+               {topics::kRunControl, transport::WireType::EpisodeControl, topics::control_qos(), 1, "env server"},
                {topics::kChannelControl, transport::WireType::ChannelControl, topics::channel_control_qos(), 0, "", true}};
   for (int id = 1; id <= s_.world.scouts; ++id)
     ports_.out.push_back({topics::link_rx(id), transport::WireType::LinkFrame, topics::data_qos(), 1,
@@ -73,7 +73,7 @@ void ProxyNode::on_sample(int port, SampleView sample, const transport::SampleOr
   if (port == kTx) return forward(sample.as<wire::LinkFrame>(), cx);
   if (port == kChannelControl) return on_command(sample.as<wire::ChannelControl>(), cx);
   const auto& c = sample.as<wire::EpisodeControl>();
-  if (std::string why = gate_.admit(c, from); !why.empty()) return drops_.drop(cx, topics::kEpisodeControl, why);
+  if (std::string why = gate_.admit(c, from); !why.empty()) return drops_.drop(cx, topics::kRunControl, why);
   if (c.kind == static_cast<uint8_t>(wire::ControlKind::Shutdown)) cx.finish(0);
 }
 

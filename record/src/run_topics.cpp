@@ -58,9 +58,11 @@ std::vector<RunTopic> run_topics(int scouts, bool belief) {
     t.push_back({topics::link_feedback(i), W::CopyAdjust, topics::data_qos(), {{P::Scouts, belief ? 1 : 0}}});
   t.push_back({topics::kScoutAction, W::ScoutAction, topics::data_qos(), {{P::Scouts, scouts}}});
   t.push_back({topics::kCopyAdjust, W::CopyAdjust, topics::data_qos(), {{P::Scouts, scouts}}});
-  // READY from the guide, the proxy and each scout; START, END and SHUTDOWN from the env server.
+  // READY from the guide, the proxy and each scout; START, NEXT, END and SHUTDOWN from the env server.
   t.push_back({topics::kEpisodeControl, W::EpisodeControl, topics::control_qos(),
                {{P::EnvServer, 1}, {P::Guide, 1}, {P::Proxy, 1}, {P::Scouts, scouts}}});
+  // The run's START and SHUTDOWN again, for the guide and the proxy.
+  t.push_back({topics::kRunControl, W::EpisodeControl, topics::control_qos(), {{P::EnvServer, 1}}});
   t.push_back({topics::kChannelControl, W::ChannelControl, topics::channel_control_qos(), {}});  // gsctl noise, when used
   t.push_back({topics::kChannelStats, W::ChannelStats, topics::stats_qos(), {{P::Proxy, 1}}});
   t.push_back({topics::kScoutStats, W::ScoutStats, topics::stats_qos(), {{P::Scouts, scouts}}});

@@ -48,6 +48,9 @@ struct EnvServer : Driven<EnvServerNode> {
   }
   std::vector<wire::WorldState> states() const { return cx.on<wire::WorldState>(EnvServerNode::kState); }
   std::vector<wire::EpisodeControl> controls() const { return cx.on<wire::EpisodeControl>(EnvServerNode::kControlOut); }
+  std::vector<wire::EpisodeControl> run_controls() const {
+    return cx.on<wire::EpisodeControl>(EnvServerNode::kRunControlOut);
+  }
 };
 
 void expect_state(const wire::WorldState& s, const World& w, uint32_t episode, uint32_t step, int reward) {
@@ -71,7 +74,7 @@ TEST(EnvServerNode, StartsOnlyOnceGuideProxyAndEveryScoutAreReady) {
   EXPECT_TRUE(env.cx.writes.empty());
   EXPECT_TRUE(env.cx.stopped.empty());
   env.say_ready(2);
-  ASSERT_EQ(env.cx.writes.size(), 2u);
+  ASSERT_EQ(env.cx.writes.size(), 3u);
   const auto start = env.controls();
   ASSERT_EQ(start.size(), 1u);
   EXPECT_EQ(start[0].kind, static_cast<uint8_t>(ControlKind::Start));
@@ -82,6 +85,12 @@ TEST(EnvServerNode, StartsOnlyOnceGuideProxyAndEveryScoutAreReady) {
   // The state before START: the guide encodes it while the scouts hear the episode begin.
   EXPECT_EQ(env.cx.writes[0].port, EnvServerNode::kState);
   EXPECT_EQ(env.cx.writes[1].port, EnvServerNode::kControlOut);
+  // The same START for the guide and the proxy, on their topic: the run has begun.
+  const auto run_start = env.run_controls();
+  ASSERT_EQ(run_start.size(), 1u);
+  EXPECT_EQ(run_start[0].kind, static_cast<uint8_t>(ControlKind::Start));
+  EXPECT_EQ(run_start[0].episode, 0u);
+  EXPECT_EQ(run_start[0].seed, start[0].seed);
   ASSERT_EQ(env.states().size(), 1u);
   expect_state(env.states()[0], reference_world(0), 0, 0, 0);
   EXPECT_EQ(env.cx.stopped, std::set<int>{EnvServerNode::kControlIn});
@@ -175,6 +184,7 @@ TEST(EnvServerNode, WithAbortOnMissingTheEpisodeEndsAborted) {
   EXPECT_EQ(c[0].episode, 0u);
   EXPECT_EQ(c[0].missed_actions, 1u);
   EXPECT_EQ(c[0].seed, policy_seed(kSeed));
+  EXPECT_TRUE(env.run_controls().empty()) << "a NEXT went to the guide and the proxy, which take no part in episodes";
   ASSERT_EQ(env.states().size(), 1u);
   expect_state(env.states()[0], reference_world(1), 1, 0, 0);  // the world was never stepped with STAY
 }
@@ -264,10 +274,12 @@ TEST(EnvServerNode, StopSaysShutdown) {
   MemoryEpisodeStore store;
   EnvServer env(settings(), store);
   env.node.stop(env.cx);
-  const auto c = env.controls();
-  ASSERT_EQ(c.size(), 1u);
-  EXPECT_EQ(c[0].kind, static_cast<uint8_t>(ControlKind::Shutdown));
-  EXPECT_EQ(c[0].sender, node::kRoleEnvServer);
+  // To the scouts after the last END, and to the guide and the proxy on their topic.
+  for (const auto& c : {env.controls(), env.run_controls()}) {
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_EQ(c[0].kind, static_cast<uint8_t>(ControlKind::Shutdown));
+    EXPECT_EQ(c[0].sender, node::kRoleEnvServer);
+  }
 }
 
 // Training: the worlds of the training stream, START with the learners' seed and the

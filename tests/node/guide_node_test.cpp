@@ -151,7 +151,7 @@ TEST(GuideNode, ObeysShutdownOnlyFromTheWriterOfStart) {
   g.give(GuideNode::kControl, control(ControlKind::Start, node::kRoleEnvServer, 0, 1), env);
   g.give(GuideNode::kControl, control(ControlKind::Shutdown, node::kRoleEnvServer), outsider);
   EXPECT_FALSE(g.cx.exit_code());
-  EXPECT_TRUE(g.cx.logged("dropped a sample on gs/episode/control: writer: a SHUTDOWN not from the env server's writer"));
+  EXPECT_TRUE(g.cx.logged("dropped a sample on gs/run/control: writer: a SHUTDOWN not from the env server's writer"));
   g.give(GuideNode::kControl, control(ControlKind::Shutdown, node::kRoleEnvServer), env);
   EXPECT_EQ(g.cx.exit_code(), 0);
 }

@@ -76,14 +76,15 @@ TEST(WireJson, SchemasDescribeEveryField) {
 
 TEST(RunTopics, EveryTopicOnceWithItsWriters) {
   const auto t = run_topics(2, false);
-  // state, tx, 2 rx, 2 feedback, action, adjust, control, channel control, 2 stats, 2 view, run stats
-  EXPECT_EQ(t.size(), 15u);
+  // state, tx, 2 rx, 2 feedback, action, adjust, episode control, run control, channel
+  // control, 2 stats, 2 view, run stats
+  EXPECT_EQ(t.size(), 16u);
   int writers = 0;
   for (const auto& x : t) writers += x.writers_but({});
-  EXPECT_EQ(writers, 1 + 1 + 2 + 2 + 2 + 5 + 1 + 2 + 1 + 2 + 1);
+  EXPECT_EQ(writers, 1 + 1 + 2 + 2 + 2 + 5 + 1 + 1 + 2 + 1 + 2 + 1);
   int but_scouts = 0;
   for (const auto& x : t) but_scouts += x.writers_but({Party::Scouts});
-  EXPECT_EQ(but_scouts, 1 + 1 + 2 + 3 + 1 + 1 + 1);
+  EXPECT_EQ(but_scouts, 1 + 1 + 2 + 3 + 1 + 1 + 1 + 1);
   // A replay into scouts: only theirs (feedback none in crc, action, adjust, READY, stats, view).
   int scouts_only = 0;
   for (const auto& x : t) scouts_only += x.writers_but(parse_parties("env_server,guide,channel_proxy"));

@@ -50,11 +50,14 @@ out = "".join(lines) + out
 print(out[-1000:])
 assert run.returncode == 0, f"launch/run exited {run.returncode} after a forged SHUTDOWN"
 assert "same episodes as gs-eval in one process: yes" in out
-for name in ("guide", "channel_proxy", "scout1", "scout2"):
+# The guide and the proxy hear the run's start and end on gs/run/control, the scouts
+# the episodes on gs/episode/control: the rogue forged both.
+for name, topic in (("guide", "gs/run/control"), ("channel_proxy", "gs/run/control"),
+                    ("scout1", "gs/episode/control"), ("scout2", "gs/episode/control")):
     with open(os.path.join(run_dir, f"{name}.log")) as f:
         log = f.read()
-    assert "dropped a sample on gs/episode/control: writer: a SHUTDOWN not from the env server's writer" in log, \
-        f"{name} did not refuse the forged SHUTDOWN"
+    assert f"dropped a sample on {topic}: writer: a SHUTDOWN not from the env server's writer" in log, \
+        f"{name} did not refuse the forged SHUTDOWN on {topic}"
 print("a forged SHUTDOWN: refused and counted by every process, the run ran to its end, gs-eval's episodes")
 
 # A clean early exit is a death for launch/run.

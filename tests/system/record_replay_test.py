@@ -61,7 +61,8 @@ def expected_counts(results, scouts):
               "gs/link/copy_adjust": steps * scouts, "gs/channel/control": 0,
               # READY from the guide, the proxy and each scout; START, a NEXT between two
               # episodes, END; SHUTDOWN
-              "gs/episode/control": scouts + 2 + 1 + (episodes - 1) + 1 + 1}
+              "gs/episode/control": scouts + 2 + 1 + (episodes - 1) + 1 + 1,
+              "gs/run/control": 2}  # the run's START and SHUTDOWN, for the guide and the proxy
     for i in range(1, scouts + 1):
         counts[f"gs/link/rx/{i}"] = steps
         counts[f"gs/link/feedback/{i}"] = 0  # crc scouts do not exchange feedback

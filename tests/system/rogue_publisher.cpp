@@ -22,7 +22,7 @@ constexpr const char* kUsage =
     "  --domain D         the run's DDS domain (default 0)\n"
     "  --seconds S        how long to flood (default 3)\n"
     "  --scouts M         the run's scouts, for their per-scout topics (default 2)\n"
-    "  --forge-shutdown   instead, write one SHUTDOWN on gs/episode/control\n"
+    "  --forge-shutdown   instead, write SHUTDOWNs on gs/episode/control and gs/run/control\n"
     "  --help, --version\n";
 
 int run(int argc, char** argv) {
@@ -32,7 +32,9 @@ int run(int argc, char** argv) {
   const auto seconds = std::chrono::milliseconds(static_cast<long>(1000 * args.real("seconds", 3, 0, 600)));
   const int scouts = static_cast<int>(args.integer("scouts", 2, 1, 64));
   if (args.flag("forge-shutdown")) {
+    // The scouts' topic and the guide's and proxy's.
     auto control = dds->writer<wire::EpisodeControl>(topics::kEpisodeControl, topics::control_qos());
+    auto run_control = dds->writer<wire::EpisodeControl>(topics::kRunControl, topics::control_qos());
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
     // A well-formed lie: a SHUTDOWN as the env server sends it. Only authentication
     // (DDS Security) can keep it out.
@@ -43,10 +45,11 @@ int run(int argc, char** argv) {
     long sent = 0;
     while (std::chrono::steady_clock::now() < end) {
       control.write(bye);
-      ++sent;
+      run_control.write(bye);
+      sent += 2;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    std::printf("rogue: sent %ld forged SHUTDOWNs (matched readers: %d)\n", sent, control.matched());
+    std::printf("rogue: sent %ld forged SHUTDOWNs (matched readers: %d and %d)\n", sent, control.matched(), run_control.matched());
     return 0;
   }
 

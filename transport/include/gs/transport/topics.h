@@ -21,6 +21,10 @@ inline const std::string kCopyAdjust = "gs/link/copy_adjust";
 inline std::string link_feedback(int scout_id) { return "gs/link/feedback/" + std::to_string(scout_id); }
 // Control: episodes and readiness (late joiners see them), the channel, statistics.
 inline const std::string kEpisodeControl = "gs/episode/control";
+// The run's start (its first START) and end (SHUTDOWN), for the processes that take
+// no part in episodes: the guide and the proxy read this, not kEpisodeControl, so an
+// episode's boundary (a NEXT) is one datagram per scout, not one per process.
+inline const std::string kRunControl = "gs/run/control";
 inline const std::string kChannelControl = "gs/channel/control";
 inline const std::string kChannelStats = "gs/channel/stats";
 inline const std::string kScoutStats = "gs/scout/stats";
