@@ -6,7 +6,8 @@ p: 0.1             # the channel proxy's bit-flip probability at start (gsctl no
 dds: cyclonedds    # fastdds | cyclonedds | mixed (vendors alternate across processes)
 domain: 0
 # Per process (names: env_server, guide, channel_proxy, scout1, scout2, ...): a vendor overriding
-# `dds`, or a map with `dds` and `netns` (run it in that network namespace: another "host"):
+# `dds`, or a map with `dds`, `netns` (run it in that network namespace: another "host") and
+# `cpus` (the CPUs it may run on, as taskset writes them: 1, 0-3, 0,2; over --pin's layout):
 # processes:
 #   guide: fastdds
-#   scout1: {dds: cyclonedds, netns: host3}
+#   scout1: {dds: cyclonedds, netns: host3, cpus: 1}

@@ -266,3 +266,11 @@ set_tests_properties(System.TrainingSurvivesAScoutsDeath PROPERTIES LABELS integ
 add_test(NAME System.LiveViewInTheBrowser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.py ${gs_bin} 170 ${CMAKE_CURRENT_BINARY_DIR}/view.png)
 set_tests_properties(System.LiveViewInTheBrowser PROPERTIES LABELS integration TIMEOUT 200 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# launch/run --pin and processes.<name>.cpus: the 2-CPU layout, CPU lists and their
+# errors, and a pinned run whose every thread is where the layout says (on two CPUs
+# of the machine, by taskset; skips where fewer are allowed).
+add_test(NAME System.PinnedProcessesRunWhereTheLayoutSays
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/placement_test.py ${gs_bin} 117)
+set_tests_properties(System.PinnedProcessesRunWhereTheLayoutSays PROPERTIES LABELS integration TIMEOUT 240
+                     SKIP_RETURN_CODE 77)

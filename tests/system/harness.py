@@ -18,16 +18,18 @@ def loopback_env():
     return env
 
 
-def start_run(args, stderr=subprocess.STDOUT):
-    """launch/run ARGS in the background, its output readable line by line."""
-    run = subprocess.Popen([LAUNCH] + [str(a) for a in args], stdout=subprocess.PIPE, stderr=stderr, text=True)
+def start_run(args, stderr=subprocess.STDOUT, prefix=()):
+    """launch/run ARGS in the background (after PREFIX: taskset ...), its output readable line by line."""
+    run = subprocess.Popen(list(prefix) + [LAUNCH] + [str(a) for a in args], stdout=subprocess.PIPE, stderr=stderr,
+                           text=True)
     atexit.register(lambda: run.poll() is None and (run.terminate(), run.wait(30)))
     return run
 
 
 def read_pids(run, names, lines=None):
     """Reads launch/run's output until it has printed the pid of every one of names
-    ("  NAME  VENDOR  pid N"); returns {name: pid}. Lines read go to `lines`."""
+    ("  NAME  VENDOR  pid N", then maybe "(netns NS)", "(CPUs C)"); returns {name: pid}.
+    Lines read go to `lines`."""
     pids = {}
     while not set(names) <= set(pids):
         line = run.stdout.readline()
@@ -36,6 +38,6 @@ def read_pids(run, names, lines=None):
         if lines is not None:
             lines.append(line)
         parts = line.split()
-        if len(parts) >= 4 and parts[-2] == "pid":
-            pids[parts[0]] = int(parts[-1])
+        if len(parts) >= 4 and "pid" in parts[2:-1] and line.startswith("  "):
+            pids[parts[0]] = int(parts[parts.index("pid", 2) + 1])
     return pids
