@@ -26,10 +26,18 @@ def start_run(args, stderr=subprocess.STDOUT, prefix=()):
     return run
 
 
+def pid_line(line):
+    """(name, pid) from launch/run's "  NAME  VENDOR  pid N" (then maybe "(netns NS)",
+    "(CPUs C)") or "  NAME  restarted  pid N"; None for any other line."""
+    parts = line.split()
+    if len(parts) >= 4 and line.startswith("  ") and "pid" in parts[2:-1]:
+        return parts[0], int(parts[parts.index("pid", 2) + 1])
+    return None
+
+
 def read_pids(run, names, lines=None):
     """Reads launch/run's output until it has printed the pid of every one of names
-    ("  NAME  VENDOR  pid N", then maybe "(netns NS)", "(CPUs C)"); returns {name: pid}.
-    Lines read go to `lines`."""
+    (pid_line); returns {name: pid}. Lines read go to `lines`."""
     pids = {}
     while not set(names) <= set(pids):
         line = run.stdout.readline()
@@ -37,7 +45,7 @@ def read_pids(run, names, lines=None):
             raise AssertionError(f"launch/run ended before it started {sorted(set(names) - set(pids))}")
         if lines is not None:
             lines.append(line)
-        parts = line.split()
-        if len(parts) >= 4 and "pid" in parts[2:-1] and line.startswith("  "):
-            pids[parts[0]] = int(parts[parts.index("pid", 2) + 1])
+        if pid_line(line):
+            name, pid = pid_line(line)
+            pids[name] = pid
     return pids

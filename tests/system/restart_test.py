@@ -20,7 +20,7 @@ import sys
 import tempfile
 import time
 
-from harness import ROOT, start_run
+from harness import ROOT, pid_line, start_run
 
 bin_dir, domain = sys.argv[1], sys.argv[2]
 VENDOR = os.environ.get("GS_TEST_VENDOR", "cyclonedds")  # the DDS of every process (CTest sets it per variant)
@@ -40,9 +40,9 @@ def read_until(pattern, timeout=30):
         if not line:
             break
         lines.append(line)
-        parts = line.split()
-        if len(parts) >= 4 and parts[-2] == "pid":
-            pids[parts[0]] = int(parts[-1])
+        if pid_line(line):
+            name, pid = pid_line(line)
+            pids[name] = pid
         if re.search(pattern, line):
             return
     raise AssertionError(f"no '{pattern}' in launch/run's output:\n" + "".join(lines))
