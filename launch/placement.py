@@ -8,7 +8,9 @@ kernel's placement: Cyclone DDS 10,500 -> 11,500 steps/s, Fast DDS 7,400 -> 8,00
 mixed 7,700 -> 9,500; docs/ARCHITECTURE.md) keeps the guide and the proxy on one CPU
 (the frame's hop stays there) and the env server on the other; the scouts alternate,
 the first on the env server's CPU, so it decides while the proxy still sends to the
-second. Other CPU counts have no measured layout: --pin says so and pins nothing, and
+second. When other tenants slow one CPU a pinned process cannot move off it (in the
+busiest bench run the pinned loop was no faster), so pinning is asked for, not the
+default. Other CPU counts have no measured layout: --pin says so and pins nothing, and
 processes.<name>.cpus places any process by hand.
 """
 import os
