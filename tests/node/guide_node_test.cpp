@@ -145,6 +145,15 @@ TEST(GuideNode, StatesThatDoNotFollowAreDropped) {
   EXPECT_EQ(g.frames()[0].episode, 1u);
 }
 
+// The guide takes no part in episodes: it hears the run's START and SHUTDOWN, not
+// every episode's NEXT (one datagram fewer per episode boundary).
+TEST(GuideNode, ReadsTheRunsControlNotTheEpisodes) {
+  TestGuide g;
+  const auto& in = g.node.ports().in;
+  EXPECT_EQ(in.at(GuideNode::kControl).topic, topics::kRunControl);
+  for (const auto& port : in) EXPECT_NE(port.topic, topics::kEpisodeControl);
+}
+
 TEST(GuideNode, ObeysShutdownOnlyFromTheWriterOfStart) {
   TestGuide g;
   const transport::SampleOrigin env{11}, outsider{22};

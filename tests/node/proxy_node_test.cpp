@@ -253,8 +253,18 @@ TEST(ProxyNode, ObeysShutdownOnlyFromTheWriterOfStart) {
   proxy.give(ProxyNode::kControl, control(wire::ControlKind::Start, node::kRoleEnvServer), {11});
   proxy.give(ProxyNode::kControl, control(wire::ControlKind::Shutdown, node::kRoleEnvServer), {22});
   EXPECT_FALSE(proxy.cx.exit_code());
+  EXPECT_TRUE(proxy.cx.logged("dropped a sample on gs/run/control: writer: a SHUTDOWN not from the env server's writer"));
   proxy.give(ProxyNode::kControl, control(wire::ControlKind::Shutdown, node::kRoleEnvServer), {11});
   EXPECT_EQ(proxy.cx.exit_code(), 0);
+}
+
+// The proxy takes no part in episodes: it hears the run's START and SHUTDOWN, not
+// every episode's NEXT (one datagram fewer per episode boundary).
+TEST(ProxyNode, ReadsTheRunsControlNotTheEpisodes) {
+  Proxy proxy(0);
+  const auto& in = proxy.node.ports().in;
+  EXPECT_EQ(in.at(ProxyNode::kControl).topic, topics::kRunControl);
+  for (const auto& port : in) EXPECT_NE(port.topic, topics::kEpisodeControl);
 }
 
 }  // namespace
