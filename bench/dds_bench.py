@@ -5,7 +5,8 @@ For each of cyclonedds, fastdds and mixed: the median round trip of a ping-pong
 between two processes (dds_pingpong), and the step rate of the whole system
 (launch/run, FindingTreat, norm mode: one copy, p = 0, so the link costs nothing and
 the loop is all DDS), as the kernel places the processes and as launch/run --pin
-does (a row "pinned": true; on a machine without a measured layout it is the same). A lockstep step is four one-way hops, two round trips, so DDS
+does (a row "pinned": true; on a machine without a measured layout it is the same).
+A lockstep step is four one-way hops, two round trips, so DDS
 allows 1 / (2 x RTT) steps per second; the ratio is achieved / allowed.
 Writes bench/results/dds.json (atomically) and prints a table.
 
@@ -67,8 +68,10 @@ def measure_round(dds, ping, pong, pin, k):
             "result": result}
 
 
-PAIRS = [("cyclonedds", "cyclonedds", "cyclonedds"), ("fastdds", "fastdds", "fastdds"), ("mixed", "cyclonedds", "fastdds")]
-VENDORS = [(dds, ping, pong, pin) for pin in (False, True) for dds, ping, pong in PAIRS]
+# (the run's --dds, the ping's vendor, the pong's)
+PAIRS = [("cyclonedds", "cyclonedds", "cyclonedds"), ("fastdds", "fastdds", "fastdds"),
+         ("mixed", "cyclonedds", "fastdds")]
+ROWS = [(dds, ping, pong, pin) for pin in (False, True) for dds, ping, pong in PAIRS]
 
 
 def label(dds, pin):
@@ -77,33 +80,35 @@ def label(dds, pin):
 
 # Round by round, each row in turn: a busy spell of the host falls on every row alike,
 # not on whichever row was being measured then.
-rounds_of = {label(dds, pin): [] for dds, _, _, pin in VENDORS}
+rounds_of = {label(dds, pin): [] for dds, _, _, pin in ROWS}
 started = time.monotonic()
 for n in range(ROUNDS):
-    for k, (dds, ping, pong, pin) in enumerate(VENDORS):
+    for k, (dds, ping, pong, pin) in enumerate(ROWS):
         r = measure_round(dds, ping, pong, pin, k)
         rounds_of[label(dds, pin)].append(r)
-        done = n * len(VENDORS) + k + 1
-        left = (time.monotonic() - started) / done * (ROUNDS * len(VENDORS) - done)
+        done = n * len(ROWS) + k + 1
+        left = (time.monotonic() - started) / done * (ROUNDS * len(ROWS) - done)
         print(f"round {n + 1}/{ROUNDS} {label(dds, pin)}: RTT {r['rtt_median_us']:.1f} us, "
               f"{r['steps_per_second']:.0f} steps/s, ratio {r['ratio']:.2f} | ETA {left:.0f} s", file=sys.stderr,
               flush=True)
 
 rows = []
-for dds, _, _, pin in VENDORS:
+for dds, _, _, pin in ROWS:
     rounds = rounds_of[label(dds, pin)]
     rtt = statistics.median(r["rtt_median_us"] for r in rounds)
     rate = statistics.median(r["steps_per_second"] for r in rounds)
     ratio = statistics.median(r["ratio"] for r in rounds)
     r = rounds[0]["result"]
-    rows.append({"dds": dds, "pinned": pin, "rtt_median_us": rtt, "rtt_p99_us": statistics.median(x["rtt_p99_us"] for x in rounds),
+    rows.append({"dds": dds, "pinned": pin, "rtt_median_us": rtt,
+                 "rtt_p99_us": statistics.median(x["rtt_p99_us"] for x in rounds),
                  "allowed_steps_per_second": 1e6 / (2 * rtt), "steps_per_second": rate, "ratio": ratio,
                  "rounds": ROUNDS, "rtt_median_us_each": [x["rtt_median_us"] for x in rounds],
                  "steps_per_second_each": [x["steps_per_second"] for x in rounds],
                  "ratio_each": [round(x["ratio"], 3) for x in rounds], "episodes": r["episodes"], "steps": r["steps"],
                  "missed_actions": sum(x["result"]["missed_actions"] for x in rounds)})
     each = lambda key, fmt: ", ".join(fmt.format(x[key]) for x in rounds)
-    print(f"{label(dds, pin):17s} RTT {rtt:6.1f} us (each {each('rtt_median_us', '{:.1f}')})  achieved {rate:7.0f} steps/s "
+    print(f"{label(dds, pin):17s} RTT {rtt:6.1f} us (each {each('rtt_median_us', '{:.1f}')})  "
+          f"achieved {rate:7.0f} steps/s "
           f"(each {each('steps_per_second', '{:.0f}')})  ratio {ratio:.2f} (each {each('ratio', '{:.2f}')})")
 
 write_results("dds", "distributed loop over DDS (FindingTreat, 2 scouts, norm mode, loopback)", rows)

@@ -58,16 +58,12 @@ def plan(names, explicit, pin, allowed):
     """Each process's CPUs (absent: the kernel places it), and a note to print (or None).
 
     explicit: {name: set} from the launch file, which wins over --pin's layout."""
-    layout = {}
+    measured = measured_layout(names, allowed) if pin else None
     note = None
-    if pin:
-        layout = measured_layout(names, allowed)
-        if layout is None:
-            layout = {}
-            note = (f"--pin: no layout was measured for {len(allowed)} CPUs (only for 2); the kernel places the "
-                    "processes (processes.<name>.cpus in a launch file places them by hand)")
-    layout.update(explicit)
-    return layout, note
+    if pin and measured is None:
+        note = (f"--pin: no layout was measured for {len(allowed)} CPUs (only for 2); the kernel places the "
+                "processes (processes.<name>.cpus in a launch file places them by hand)")
+    return {**(measured or {}), **explicit}, note
 
 
 def pinned_to(cpus):

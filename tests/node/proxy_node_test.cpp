@@ -253,7 +253,8 @@ TEST(ProxyNode, ObeysShutdownOnlyFromTheWriterOfStart) {
   proxy.give(ProxyNode::kControl, control(wire::ControlKind::Start, node::kRoleEnvServer), {11});
   proxy.give(ProxyNode::kControl, control(wire::ControlKind::Shutdown, node::kRoleEnvServer), {22});
   EXPECT_FALSE(proxy.cx.exit_code());
-  EXPECT_TRUE(proxy.cx.logged("dropped a sample on gs/run/control: writer: a SHUTDOWN not from the env server's writer"));
+  EXPECT_TRUE(
+      proxy.cx.logged("dropped a sample on gs/run/control: writer: a SHUTDOWN not from the env server's writer"));
   proxy.give(ProxyNode::kControl, control(wire::ControlKind::Shutdown, node::kRoleEnvServer), {11});
   EXPECT_EQ(proxy.cx.exit_code(), 0);
 }

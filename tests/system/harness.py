@@ -45,7 +45,6 @@ def read_pids(run, names, lines=None):
             raise AssertionError(f"launch/run ended before it started {sorted(set(names) - set(pids))}")
         if lines is not None:
             lines.append(line)
-        if pid_line(line):
-            name, pid = pid_line(line)
-            pids[name] = pid
+        if found := pid_line(line):
+            pids[found[0]] = found[1]
     return pids

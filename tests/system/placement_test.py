@@ -64,9 +64,10 @@ with open(launch_file, "w") as f:
     f.write(f"config: {ROOT}/models/finding_treat/config.yaml\nprocesses:\n  scout1: {{cpus: 7-3}}\n")
 bad = subprocess.run([LAUNCH, "--launch", launch_file, "--bin-dir", bin_dir, "--run-dir", work], capture_output=True,
                      text=True, timeout=60)
-check(bad.returncode == 2 and "processes.scout1.cpus: '7-3': the range 7-3 runs backwards" in bad.stderr,
+check(bad.returncode == 2 and "processes.scout1.cpus: '7-3': the range 7-3 runs backwards" in bad.stderr
+      and f"{launch_file}:3: " in bad.stderr,
       f"a bad cpus entry: exit {bad.returncode}, {bad.stderr.strip()}")
-print("a bad processes.scout1.cpus: exit 2, named")
+print("a bad processes.scout1.cpus: exit 2, named with its file and line")
 
 allowed = placement.allowed_cpus()
 if len(allowed) < 2:

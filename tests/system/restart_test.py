@@ -40,9 +40,8 @@ def read_until(pattern, timeout=30):
         if not line:
             break
         lines.append(line)
-        if pid_line(line):
-            name, pid = pid_line(line)
-            pids[name] = pid
+        if found := pid_line(line):
+            pids[found[0]] = found[1]
         if re.search(pattern, line):
             return
     raise AssertionError(f"no '{pattern}' in launch/run's output:\n" + "".join(lines))

@@ -49,7 +49,8 @@ int run(int argc, char** argv) {
       sent += 2;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    std::printf("rogue: sent %ld forged SHUTDOWNs (matched readers: %d and %d)\n", sent, control.matched(), run_control.matched());
+    std::printf("rogue: sent %ld forged SHUTDOWNs (matched readers: %d and %d)\n", sent, control.matched(),
+                run_control.matched());
     return 0;
   }
 
